@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(SWARMSIM_WITH_FASTDDS "Build the Fast DDS 2.9 bus backend" ON)
+option(SWARMSIM_WITH_CYCLONEDDS "Build the Cyclone DDS 0.10 bus backend" ON)
+option(SWARMSIM_BUILD_TESTS "Build the Catch2 tests" ON)
+option(SWARMSIM_BUILD_BENCH "Build the benchmarks" ON)
+
+# Every dependency comes from Debian 12 (scripts/install-deps.sh); nothing is downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(core)
+add_subdirectory(plant)
+add_subdirectory(agent)
+add_subdirectory(netem)
+add_subdirectory(orchestrator)
+
+if(SWARMSIM_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  add_subdirectory(tests)
+endif()
+if(SWARMSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,22 @@
+# One Catch2 main for all test executables.
+add_library(swarmsim_catch_main OBJECT catch_main.cpp)
+target_link_libraries(swarmsim_catch_main PUBLIC Catch2::Catch2)
+
+# swarmsim_add_test(NAME SOURCES... LIBS ... [LABELS ...]): one executable, registered with CTest.
+function(swarmsim_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE swarmsim_catch_main Catch2::Catch2 ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             SWARMSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  if(T_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
+foreach(component core plant agent netem scenario sim bus processes)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
