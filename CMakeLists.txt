@@ -29,6 +29,12 @@ add_subdirectory(plant)
 add_subdirectory(agent)
 add_subdirectory(netem)
 add_subdirectory(orchestrator)
+# DDS wire contract and bus layer (the only code that includes a vendor header).
+foreach(dir idl bus)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
 
 if(SWARMSIM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
