@@ -1,0 +1,45 @@
+#pragma once
+// The N-agent virtual input (3.132) and its time derivative, in F.
+#include <span>
+
+#include "swarmsim/core/types.hpp"
+#include "swarmsim/core/gains.hpp"
+
+namespace swarmsim::agent {
+
+// A neighbour j as agent i sees it: its reference (shared layout) and its error state as read.
+struct NeighbourView {
+  DroneId id = 0;
+  Vec3 p_jr_F = Vec3::Zero();  // reference of j in F [m]
+  Vec3 p_je_F = Vec3::Zero();  // (3.81a) as received [m]
+  Vec3 v_je_F = Vec3::Zero();  // (3.81b) as received [m/s]
+};
+
+enum class PositionStatus { ok, neighbour_invalid, reference_coincident, neighbour_coincident };
+
+struct PositionLawResult {
+  Vec3 u_e = Vec3::Zero();      // (3.132) [m/s^2]
+  Vec3 u_e_dot = Vec3::Zero();  // d/dt (3.132) [m/s^3]
+  double d_min = 0.0;           // smallest d_ij over the neighbours used [m] (inf if none)
+  PositionStatus status = PositionStatus::ok;
+  int neighbours_dropped = 0;   // neighbours left out of the sum (non-finite, d_ij or d_ijr ~ 0)
+};
+
+// Agent i's own errors and their rates, in F.
+struct OwnErrors {
+  Vec3 p_r_F;      // reference p_ir [m]
+  Vec3 p_e;        // (3.81a)
+  Vec3 v_e;        // (3.81b)
+  Vec3 p_e_dot;    // (3.88a)
+  Vec3 v_e_dot;    // (3.88b)
+};
+
+// Below these, d_ij and d_ijr are treated as zero: the term is undefined there (reported, not applied).
+inline constexpr double kCoincidentDistance = 1e-6;  // [m]
+
+// u_ie = -kp p_ie - kv v_ie - k_avoid sum_j (d_ijr - d_ij)/(d_ijr d_ij^4) p_ij,  p_ij = p_ijr - p_ie + p_je (3.132).
+// The rate uses p_je' = -S(w_f) p_je + v_je (3.88a): only what agent i receives.
+PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
+                               const PositionGains& gains, const Vec3& omega_f_F);
+
+}  // namespace swarmsim::agent

@@ -1,0 +1,209 @@
+#include "swarmsim/agent/controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "swarmsim/agent/thrust_direction.hpp"
+#include "swarmsim/core/so3.hpp"
+
+namespace swarmsim::agent {
+
+namespace {
+// Below this, 1 + f_3d (the denominator of (3.118)) is treated as zero.
+constexpr double kTiltSingular = 1e-9;
+// Step of the full-information central difference along the flow [s].
+constexpr double kFlowStep = 1e-5;
+
+
+Status from_position(PositionStatus s) {
+  switch (s) {
+    case PositionStatus::ok: return Status::ok;
+    case PositionStatus::neighbour_invalid: return Status::neighbour_invalid;
+    case PositionStatus::reference_coincident: return Status::reference_coincident;
+    case PositionStatus::neighbour_coincident: return Status::neighbour_coincident;
+  }
+  return Status::state_invalid;
+}
+
+bool finite_state(const DroneState& x) {
+  return x.rho_W.allFinite() && x.v_W.allFinite() && x.q_WB.coeffs().allFinite() &&
+         x.w_B.allFinite() && x.q_WB.norm() > 0.5;
+}
+}  // namespace
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::ok: return "ok";
+    case Status::neighbour_invalid: return "neighbour_invalid";
+    case Status::reference_coincident: return "reference_coincident";
+    case Status::neighbour_coincident: return "neighbour_coincident";
+    case Status::thrust_singular: return "thrust_singular";
+    case Status::state_invalid: return "state_invalid";
+  }
+  return "unknown";
+}
+
+struct Controller::Desired {
+  Reference ref;
+  PositionLawResult pos;
+  double f = 0.0;
+  Vec3 f_d = e3;
+  Mat3 R_d = Mat3::Identity();
+  Vec3 omega_d = Vec3::Zero();
+  Status status = Status::ok;
+};
+
+Controller::Controller(const ControllerConfig& cfg) : cfg_(cfg), J_(cfg.body.J()) {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("controller of drone: " + what);
+  };
+  require(cfg.gains.kp > 0 && std::isfinite(cfg.gains.kp), "kp must be finite and > 0");
+  require(cfg.gains.kv > 0 && std::isfinite(cfg.gains.kv), "kv must be finite and > 0");
+  require(cfg.gains.k_avoid >= 0 && std::isfinite(cfg.gains.k_avoid), "k_avoid must be finite and >= 0");
+  require(cfg.attitude.k_w > 0 && cfg.attitude.k_R > 0, "k_w and k_R must be > 0");
+  const Vec3& k = cfg.attitude.k_att;
+  require((k.array() > 0).all() && k[0] != k[1] && k[1] != k[2] && k[0] != k[2],
+          "k_att must be positive and distinct (3.125)");
+  require(cfg.body.mass_kg > 0 && (cfg.body.inertia_diag_kgm2.array() > 0).all(), "mass and inertia must be > 0");
+  require(cfg.tick_s > 0 && std::isfinite(cfg.tick_s), "tick must be > 0");
+  require(cfg.p_r_F.allFinite(), "reference must be finite");
+}
+
+ErrorState Controller::error_state(const DroneState& x, double t) const {
+  const Mat3 R_f = cfg_.formation.R_f(t);
+  const Vec3 rho_r = cfg_.formation.rho_f_W + R_f * cfg_.p_r_F;
+  const Vec3 v_r_F = skew(cfg_.formation.omega_f_F) * cfg_.p_r_F;
+  ErrorState e;
+  e.id = cfg_.id;
+  e.p_e_F = R_f.transpose() * (rho_r - x.rho_W);  // (3.81a)
+  e.v_e_F = v_r_F - R_f.transpose() * x.v_W;       // (3.81b)
+  return e;
+}
+
+Controller::Desired Controller::desired(const DroneState& x, std::span<const NeighbourView> nbrs,
+                                        double t) const {
+  Desired d;
+  const double m = cfg_.body.mass_kg;
+  d.ref = reference_at(cfg_.formation, cfg_.p_r_F, m, t);
+  const Mat3& R_f = d.ref.R_f;
+  const Mat3 Sf = skew(cfg_.formation.omega_f_F);
+  const Mat3 R = x.q_WB.normalized().toRotationMatrix();
+  const ErrorState e = error_state(x, t);
+
+  OwnErrors own{cfg_.p_r_F, e.p_e_F, e.v_e_F, -Sf * e.p_e_F + e.v_e_F, Vec3::Zero()};  // (3.88a)
+  // u_e does not depend on v_e_dot, so a first pass gives u_e, f, and then v_e_dot exactly.
+  PositionLawResult pos = position_law(own, nbrs, cfg_.gains, cfg_.formation.omega_f_F);
+  const Mat3 Rr_T_Rf = d.ref.R_r.transpose() * R_f;
+  const Vec3 T_d = d.ref.f_r_N * e3 + m * Rr_T_Rf * pos.u_e;  // (3.110), (3.112)
+  d.f = T_d.norm();
+  d.status = from_position(pos.status);
+  if (!(d.f > 0.0) || !std::isfinite(d.f) || 1.0 + T_d.z() / d.f < kTiltSingular) {
+    d.pos = pos;
+    d.status = Status::thrust_singular;
+    return d;
+  }
+  const Vec3 u_achieved = R_f.transpose() * (R * e3 * d.f - d.ref.R_r * e3 * d.ref.f_r_N) / m;  // (3.89)
+  own.v_e_dot = -Sf * e.v_e_F + u_achieved;                                              // (3.88b)
+  pos = position_law(own, nbrs, cfg_.gains, cfg_.formation.omega_f_F);
+  d.pos = pos;
+  const Mat3 Rr_T_Rf_dot = -skew(d.ref.omega_r_B) * Rr_T_Rf + Rr_T_Rf * Sf;
+  const Vec3 T_d_dot = d.ref.f_r_dot * e3 + m * (Rr_T_Rf_dot * pos.u_e + Rr_T_Rf * pos.u_e_dot);
+  d.f_d = T_d / d.f;                                                              // (3.112)
+  const Vec3 f_d_dot = (T_d_dot - d.f_d * d.f_d.dot(T_d_dot)) / d.f;
+  d.R_d = tilt_rotation(d.f_d);                                                   // (3.118)
+  d.omega_d = tilt_rate(d.f_d, f_d_dot);                                          // (3.119)
+  return d;
+}
+
+double Controller::thrust_preview(const DroneState& x, std::span<const NeighbourView> nbrs, double t) const {
+  return desired(x, nbrs, t).f;
+}
+
+Vec3 Controller::omega_d_dot_full(const DroneState& x, std::span<const NeighbourView> nbrs, double t,
+                                  std::span<const NeighbourRates> rates, double f) const {
+  // Exact d/dt w_d along the true flow: central difference along (x', neighbours' rates, 1).
+  const double h = kFlowStep;
+  const Mat3 R = x.q_WB.normalized().toRotationMatrix();
+  const Vec3 a_W = kGravity * e3 - (f / cfg_.body.mass_kg) * (R * e3);  // (3.76b), W form
+  const Quat w_q(0.0, x.w_B.x(), x.w_B.y(), x.w_B.z());
+  const Eigen::Vector4d q_dot = 0.5 * (x.q_WB * w_q).coeffs();           // (4.1c)
+  auto shifted = [&](double s) {
+    DroneState y = x;
+    y.rho_W += s * x.v_W;
+    y.v_W += s * a_W;
+    y.q_WB.coeffs() += s * q_dot;
+    y.q_WB.normalize();
+    std::vector<NeighbourView> n(nbrs.begin(), nbrs.end());
+    for (std::size_t j = 0; j < n.size() && j < rates.size(); ++j) {
+      n[j].p_je_F += s * rates[j].p_je_dot;
+      n[j].v_je_F += s * rates[j].v_je_dot;
+    }
+    return desired(y, n, t + s).omega_d;
+  };
+  return (shifted(h) - shifted(-h)) / (2.0 * h);
+}
+
+ControlOutput Controller::safe_output(const DroneState& x, double t, Status s) const {
+  ControlOutput out;
+  out.status = s;
+  const Reference ref = reference_at(cfg_.formation, cfg_.p_r_F, cfg_.body.mass_kg, t);
+  out.command.f_N = ref.f_r_N;  // hover thrust of the reference, level relative to it
+  out.target.R_r = ref.R_r;
+  out.target.omega_r = ref.omega_r_B;
+  out.target.omega_r_dot = ref.omega_r_dot_B;
+  if (s != Status::state_invalid) {
+    const Mat3 R = x.q_WB.normalized().toRotationMatrix();
+    out.command.tau_B = attitude_torque(R, x.w_B, out.target, cfg_.attitude, J_);
+  }
+  if (!out.command.tau_B.allFinite()) out.command.tau_B = Vec3::Zero();
+  return out;
+}
+
+ControlOutput Controller::update(const DroneState& x, std::span<const NeighbourView> nbrs, double t,
+                                 std::span<const NeighbourRates> rates) {
+  if (!finite_state(x) || !std::isfinite(t)) {
+    have_prev_omega_d_ = false;
+    return safe_output(x, t, Status::state_invalid);
+  }
+  const Desired d = desired(x, nbrs, t);
+  if (d.status == Status::thrust_singular) {
+    have_prev_omega_d_ = false;
+    ControlOutput out = safe_output(x, t, Status::thrust_singular);
+    out.u_e = d.pos.u_e;
+    out.d_min = d.pos.d_min;
+    out.neighbours_dropped = d.pos.neighbours_dropped;
+    return out;
+  }
+  ControlOutput out;
+  out.status = d.status;
+  out.u_e = d.pos.u_e;
+  out.u_e_dot = d.pos.u_e_dot;
+  out.f_d = d.f_d;
+  out.d_min = d.pos.d_min;
+  out.neighbours_dropped = d.pos.neighbours_dropped;
+  out.target.R_r = d.ref.R_r;
+  out.target.omega_r = d.ref.omega_r_B;
+  out.target.omega_r_dot = d.ref.omega_r_dot_B;
+  out.target.R_d = d.R_d;
+  out.target.omega_d = d.omega_d;
+  if (cfg_.feedforward == Feedforward::full) {
+    out.target.omega_d_dot = omega_d_dot_full(x, nbrs, t, rates, d.f);
+  } else if (have_prev_omega_d_ && t > prev_t_) {
+    out.target.omega_d_dot = (d.omega_d - prev_omega_d_) / (t - prev_t_);
+  }
+  have_prev_omega_d_ = true;
+  prev_omega_d_ = d.omega_d;
+  prev_t_ = t;
+  const Mat3 R = x.q_WB.normalized().toRotationMatrix();
+  out.command.f_N = d.f;                                                          // (3.110)
+  out.command.tau_B = attitude_torque(R, x.w_B, out.target, cfg_.attitude, J_);  // (3.125)
+  if (!std::isfinite(out.command.f_N) || !out.command.tau_B.allFinite() ||
+      !out.target.omega_d_dot.allFinite()) {
+    have_prev_omega_d_ = false;
+    return safe_output(x, t, Status::state_invalid);
+  }
+  return out;
+}
+
+}  // namespace swarmsim::agent

@@ -1,0 +1,54 @@
+#include "swarmsim/agent/position_law.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "swarmsim/core/so3.hpp"
+
+namespace swarmsim::agent {
+
+PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
+                               const PositionGains& g, const Vec3& omega_f_F) {
+  PositionLawResult r;
+  r.d_min = std::numeric_limits<double>::infinity();
+  Vec3 repulsion = Vec3::Zero();
+  Vec3 repulsion_dot = Vec3::Zero();
+  const Mat3 Sf = skew(omega_f_F);
+  auto degrade = [&r](PositionStatus s) {
+    if (static_cast<int>(s) > static_cast<int>(r.status)) r.status = s;
+    ++r.neighbours_dropped;
+  };
+  for (const NeighbourView& nb : neighbours) {
+    if (!nb.p_je_F.allFinite() || !nb.v_je_F.allFinite() || !nb.p_jr_F.allFinite()) {
+      degrade(PositionStatus::neighbour_invalid);
+      continue;
+    }
+    const Vec3 p_ijr = own.p_r_F - nb.p_jr_F;
+    const Vec3 p_ij = p_ijr - own.p_e + nb.p_je_F;  // (3.132), = rho_i - rho_j in F
+    const double d_ij = p_ij.norm();
+    const double d_ijr = p_ijr.norm();
+    r.d_min = std::min(r.d_min, d_ij);
+    if (g.k_avoid == 0.0) continue;  // the term is absent: nothing is singular
+    if (d_ijr < kCoincidentDistance) {
+      degrade(PositionStatus::reference_coincident);
+      continue;
+    }
+    if (d_ij < kCoincidentDistance) {
+      degrade(PositionStatus::neighbour_coincident);
+      continue;
+    }
+    const double d4 = d_ij * d_ij * d_ij * d_ij;
+    const double c = (d_ijr - d_ij) / (d_ijr * d4);                 // (3.132) weight
+    const double c_dot_dd = (3.0 * d_ij - 4.0 * d_ijr) / (d_ijr * d4 * d_ij);  // dc/dd_ij
+    const Vec3 p_je_dot = -Sf * nb.p_je_F + nb.v_je_F;               // (3.88a) for j
+    const Vec3 p_ij_dot = -own.p_e_dot + p_je_dot;
+    const double d_ij_dot = p_ij.dot(p_ij_dot) / d_ij;               // (3.137)
+    repulsion += c * p_ij;
+    repulsion_dot += c_dot_dd * d_ij_dot * p_ij + c * p_ij_dot;
+  }
+  r.u_e = -g.kp * own.p_e - g.kv * own.v_e - g.k_avoid * repulsion;               // (3.132)
+  r.u_e_dot = -g.kp * own.p_e_dot - g.kv * own.v_e_dot - g.k_avoid * repulsion_dot;
+  return r;
+}
+
+}  // namespace swarmsim::agent
