@@ -2,6 +2,15 @@
 add_library(swarmsim_scenario
   src/yaml_reader.cpp
   src/links_yaml.cpp
+  src/scenario_yaml.cpp
+  src/scenario_validate.cpp
 )
 target_include_directories(swarmsim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_scenario PUBLIC swarmsim_core swarmsim_netem yaml-cpp)
+
+# The `swarm` command line (one file per subcommand, see cli/commands.hpp).
+add_executable(swarm
+  cli/swarm_main.cpp
+  cli/check_command.cpp
+)
+target_link_libraries(swarm PRIVATE swarmsim_scenario CLI11::CLI11)

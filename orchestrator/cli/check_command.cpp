@@ -1,0 +1,35 @@
+// `swarm check FILE...`: one line per valid file on stdout, each ScenarioError on stderr.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "swarmsim/scenario/load.hpp"
+
+namespace swarmsim::cli {
+
+void add_check_command(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand("check", "Validate scenario files without running them");
+  cmd->add_option("FILE", *files, "Scenario files (YAML, docs/SCENARIO.md)")->required();
+  cmd->callback([files] {
+    bool all_ok = true;
+    for (const std::string& file : *files) {
+      try {
+        const Scenario s = load_scenario_file(file);
+        const auto flying = std::count_if(s.drones.begin(), s.drones.end(),
+                                          [](const DroneSpec& d) { return d.kind == DroneKind::flying; });
+        std::cout << "OK " << file << ": " << s.name << ", " << s.drones.size() << " drones (" << flying
+                  << " flying), " << s.duration_s << " s\n";
+      } catch (const ScenarioError& e) {
+        std::cerr << e.what() << "\n";
+        all_ok = false;
+      }
+    }
+    if (!all_ok) throw CLI::RuntimeError(kExitInvalidScenario);
+  });
+}
+
+}  // namespace swarmsim::cli

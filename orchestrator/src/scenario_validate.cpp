@@ -1,0 +1,184 @@
+#include "scenario_validate.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "swarmsim/scenario/load.hpp"
+
+namespace swarmsim {
+
+namespace detail {
+
+std::string format_number(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+Vec3 reference_position_W(const FormationFrame& f, const Vec3& p_r_F) {
+  return f.rho_f_W + f.q_f0.toRotationMatrix() * p_r_F;
+}
+
+namespace {
+
+std::string vec_text(const Vec3& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+}
+
+// Wraps the caller's reporter so that the checks below can rely on it not returning.
+class Checker {
+ public:
+  explicit Checker(const ValidationFailure& fail) : fail_(fail) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason,
+                         const std::string& other_key = "") const {
+    fail_(key, reason, other_key);
+    throw std::logic_error("scenario validation reporter returned for " + key);
+  }
+  void finite(const std::string& key, double v) const {
+    if (!std::isfinite(v)) fail(key, "must be finite, got " + format_number(v));
+  }
+  void finite(const std::string& key, const Vec3& v) const {
+    if (!v.allFinite()) fail(key, "must be finite, got " + vec_text(v));
+  }
+  void positive(const std::string& key, double v, const std::string& unit) const {
+    finite(key, v);
+    if (!(v > 0.0)) fail(key, "must be > 0" + unit + ", got " + format_number(v));
+  }
+  void non_negative(const std::string& key, double v, const std::string& unit) const {
+    finite(key, v);
+    if (!(v >= 0.0)) fail(key, "must be >= 0" + unit + ", got " + format_number(v));
+  }
+  void unit_quaternion(const std::string& key, const Quat& q) const {
+    if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-9)
+      fail(key, "attitude quaternion must be finite and of unit norm");
+  }
+
+ private:
+  const ValidationFailure& fail_;
+};
+
+bool name_char_ok(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+         c == '_' || c == '-';
+}
+
+void check_globals(const Scenario& s, const Checker& c) {
+  if (s.name.empty()) c.fail("name", "must not be empty");
+  for (char ch : s.name)
+    if (!name_char_ok(ch))
+      c.fail("name", "may contain only letters, digits, '.', '_' and '-', got '" + s.name + "'");
+  c.positive("duration", s.duration_s, " s");
+  c.positive("control_rate", s.control_rate_hz, " Hz");
+  c.positive("plant_rate", s.plant_rate_hz, " Hz");
+  const double ratio = s.plant_rate_hz / s.control_rate_hz;
+  if (std::round(ratio) < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+    c.fail("plant_rate", "must be an integer multiple of control_rate (" +
+                             format_number(s.control_rate_hz) + " Hz), got " +
+                             format_number(s.plant_rate_hz) + " Hz");
+  c.positive("collision_radius", s.collision_radius_m, " m");
+  if (s.seed > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
+    c.fail("seed", "must be at most 2^63 - 1");
+  if (s.limits.enabled) {
+    c.non_negative("actuator_limits.f_min", s.limits.f_min_N, " N");
+    c.finite("actuator_limits.f_max", s.limits.f_max_N);
+    if (!(s.limits.f_max_N > s.limits.f_min_N))
+      c.fail("actuator_limits.f_max", "must be > f_min (" + format_number(s.limits.f_min_N) +
+                                          " N), got " + format_number(s.limits.f_max_N) + " N");
+    c.positive("actuator_limits.tau_max", s.limits.tau_max_Nm, " N m");
+  }
+  c.finite("formation.rho_f", s.formation.rho_f_W);
+  c.unit_quaternion("formation.attitude_rpy", s.formation.q_f0);
+  c.finite("formation.omega_f", s.formation.omega_f_F);
+  if (s.drones.empty()) c.fail("drones", "must list at least one drone");
+}
+
+void check_drone(const Scenario& s, std::size_t i, const Checker& c) {
+  const DroneSpec& d = s.drones[i];
+  const std::string k = "drones[" + std::to_string(i) + "]";
+  if (d.id < 0 || d.id > kMaxDroneId)
+    c.fail(k + ".id", "must be in [0, " + std::to_string(kMaxDroneId) + "], got " + std::to_string(d.id));
+  c.finite(k + ".reference", d.p_r_F);
+  const Vec3 ref_W = reference_position_W(s.formation, d.p_r_F);
+  if (ref_W.z() > 0.0)
+    c.fail(k + ".reference", "is below the ground: its W position rho_f + R_f0 p_r = " + vec_text(ref_W) +
+                                 " has z > 0 (NED: altitude h is z = -h)");
+  if (d.kind == DroneKind::flying) {
+    c.finite(k + ".start.position", d.initial.rho_W);
+    if (d.initial.rho_W.z() > 0.0)
+      c.fail(k + ".start.position", "is below the ground: z = " + format_number(d.initial.rho_W.z()) +
+                                        " > 0 (NED: altitude h is z = -h)");
+    c.finite(k + ".start.velocity", d.initial.v_W);
+    c.unit_quaternion(k + ".start.attitude_rpy", d.initial.q_WB);
+    c.finite(k + ".start.angular_velocity", d.initial.w_B);
+  }
+  c.positive(k + ".gains.kp", d.gains.kp, "");
+  c.positive(k + ".gains.kv", d.gains.kv, "");
+  c.non_negative(k + ".gains.k_avoid", d.gains.k_avoid, "");
+  c.positive(k + ".attitude.k_w", d.attitude.k_w, "");
+  c.positive(k + ".attitude.k_R", d.attitude.k_R, "");
+  const Vec3& ka = d.attitude.k_att;
+  c.finite(k + ".attitude.k_att", ka);
+  if (!(ka.minCoeff() > 0.0)) c.fail(k + ".attitude.k_att", "components must be > 0, got " + vec_text(ka));
+  if (ka.x() == ka.y() || ka.y() == ka.z() || ka.x() == ka.z())
+    c.fail(k + ".attitude.k_att", "components must be pairwise distinct (4.14), got " + vec_text(ka));
+  c.positive(k + ".body.mass", d.body.mass_kg, " kg");
+  c.finite(k + ".body.inertia", d.body.inertia_diag_kgm2);
+  if (!(d.body.inertia_diag_kgm2.minCoeff() > 0.0))
+    c.fail(k + ".body.inertia", "components must be > 0 kg m^2, got " + vec_text(d.body.inertia_diag_kgm2));
+}
+
+// Position at t = 0 in W; a virtual drone sits at its reference.
+Vec3 start_position(const Scenario& s, const DroneSpec& d) {
+  return d.kind == DroneKind::virtual_drone ? reference_position_W(s.formation, d.p_r_F) : d.initial.rho_W;
+}
+
+std::string start_key(const Scenario& s, std::size_t i) {
+  const std::string k = "drones[" + std::to_string(i) + "]";
+  return s.drones[i].kind == DroneKind::virtual_drone ? k + ".reference" : k + ".start.position";
+}
+
+void check_pairs(const Scenario& s, const Checker& c) {
+  for (std::size_t j = 1; j < s.drones.size(); ++j) {
+    const std::string kj = "drones[" + std::to_string(j) + "]";
+    for (std::size_t i = 0; i < j; ++i) {
+      const std::string ki = "drones[" + std::to_string(i) + "]";
+      const DroneSpec& a = s.drones[i];
+      const DroneSpec& b = s.drones[j];
+      if (a.id == b.id) c.fail(kj + ".id", "duplicate id " + std::to_string(b.id), ki + ".id");
+      const double d_ijr = (a.p_r_F - b.p_r_F).norm();
+      if (d_ijr < kMinSeparation_m)
+        c.fail(kj + ".reference",
+               "coincides with the reference of id " + std::to_string(a.id) + ": d_ij,r = " +
+                   format_number(d_ijr) + " m < 1e-9 m (the law (3.132) divides by d_ij,r)",
+               ki + ".reference");
+      const double d_ij0 = (start_position(s, a) - start_position(s, b)).norm();
+      if (d_ij0 < kMinSeparation_m)
+        c.fail(start_key(s, j),
+               "coincides at t = 0 with id " + std::to_string(a.id) + ": d_ij(0) = " + format_number(d_ij0) +
+                   " m < 1e-9 m (the law (3.132) divides by d_ij)",
+               start_key(s, i));
+    }
+  }
+}
+
+}  // namespace
+
+void check_scenario(const Scenario& s, const ValidationFailure& fail) {
+  const Checker c(fail);
+  check_globals(s, c);
+  for (std::size_t i = 0; i < s.drones.size(); ++i) check_drone(s, i, c);
+  check_pairs(s, c);
+}
+
+}  // namespace detail
+
+void validate_scenario(const Scenario& s) {
+  detail::check_scenario(s, [&s](const std::string& key, const std::string& reason, const std::string& other) {
+    throw ScenarioError(s.source_file, 0, 0, key, other.empty() ? reason : reason + " (see " + other + ")");
+  });
+}
+
+}  // namespace swarmsim

@@ -1,0 +1,28 @@
+#pragma once
+// Semantic checks of a Scenario, shared by validate_scenario() and the file loader (which adds lines).
+#include <functional>
+#include <string>
+
+#include "swarmsim/scenario/scenario.hpp"
+
+namespace swarmsim::detail {
+
+// Receives one failure: the key path it concerns, the reason, and for checks between two entries
+// the key path of the earlier entry ("" otherwise). Must throw.
+using ValidationFailure =
+    std::function<void(const std::string& key, const std::string& reason, const std::string& other_key)>;
+
+// Calls `fail` for the first problem found; returns normally if the scenario is valid.
+void check_scenario(const Scenario& s, const ValidationFailure& fail);
+
+// W position of a reference at t = 0: rho_f + R_f0 p_r (3.79).
+Vec3 reference_position_W(const FormationFrame& f, const Vec3& p_r_F);
+
+// Shortest decimal text that reads back to exactly `v` (std::to_chars).
+std::string format_number(double v);
+
+// Bounds shared by the checks and the docs.
+inline constexpr double kMinSeparation_m = 1e-9;  // d_ij,r and d_ij(0) below this are coincident
+inline constexpr int kMaxDroneId = 9999;
+
+}  // namespace swarmsim::detail

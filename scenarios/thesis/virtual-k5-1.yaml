@@ -1,0 +1,40 @@
+# Thesis §4.2.2 "Obstacle avoidance with virtual drone", k5 = 1 (Figures 4.7, 4.8, Table 4.3):
+# drone 1 steps to rho_1,r = [1 0 1.5] past a virtual drone fixed exactly above its start.
+# Frames: W and F are NED, positions in metres; an altitude h is z = -h, so 1.5 m up is z = -1.5.
+# Thesis simulation: min(d_12) = 0.4629 m, the virtual drone is avoided.
+name: virtual-k5-1
+duration: 22.73           # [s] Delta t of Table 4.3 for k5 = 1
+control_rate: 200         # [Hz] thesis control and sample rate
+plant_rate: 1000          # [Hz] RK4 substeps, 5 per control tick
+collision_radius: 0.09    # [m] Parrot Mambo body about 0.18 x 0.18 m (thesis 4.1)
+seed: 1                   # no random element here (ideal links); kept explicit
+feedforward: agent        # derivatives from what the agent has (DESIGN.md 1, last erratum)
+formation:
+  rho_f: [0, 0, 0]        # [m] F = W: references below are W positions
+  attitude_rpy: [0, 0, 0] # [rad]
+  omega_f: [0, 0, 0]      # [rad/s]
+defaults:
+  # k1 = 3 k2 = k3 = 3 k4 = 3 (§4.2.2): kp = 3, kv = 1 for every agent; k5 = 0 by default,
+  # so that the virtual drone keeps k5 = 0 (3.91d); drone 1 overrides it with k5 = 1 (3.91b).
+  gains: {kp: 3, kv: 1, k_avoid: 0}
+  # (4.14): K_w = 30 J, K_R = 70 J, k_1i = 0.9, k_2i = 1.0, k_3i = 1.1.
+  attitude: {k_w: 30, k_R: 70, k_att: [0.9, 1.0, 1.1]}
+  # Parrot Mambo (thesis 4.1): m = 0.068 kg, J = diag(0.069, 0.0775, 0.150) 1e-3 kg m^2.
+  body: {mass: 0.068, inertia: [0.069e-3, 0.0775e-3, 0.150e-3]}
+drones:
+  - id: 1
+    kind: flying
+    reference: [1, 0, -1.5]   # [m] F (= W): rho_1,r = [1 0 1.5], altitude 1.5 m
+    start:
+      position: [0, 0.01, 0]  # [m] W, on the ground; the 0.01 m y offset of step-single.yaml
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+    gains: {k_avoid: 1}       # k5 = 1 on the real drone only (§4.2.2)
+  - id: 2
+    kind: virtual             # fixed in space: k5 = 0 in its own law (3.91d), no start
+    # "In the simulated situation, the drone is placed at rho_v = [0 0 1]" (altitude 1 m), right
+    # above drone 1's start (the experiment used 1.5 m).
+    reference: [0, 0, -1]     # [m] F (= W)
+links:
+  default: ideal          # the thesis's simulations have no channel
