@@ -1,0 +1,28 @@
+#pragma once
+// What one control tick produced, for every drone: the unit that results are made of, whichever
+// backend ran it (inproc fills it directly; dds gathers it from the bus).
+#include <cstdint>
+#include <vector>
+
+#include "swarmsim/agent/controller.hpp"
+#include "swarmsim/core/types.hpp"
+
+namespace swarmsim::sim {
+
+struct DroneTick {
+  DroneId id = 0;
+  bool is_virtual = false;
+  DroneState x;          // true state at t (W, B)
+  Command u;             // command computed at t, applied over [t, t + tick)
+  ErrorState e;          // (3.81) at t, as published
+  agent::Status status = agent::Status::ok;
+  double d_min_seen = 0; // smallest d_ij the controller saw through its neighbours' data [m]
+};
+
+struct TickFrame {
+  std::int64_t k = 0;  // tick index
+  double t = 0.0;      // sim time [s]
+  std::vector<DroneTick> drones;  // scenario order
+};
+
+}  // namespace swarmsim::sim

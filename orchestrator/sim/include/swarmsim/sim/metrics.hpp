@@ -1,0 +1,55 @@
+#pragma once
+// Figures of merit of a run, accumulated tick by tick (metrics.json; schema in docs/RESULTS.md).
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/frame.hpp"
+
+namespace swarmsim::sim {
+
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(const Scenario& s);
+  void add(const TickFrame& f);
+  // Complete metrics; wall_time_s is the run's wall-clock duration.
+  nlohmann::json finish(double wall_time_s) const;
+
+  struct Collision {
+    DroneId a, b;
+    double t_start, t_min, distance;  // episode start, time and value of its smallest d_ij
+    bool open;
+  };
+  const std::vector<Collision>& collisions() const { return collisions_; }
+  double min_distance() const { return overall_.d; }
+
+ private:
+  struct PairMin {
+    double d = std::numeric_limits<double>::infinity();
+    double t = 0.0;
+    DroneId a = 0, b = 0;
+  };
+  struct PerDrone {
+    std::array<double, 3> sum_sq{0, 0, 0};
+    std::array<double, 3> initial{0, 0, 0};
+    std::array<double, 3> first_reach{-1, -1, -1};  // -1: not yet
+    double max_tilt_rad = 0.0, f_min = std::numeric_limits<double>::infinity(), f_max = 0.0;
+    ErrorState last;
+    std::int64_t samples = 0;
+    std::array<std::int64_t, 6> status_ticks{0, 0, 0, 0, 0, 0};
+  };
+  const Scenario& s_;
+  double contact_distance_;
+  std::vector<PairMin> pair_min_;  // i < j, row-major
+  PairMin overall_;
+  std::vector<Collision> collisions_;
+  std::vector<int> open_collision_;  // per pair: index into collisions_ or -1
+  std::vector<PerDrone> per_drone_;
+  double last_t_ = 0.0;
+  std::int64_t ticks_ = 0;
+};
+
+}  // namespace swarmsim::sim

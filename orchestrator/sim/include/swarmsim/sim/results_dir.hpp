@@ -1,0 +1,31 @@
+#pragma once
+// A results directory that appears whole or not at all: files are written into a staging
+// directory beside the target, which is renamed into place by commit(). Destroying an
+// uncommitted ResultsDir removes the staging directory.
+#include <filesystem>
+#include <string>
+
+namespace swarmsim::sim {
+
+class ResultsDir {
+ public:
+  // Throws std::runtime_error if `final_dir` exists or its parent cannot be written.
+  explicit ResultsDir(std::filesystem::path final_dir);
+  ~ResultsDir();
+  ResultsDir(const ResultsDir&) = delete;
+  ResultsDir& operator=(const ResultsDir&) = delete;
+
+  // Writes (and fsyncs) one file into the staging directory; throws naming the file on failure.
+  void write(const std::string& name, const std::string& content);
+  void commit();  // atomic rename staging -> final
+  const std::filesystem::path& final_dir() const { return final_; }
+
+ private:
+  std::filesystem::path final_, staging_;
+  bool committed_ = false;
+};
+
+// results/<scenario>-<backend>-<UTC yyyymmddThhmmss>-<pid>
+std::string make_run_id(const std::string& scenario_name, const std::string& backend);
+
+}  // namespace swarmsim::sim

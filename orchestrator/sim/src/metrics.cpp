@@ -1,0 +1,130 @@
+#include "swarmsim/sim/metrics.hpp"
+
+#include <cmath>
+
+namespace swarmsim::sim {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json xyz(const std::array<double, 3>& a) { return {{"x", a[0]}, {"y", a[1]}, {"z", a[2]}}; }
+}  // namespace
+
+MetricsAccumulator::MetricsAccumulator(const Scenario& s)
+    : s_(s), contact_distance_(2.0 * s.collision_radius_m) {
+  const std::size_t n = s.drones.size();
+  pair_min_.resize(n * n);
+  open_collision_.assign(n * n, -1);
+  per_drone_.resize(n);
+}
+
+void MetricsAccumulator::add(const TickFrame& f) {
+  const std::size_t n = f.drones.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const DroneTick& a = f.drones[i];
+      const DroneTick& b = f.drones[j];
+      const double d = (a.x.rho_W - b.x.rho_W).norm();
+      PairMin& pm = pair_min_[i * n + j];
+      if (d < pm.d) pm = {d, f.t, a.id, b.id};
+      if (d < overall_.d) overall_ = {d, f.t, a.id, b.id};
+      int& open = open_collision_[i * n + j];
+      if (d < contact_distance_) {
+        if (open < 0) {
+          collisions_.push_back({a.id, b.id, f.t, f.t, d, true});
+          open = static_cast<int>(collisions_.size()) - 1;
+        } else if (d < collisions_[open].distance) {
+          collisions_[open].distance = d;
+          collisions_[open].t_min = f.t;
+        }
+      } else if (open >= 0) {
+        collisions_[open].open = false;
+        open = -1;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const DroneTick& d = f.drones[i];
+    if (d.is_virtual) continue;
+    PerDrone& p = per_drone_[i];
+    for (int k = 0; k < 3; ++k) {
+      const double e = d.e.p_e_F[k];
+      p.sum_sq[k] += e * e;  // (4.15) sum
+      if (p.samples == 0) p.initial[k] = e;
+      if (p.first_reach[k] < 0) {
+        if (p.initial[k] == 0.0 || e * p.initial[k] <= 0.0) p.first_reach[k] = f.t;
+      }
+    }
+    const Mat3 R = d.x.q_WB.normalized().toRotationMatrix();
+    p.max_tilt_rad = std::max(p.max_tilt_rad, std::acos(std::clamp(R(2, 2), -1.0, 1.0)));
+    p.f_min = std::min(p.f_min, d.u.f_N);
+    p.f_max = std::max(p.f_max, d.u.f_N);
+    p.last = d.e;
+    ++p.status_ticks[static_cast<int>(d.status)];
+    ++p.samples;
+  }
+  last_t_ = f.t;
+  ++ticks_;
+}
+
+nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
+  using nlohmann::json;
+  json m;
+  const double Dt = s_.duration_s;
+  m["schema"] = "swarmsim.metrics/1";
+  m["scenario"] = s_.name;
+  m["seed"] = s_.seed;
+  m["duration_s"] = Dt;
+  m["ticks"] = ticks_;
+  m["collision_distance_m"] = contact_distance_;
+  if (std::isfinite(overall_.d)) {
+    m["min_distance"] = {{"value", overall_.d}, {"pair", {overall_.a, overall_.b}}, {"t", overall_.t}};
+  } else {
+    m["min_distance"] = nullptr;  // a single drone has no pair
+  }
+  json pairs = json::array();
+  const std::size_t n = s_.drones.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const PairMin& pm = pair_min_[i * n + j];
+      if (std::isfinite(pm.d)) pairs.push_back({{"pair", {pm.a, pm.b}}, {"value", pm.d}, {"t", pm.t}});
+    }
+  m["min_distance_per_pair"] = pairs;
+  json cols = json::array();
+  for (const Collision& c : collisions_)
+    cols.push_back({{"pair", {c.a, c.b}}, {"t", c.t_start}, {"distance", c.distance}, {"t_min", c.t_min}});
+  m["collisions"] = cols;
+  json drones = json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    const DroneSpec& spec = s_.drones[i];
+    if (spec.kind == DroneKind::virtual_drone) continue;
+    const PerDrone& p = per_drone_[i];
+    std::array<double, 3> rms_mod{}, rms{};
+    for (int k = 0; k < 3; ++k) {
+      rms_mod[k] = std::sqrt(p.sum_sq[k]) / Dt;  // (4.15): (1/Dt) sqrt(sum_k p_e,k^2)
+      rms[k] = p.samples ? std::sqrt(p.sum_sq[k] / static_cast<double>(p.samples)) : 0.0;
+    }
+    json reach;
+    const char* axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) reach[axes[k]] = p.first_reach[k] < 0 ? json(nullptr) : json(p.first_reach[k]);
+    json status;
+    for (int s = 0; s < 6; ++s)
+      if (p.status_ticks[s]) status[agent::to_string(static_cast<agent::Status>(s))] = p.status_ticks[s];
+    drones.push_back({{"id", spec.id},
+                      {"rms_modified", xyz(rms_mod)},
+                      {"rms", xyz(rms)},
+                      {"first_reach_time", reach},
+                      {"final_p_e", vec(p.last.p_e_F)},
+                      {"final_v_e", vec(p.last.v_e_F)},
+                      {"final_position_error", p.last.p_e_F.norm()},
+                      {"max_tilt_deg", p.max_tilt_rad * kRadToDeg},
+                      {"thrust_range_N", {p.samples ? p.f_min : 0.0, p.f_max}},
+                      {"controller_status_ticks", status}});
+  }
+  m["drones"] = drones;
+  m["wall_time_s"] = wall_time_s;
+  m["realtime_factor"] = wall_time_s > 0 ? json(Dt / wall_time_s) : json(nullptr);
+  return m;
+}
+
+}  // namespace swarmsim::sim

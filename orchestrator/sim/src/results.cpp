@@ -1,0 +1,78 @@
+#include "swarmsim/sim/results.hpp"
+
+#include <cstdio>
+
+#include "swarmsim/scenario/load.hpp"
+#include "swarmsim/sim/results_dir.hpp"
+
+namespace swarmsim::sim {
+
+void write_results(const std::filesystem::path& dir, const Scenario& s, const RunOutput& out) {
+  ResultsDir rd(dir);
+  rd.write("scenario.yaml", scenario_to_yaml(s));
+  if (!out.trajectories_csv.empty()) rd.write("trajectories.csv", out.trajectories_csv);
+  rd.write("metrics.json", out.metrics.dump(2) + "\n");
+  rd.write("links.json", out.links.dump(2) + "\n");
+  rd.commit();
+}
+
+namespace {
+std::string num(const nlohmann::json& v, const char* fmt = "%.4f") {
+  if (v.is_null()) return "never";
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v.get<double>());
+  return b;
+}
+}  // namespace
+
+std::string format_summary(const nlohmann::json& m) {
+  std::string s;
+  char b[256];
+  std::snprintf(b, sizeof b, "scenario %s  backend %s  seed %llu  %.3f s sim in %.3f s wall (%.0fx real time)\n",
+                m.value("scenario", "?").c_str(), m.value("backend", "?").c_str(),
+                static_cast<unsigned long long>(m.value("seed", 0ULL)), m.value("duration_s", 0.0),
+                m.value("wall_time_s", 0.0), m["realtime_factor"].is_null() ? 0.0 : m["realtime_factor"].get<double>());
+  s += b;
+  if (m["min_distance"].is_null()) {
+    s += "min distance: (single drone)\n";
+  } else {
+    const auto& md = m["min_distance"];
+    std::snprintf(b, sizeof b, "min distance: %.4f m between %d and %d at t = %.3f s (collision below %.3f m)\n",
+                  md["value"].get<double>(), md["pair"][0].get<int>(), md["pair"][1].get<int>(),
+                  md["t"].get<double>(), m["collision_distance_m"].get<double>());
+    s += b;
+  }
+  const auto& cols = m["collisions"];
+  if (cols.empty()) {
+    s += "collisions: none\n";
+  } else {
+    std::snprintf(b, sizeof b, "collisions: %zu\n", cols.size());
+    s += b;
+    for (const auto& c : cols) {
+      std::snprintf(b, sizeof b, "  %d-%d from t = %.3f s, closest %.4f m at t = %.3f s\n", c["pair"][0].get<int>(),
+                    c["pair"][1].get<int>(), c["t"].get<double>(), c["distance"].get<double>(),
+                    c["t_min"].get<double>());
+      s += b;
+    }
+  }
+  s += "drone  rms(4.15) x      y      z    | first reach x     y      z   | final |p_e|  max tilt  thrust [N]\n";
+  for (const auto& d : m["drones"]) {
+    const auto& r = d["rms_modified"];
+    const auto& fr = d["first_reach_time"];
+    std::snprintf(b, sizeof b, "%5d  %8s %6s %6s | %11s %6s %6s | %9s m  %6.1f deg  %.3f..%.3f\n", d["id"].get<int>(),
+                  num(r["x"]).c_str(), num(r["y"]).c_str(), num(r["z"]).c_str(), num(fr["x"], "%.3f").c_str(),
+                  num(fr["y"], "%.3f").c_str(), num(fr["z"], "%.3f").c_str(), num(d["final_position_error"]).c_str(),
+                  d["max_tilt_deg"].get<double>(), d["thrust_range_N"][0].get<double>(),
+                  d["thrust_range_N"][1].get<double>());
+    s += b;
+    if (!d["controller_status_ticks"].empty()) {
+      std::string st;
+      for (auto it = d["controller_status_ticks"].begin(); it != d["controller_status_ticks"].end(); ++it)
+        if (it.key() != "ok") st += " " + it.key() + "=" + std::to_string(it.value().get<long long>());
+      if (!st.empty()) s += "       controller status ticks:" + st + "\n";
+    }
+  }
+  return s;
+}
+
+}  // namespace swarmsim::sim

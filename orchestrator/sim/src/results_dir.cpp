@@ -1,0 +1,70 @@
+#include "swarmsim/sim/results_dir.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <stdexcept>
+
+namespace swarmsim::sim {
+
+namespace fs = std::filesystem;
+
+ResultsDir::ResultsDir(fs::path final_dir) : final_(std::move(final_dir)) {
+  if (fs::exists(final_)) throw std::runtime_error("results directory '" + final_.string() + "' already exists");
+  const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create '" + parent.string() + "': " + ec.message());
+  staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(staging_, ec);
+  if (!fs::create_directory(staging_, ec) || ec)
+    throw std::runtime_error("cannot create '" + staging_.string() + "': " +
+                             (ec ? ec.message() : std::string("exists")));
+}
+
+ResultsDir::~ResultsDir() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+void ResultsDir::write(const std::string& name, const std::string& content) {
+  const fs::path p = staging_ / name;
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write '" + p.string() + "': " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      throw std::runtime_error("cannot write '" + p.string() + "': " + std::strerror(err));
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error("cannot flush '" + p.string() + "': " + std::strerror(errno));
+}
+
+void ResultsDir::commit() {
+  std::error_code ec;
+  fs::rename(staging_, final_, ec);
+  if (ec) throw std::runtime_error("cannot move results into '" + final_.string() + "': " + ec.message());
+  committed_ = true;
+}
+
+std::string make_run_id(const std::string& scenario_name, const std::string& backend) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&now, &tm);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%S", &tm);
+  return scenario_name + "-" + backend + "-" + stamp + "-" + std::to_string(::getpid());
+}
+
+}  // namespace swarmsim::sim

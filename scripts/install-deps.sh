@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package swarmsim needs (idempotent: only what is missing).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libspdlog-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
+  libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
+  python3 python3-matplotlib
+  iproute2 openssl procps
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
