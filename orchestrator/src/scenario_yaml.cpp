@@ -1,4 +1,5 @@
 // Scenario files (docs/SCENARIO.md) -> Scenario and back. Positions NED [m]: altitude h is z = -h.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "scenario_validate.hpp"
+#include "swarmsim/netem/presets.hpp"
 #include "swarmsim/scenario/links_yaml.hpp"
 #include "swarmsim/scenario/load.hpp"
 
@@ -254,15 +256,83 @@ class Parser {
 };
 
 std::string vec(const Vec3& v) {
-  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+  return "[" + format_number(v.x() + 0.0) + ", " + format_number(v.y() + 0.0) + ", " + format_number(v.z() + 0.0) +
+         "]";  // + 0.0 turns -0 into 0
 }
 
-// Writes the links section. Only what LinksSpec holds today (a default preset) can be written.
+// Angles recovered from a quaternion carry a few ulp of noise: 15 significant digits drop it (the
+// rotation changes by ~1e-15 rad), so that writing a loaded file again gives the same text.
+std::string angles(const Vec3& rpy) {
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) {
+    std::ostringstream os;
+    os.precision(15);
+    os << rpy[i];
+    r[i] = std::stod(os.str()) + 0.0;
+  }
+  return vec(r);
+}
+
+// One link as a map with every field explicit, in the keys parse_links() reads (docs/NETEM.md).
+// The preset is named first so that a name parse_links() knows is kept; every field then
+// overrides the preset's value, so the config reads back equal whatever the preset holds.
+void write_link(std::ostream& os, const netem::LinkConfig& c, const std::string& indent) {
+  const auto& names = netem::preset_names();
+  if (std::find(names.begin(), names.end(), c.preset) != names.end())
+    os << indent << "preset: " << c.preset << "\n";
+  os << indent << "mode: " << netem::to_string(c.mode) << "\n";
+  os << indent << "delay: " << format_number(c.delay_s) << "  # [s]\n";
+  os << indent << "jitter: {dist: " << netem::to_string(c.jitter.dist);
+  switch (c.jitter.dist) {
+    case netem::JitterDist::none:
+      break;
+    case netem::JitterDist::uniform:
+      os << ", a: " << format_number(c.jitter.a_s) << ", b: " << format_number(c.jitter.b_s);
+      break;
+    case netem::JitterDist::normal:
+      os << ", sigma: " << format_number(c.jitter.sigma_s);
+      break;
+    case netem::JitterDist::lognormal:
+      os << ", mu_log: " << format_number(c.jitter.mu_log) << ", sigma_log: " << format_number(c.jitter.sigma_log);
+      break;
+    case netem::JitterDist::pareto:
+      os << ", scale: " << format_number(c.jitter.scale_s) << ", shape: " << format_number(c.jitter.shape);
+      break;
+  }
+  os << "}\n";
+  os << indent << "drift: " << format_number(c.drift) << "\n";
+  os << indent << "loss: " << format_number(c.loss) << "\n";
+  os << indent << "burst: {p_good_to_bad: " << format_number(c.burst.p_good_to_bad)
+     << ", p_bad_to_good: " << format_number(c.burst.p_bad_to_good)
+     << ", loss_in_good: " << format_number(c.burst.loss_in_good)
+     << ", loss_in_bad: " << format_number(c.burst.loss_in_bad) << "}\n";
+  os << indent << "startup: {duration: " << format_number(c.startup.duration_s)
+     << ", loss: " << format_number(c.startup.loss) << "}\n";
+  os << indent << "dropouts: [";
+  for (std::size_t i = 0; i < c.dropouts.size(); ++i)
+    os << (i ? ", " : "") << "{at: " << format_number(c.dropouts[i].at_s)
+       << ", duration: " << format_number(c.dropouts[i].duration_s) << "}";
+  os << "]\n";
+  os << indent << "random_dropouts: {rate: " << format_number(c.random_dropouts.rate_hz)
+     << ", mean_duration: " << format_number(c.random_dropouts.mean_duration_s) << "}\n";
+  os << indent << "service_rate: " << format_number(c.service_rate_hz) << "  # [1/s]\n";
+  os << indent << "backlog: " << format_number(c.backlog_s) << "  # [s]\n";
+  os << indent << "rto: " << format_number(c.rto_s) << "  # [s]\n";
+  os << indent << "quantisation: {p_lsb: " << format_number(c.quant.p_lsb_m)
+     << ", v_lsb: " << format_number(c.quant.v_lsb_mps) << "}\n";
+  os << indent << "stale: " << netem::to_string(c.stale) << "\n";
+  os << indent << "initial: " << netem::to_string(c.initial) << "\n";
+}
+
 void write_links(std::ostream& os, const netem::LinksSpec& links) {
-  if (!links.overrides.empty())
-    throw ScenarioError("", 0, 0, "links",
-                        "per-link overrides cannot be written yet (needs a writer in links_yaml.hpp)");
-  os << "links:\n  default: " << links.default_link.preset << "\n";
+  os << "links:\n  default:\n";
+  write_link(os, links.default_link, "    ");
+  if (links.overrides.empty()) return;
+  os << "  overrides:\n";
+  for (const auto& [pair, c] : links.overrides) {
+    os << "    - from: " << pair.first << "\n      to: " << pair.second << "\n";
+    write_link(os, c, "      ");
+  }
 }
 
 }  // namespace
@@ -316,7 +386,7 @@ std::string scenario_to_yaml(const Scenario& s) {
     os << "# actuator_limits: none (the unsaturated law)\n";
   os << "formation:\n";
   os << "  rho_f: " << vec(s.formation.rho_f_W) << "  # [m] W\n";
-  os << "  attitude_rpy: " << vec(rpy_from_quat(s.formation.q_f0)) << "  # [rad]\n";
+  os << "  attitude_rpy: " << angles(rpy_from_quat(s.formation.q_f0)) << "  # [rad]\n";
   os << "  omega_f: " << vec(s.formation.omega_f_F) << "  # [rad/s] F\n";
   os << "drones:\n";
   for (const DroneSpec& d : s.drones) {
@@ -327,7 +397,7 @@ std::string scenario_to_yaml(const Scenario& s) {
       os << "    start:\n";
       os << "      position: " << vec(d.initial.rho_W) << "  # [m] W\n";
       os << "      velocity: " << vec(d.initial.v_W) << "  # [m/s] W\n";
-      os << "      attitude_rpy: " << vec(rpy_from_quat(d.initial.q_WB)) << "  # [rad]\n";
+      os << "      attitude_rpy: " << angles(rpy_from_quat(d.initial.q_WB)) << "  # [rad]\n";
       os << "      angular_velocity: " << vec(d.initial.w_B) << "  # [rad/s] B\n";
     }
     os << "    gains: {kp: " << format_number(d.gains.kp) << ", kv: " << format_number(d.gains.kv)
