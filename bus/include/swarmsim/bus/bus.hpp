@@ -1,0 +1,139 @@
+#pragma once
+// The bus: one small typed pub/sub interface over Fast DDS 2.9, Cyclone DDS 0.10 and an in-memory hub.
+// No vendor header appears here; generated types never leave bus/src.
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "swarmsim/bus/messages.hpp"
+
+namespace swarmsim::bus {
+
+enum class Reliability { reliable, best_effort };
+
+// QoS of the data topics (ErrorState, DroneState, Command, Clock). History is always KEEP_LAST with an
+// explicit per-instance depth (never KEEP_ALL: Fast DDS pitfall 2). RunControl and Status always use
+// RELIABLE + TRANSIENT_LOCAL + KEEP_LAST kControlDepth, whatever the profile.
+struct QosProfile {
+  Reliability reliability = Reliability::reliable;
+  int depth = 64;  // samples kept per instance, >= 1
+  static QosProfile lockstep() { return {Reliability::reliable, 64}; }   // well above the 1-2 in flight
+  static QosProfile tcp_like() { return {Reliability::reliable, 200}; }  // 1 s of 200 Hz samples
+  static QosProfile udp_like() { return {Reliability::best_effort, 1}; }
+  bool operator==(const QosProfile&) const = default;
+};
+inline constexpr int kControlDepth = 8;
+
+// How participants find each other.
+//   loopback: this host only, over 127.0.0.1 with unicast discovery (no multicast needed); ignores
+//             CYCLONEDDS_URI / FASTRTPS_DEFAULT_PROFILES_FILE. The default, used by tests and local runs.
+//   system:   the vendor's defaults on every interface (multicast discovery), honouring CYCLONEDDS_URI
+//             and the Fast DDS XML profile environment; for runs across hosts.
+enum class Network { loopback, system };
+
+// Fast DDS transport (Cyclone always speaks UDPv4).
+//   udp: UDPv4 only (builtin transports off), interoperates with Cyclone. The default.
+//   udp_shm: the builtin transports, shared memory + UDPv4 (Fast DDS peers on this host use shared memory,
+//            which costs more CPU per sample than UDP, DESIGN 5).
+//   tcp: TCPv4 on loopback only (Fast DDS <-> Fast DDS); every participant listens on
+//        tcp_base_port + tcp_index and connects to the other indices 0..max_participants-1.
+enum class FastTransport { udp, udp_shm, tcp };
+
+struct BusConfig {
+  Vendor vendor = Vendor::memory;
+  int domain_id = 1;            // 0..230 (RTPS port formula); never 0 in tests
+  std::string partition;        // one per run; "" is the default partition
+  int max_participants = 12;    // N + 2: sizes reader/writer resource limits (Fast DDS pitfall 1) and discovery
+  QosProfile qos = QosProfile::lockstep();
+  Network network = Network::loopback;
+  FastTransport fast_transport = FastTransport::udp;
+  int tcp_base_port = 0;        // tcp only: 1024..65535 - max_participants
+  int tcp_index = -1;           // tcp only: this participant's index in 0..max_participants-1
+};
+
+// Anything that matches remote endpoints.
+class Endpoint {
+ public:
+  virtual ~Endpoint() = default;
+  virtual int matched() const = 0;  // currently matched remote readers (for a writer) or writers (reader)
+};
+
+template <class T>
+class Writer : public Endpoint {
+ public:
+  // False (and nothing sent) if the vendor refused the sample or a string exceeds kMaxStringLength.
+  virtual bool write(const T& sample) = 0;
+  // Blocks until every matched reader has acknowledged every sample written so far, or the timeout passes;
+  // true if all were acknowledged (best-effort writers: at once). Call it before deleting a writer whose
+  // last samples matter: destructors never wait.
+  virtual bool wait_acknowledged(std::chrono::nanoseconds timeout) = 0;
+};
+
+template <class T>
+class Reader : public Endpoint {
+ public:
+  // Non-blocking: appends every sample available now to out; returns how many.
+  virtual std::size_t take(std::vector<T>& out) = 0;
+  // Blocks until a sample is available or the timeout passes; true if data is available.
+  virtual bool wait(std::chrono::nanoseconds timeout) = 0;
+};
+
+template <class T>
+concept BusMessage =
+    std::is_same_v<T, ErrorStateMsg> || std::is_same_v<T, DroneStateMsg> || std::is_same_v<T, CommandMsg> ||
+    std::is_same_v<T, ClockMsg> || std::is_same_v<T, RunControlMsg> || std::is_same_v<T, StatusMsg>;
+
+template <class T>
+struct Tag {};
+
+// One DDS participant (domain + partition). Endpoints keep the participant's entities alive, so they may
+// outlive this object. Factories throw std::runtime_error naming the call that failed.
+class Participant {
+ public:
+  virtual ~Participant() = default;
+  virtual Vendor vendor() const = 0;
+  virtual std::string guid() const = 0;  // 32 lowercase hex digits (RTPS GUID prefix + entity id)
+  const BusConfig& config() const { return config_; }
+
+  // Data topics use the given profile (default: config().qos); control topics ignore it.
+  template <BusMessage T>
+  std::unique_ptr<Writer<T>> writer() { return make_writer(Tag<T>{}, config_.qos); }
+  template <BusMessage T>
+  std::unique_ptr<Writer<T>> writer(const QosProfile& qos) { return make_writer(Tag<T>{}, qos); }
+  template <BusMessage T>
+  std::unique_ptr<Reader<T>> reader() { return make_reader(Tag<T>{}, config_.qos); }
+  template <BusMessage T>
+  std::unique_ptr<Reader<T>> reader(const QosProfile& qos) { return make_reader(Tag<T>{}, qos); }
+
+ protected:
+  explicit Participant(BusConfig config) : config_(std::move(config)) {}
+
+  virtual std::unique_ptr<Writer<ErrorStateMsg>> make_writer(Tag<ErrorStateMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Writer<DroneStateMsg>> make_writer(Tag<DroneStateMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Writer<CommandMsg>> make_writer(Tag<CommandMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Writer<ClockMsg>> make_writer(Tag<ClockMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Writer<RunControlMsg>> make_writer(Tag<RunControlMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Writer<StatusMsg>> make_writer(Tag<StatusMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<ErrorStateMsg>> make_reader(Tag<ErrorStateMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<DroneStateMsg>> make_reader(Tag<DroneStateMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<CommandMsg>> make_reader(Tag<CommandMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<ClockMsg>> make_reader(Tag<ClockMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<RunControlMsg>> make_reader(Tag<RunControlMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<StatusMsg>> make_reader(Tag<StatusMsg>, const QosProfile&) = 0;
+
+ private:
+  BusConfig config_;
+};
+
+// Validates the config (throws std::invalid_argument naming the field) and creates the participant
+// (throws std::runtime_error naming the vendor call that failed, or if the vendor was not built).
+std::unique_ptr<Participant> make_participant(const BusConfig& config);
+
+bool vendor_available(Vendor v);                // built into this binary
+Vendor parse_vendor(const std::string& name);  // "fast" | "cyclone" | "memory"
+QosProfile parse_qos_profile(const std::string& name);  // "lockstep" | "tcp-like" | "udp-like"
+
+}  // namespace swarmsim::bus

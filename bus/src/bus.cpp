@@ -1,0 +1,103 @@
+#include "swarmsim/bus/bus.hpp"
+
+#include <stdexcept>
+
+#include "backends.hpp"
+#include "topics.hpp"
+
+namespace swarmsim::bus {
+
+const char* to_string(Vendor v) {
+  switch (v) {
+    case Vendor::fast: return "fast";
+    case Vendor::cyclone: return "cyclone";
+    case Vendor::memory: return "memory";
+  }
+  return "?";
+}
+
+const char* to_string(RunCommand c) {
+  switch (c) {
+    case RunCommand::prepare: return "prepare";
+    case RunCommand::start: return "start";
+    case RunCommand::stop: return "stop";
+  }
+  return "?";
+}
+
+const char* to_string(TimeMode m) {
+  switch (m) {
+    case TimeMode::lockstep: return "lockstep";
+    case TimeMode::realtime: return "realtime";
+  }
+  return "?";
+}
+
+const char* to_string(ProcessKind k) {
+  switch (k) {
+    case ProcessKind::plant: return "plant";
+    case ProcessKind::agent: return "agent";
+    case ProcessKind::orchestrator: return "orchestrator";
+  }
+  return "?";
+}
+
+const char* to_string(ProcessState s) {
+  switch (s) {
+    case ProcessState::starting: return "starting";
+    case ProcessState::ready: return "ready";
+    case ProcessState::running: return "running";
+    case ProcessState::done: return "done";
+    case ProcessState::failed: return "failed";
+  }
+  return "?";
+}
+
+bool vendor_available(Vendor v) {
+  switch (v) {
+    case Vendor::memory: return true;
+#ifdef SWARMSIM_BUS_HAVE_FASTDDS
+    case Vendor::fast: return true;
+#endif
+#ifdef SWARMSIM_BUS_HAVE_CYCLONEDDS
+    case Vendor::cyclone: return true;
+#endif
+    default: return false;
+  }
+}
+
+Vendor parse_vendor(const std::string& name) {
+  if (name == "fast") return Vendor::fast;
+  if (name == "cyclone") return Vendor::cyclone;
+  if (name == "memory") return Vendor::memory;
+  throw std::invalid_argument("vendor: '" + name + "' is not one of fast, cyclone, memory");
+}
+
+QosProfile parse_qos_profile(const std::string& name) {
+  if (name == "lockstep") return QosProfile::lockstep();
+  if (name == "tcp-like") return QosProfile::tcp_like();
+  if (name == "udp-like") return QosProfile::udp_like();
+  throw std::invalid_argument("qos profile: '" + name + "' is not one of lockstep, tcp-like, udp-like");
+}
+
+std::unique_ptr<Participant> make_participant(const BusConfig& config) {
+  detail::validate(config);
+  switch (config.vendor) {
+    case Vendor::memory: return detail::make_memory_participant(config);
+    case Vendor::fast:
+#ifdef SWARMSIM_BUS_HAVE_FASTDDS
+      return detail::make_fast_participant(config);
+#else
+      throw std::runtime_error("make_participant: Fast DDS backend not built (SWARMSIM_WITH_FASTDDS=OFF)");
+#endif
+    case Vendor::cyclone:
+#ifdef SWARMSIM_BUS_HAVE_CYCLONEDDS
+      return detail::make_cyclone_participant(config);
+#else
+      throw std::runtime_error("make_participant: Cyclone DDS backend not built (SWARMSIM_WITH_CYCLONEDDS=OFF)");
+#endif
+  }
+  throw std::invalid_argument("BusConfig.vendor: invalid value");
+}
+
+}  // namespace swarmsim::bus

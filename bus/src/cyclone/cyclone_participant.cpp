@@ -1,0 +1,223 @@
+// Cyclone DDS 0.10 backend (C API behind RAII). Entities are deleted in reverse order of creation:
+// endpoints (each holding the core alive), then topics, subscriber, publisher, participant, domain.
+#include <algorithm>
+#include <map>
+#include <mutex>
+
+#include "../backends.hpp"
+#include "../participant_impl.hpp"
+#include "adapters.hpp"
+#include "entity.hpp"
+
+namespace swarmsim::bus::detail {
+namespace cyclone {
+namespace {
+
+constexpr dds_duration_t kMaxBlockingTime = DDS_MSECS(100);  // a reliable write blocks at most this long
+constexpr int kTakeBatch = 64;
+
+// Loopback: only 127.0.0.1, no multicast; discovery sends to the unicast ports of participant indices
+// 0..max_participants-1 on 127.0.0.1 (a Peer without port means exactly that).
+std::string loopback_config(const BusConfig& c) {
+  return "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface address=\"127.0.0.1\"/>"
+         "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
+         "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" +
+         std::to_string(c.max_participants - 1) +
+         "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+}
+
+// One Cyclone domain instance per domain id per process, shared by its participants (loopback only; in
+// system mode Cyclone creates it implicitly from CYCLONEDDS_URI).
+class Domain {
+ public:
+  static std::shared_ptr<Domain> acquire(const BusConfig& c) {
+    static std::mutex mu;
+    static std::map<int, std::weak_ptr<Domain>> domains;
+    std::lock_guard lock(mu);
+    const std::string xml = loopback_config(c);
+    if (auto d = domains[c.domain_id].lock()) {
+      if (d->xml_ != xml)
+        throw std::runtime_error("Cyclone DDS: domain " + std::to_string(c.domain_id) +
+                                 " already exists in this process with another max_participants");
+      return d;
+    }
+    auto d = std::shared_ptr<Domain>(new Domain(c.domain_id, xml));
+    domains[c.domain_id] = d;
+    return d;
+  }
+
+ private:
+  Domain(int id, std::string xml)
+      : xml_(std::move(xml)), handle_(dds_create_domain(static_cast<dds_domainid_t>(id), xml_.c_str()),
+                                      "dds_create_domain(" + std::to_string(id) + ")") {}
+  std::string xml_;
+  Entity handle_;
+};
+
+class Core {
+ public:
+  explicit Core(const BusConfig& c) : config_(c) {
+    if (c.network == Network::loopback) domain_ = Domain::acquire(c);
+    const std::string where = " (domain " + std::to_string(c.domain_id) + ")";
+    participant_ = Entity(dds_create_participant(static_cast<dds_domainid_t>(c.domain_id), nullptr, nullptr),
+                          "dds_create_participant" + where);
+    Qos q = make_qos();
+    if (!c.partition.empty()) dds_qset_partition1(q.get(), c.partition.c_str());
+    publisher_ = Entity(dds_create_publisher(participant_.get(), q.get(), nullptr), "dds_create_publisher" + where);
+    subscriber_ = Entity(dds_create_subscriber(participant_.get(), q.get(), nullptr), "dds_create_subscriber" + where);
+  }
+  ~Core() {
+    // Reverse order of creation.
+    topics_.clear();
+    subscriber_ = Entity();
+    publisher_ = Entity();
+    participant_ = Entity();
+  }
+  Core(const Core&) = delete;
+  Core& operator=(const Core&) = delete;
+
+  template <class T>
+  dds_entity_t topic() {
+    std::lock_guard lock(mu_);
+    auto it = topics_.find(Topic<T>::name);
+    if (it == topics_.end())
+      it = topics_
+               .emplace(Topic<T>::name, Entity(dds_create_topic(participant_.get(), Wire<T>::desc(), Topic<T>::name,
+                                                                nullptr, nullptr),
+                                               std::string("dds_create_topic(") + Topic<T>::name + ")"))
+               .first;
+    return it->second.get();
+  }
+  dds_entity_t participant() const { return participant_.get(); }
+  dds_entity_t publisher() const { return publisher_.get(); }
+  dds_entity_t subscriber() const { return subscriber_.get(); }
+  std::string guid() const {
+    dds_guid_t g;
+    check(dds_get_guid(participant_.get(), &g), "dds_get_guid");
+    char buf[33];
+    for (int i = 0; i < 16; ++i) std::snprintf(buf + 2 * i, 3, "%02x", g.v[i]);
+    return buf;
+  }
+
+ private:
+  BusConfig config_;
+  std::shared_ptr<Domain> domain_;
+  Entity participant_;
+  Entity publisher_;
+  Entity subscriber_;
+  std::mutex mu_;
+  std::map<std::string, Entity> topics_;
+};
+
+Qos endpoint_qos(const EndpointQos& e) {
+  Qos q = make_qos();
+  dds_qset_reliability(q.get(), e.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, kMaxBlockingTime);
+  dds_qset_durability(q.get(), e.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, e.depth);
+  dds_qset_resource_limits(q.get(), e.max_samples, e.max_instances, e.max_samples_per_instance);
+  return q;
+}
+
+template <class T>
+class CycloneWriter final : public Writer<T> {
+ public:
+  CycloneWriter(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)), reliable_(e.reliable) {
+    writer_ = Entity(dds_create_writer(core_->publisher(), core_->topic<T>(), endpoint_qos(e).get(), nullptr),
+                     std::string("dds_create_writer(") + Topic<T>::name + ")");
+  }
+  bool write(const T& s) override {
+    if (!strings_fit(s)) return false;
+    typename Wire<T>::type w{};
+    to_wire(s, w);
+    return dds_write(writer_.get(), &w) >= 0;
+  }
+  bool wait_acknowledged(std::chrono::nanoseconds timeout) override {
+    return !reliable_ || dds_wait_for_acks(writer_.get(), std::max<dds_duration_t>(0, timeout.count())) == DDS_RETCODE_OK;
+  }
+  int matched() const override {
+    dds_publication_matched_status_t st;
+    return dds_get_publication_matched_status(writer_.get(), &st) >= 0 ? static_cast<int>(st.current_count) : 0;
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+  bool reliable_;
+  Entity writer_;
+};
+
+template <class T>
+class CycloneReader final : public Reader<T> {
+ public:
+  CycloneReader(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)) {
+    const std::string topic = Topic<T>::name;
+    reader_ = Entity(dds_create_reader(core_->subscriber(), core_->topic<T>(), endpoint_qos(e).get(), nullptr),
+                     "dds_create_reader(" + topic + ")");
+    condition_ = Entity(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "dds_create_readcondition(" + topic + ")");
+    waitset_ = Entity(dds_create_waitset(core_->participant()), "dds_create_waitset(" + topic + ")");
+    check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "dds_waitset_attach(" + topic + ")");
+  }
+  ~CycloneReader() override {
+    waitset_ = Entity();
+    condition_ = Entity();
+    reader_ = Entity();
+  }
+  std::size_t take(std::vector<T>& out) override {
+    std::size_t n = 0;
+    void* samples[kTakeBatch] = {nullptr};  // null: Cyclone loans its buffers
+    dds_sample_info_t infos[kTakeBatch];
+    T plain;
+    for (;;) {
+      const dds_return_t got = dds_take(reader_.get(), samples, infos, kTakeBatch, kTakeBatch);
+      if (got <= 0) break;
+      for (dds_return_t i = 0; i < got; ++i) {
+        if (infos[i].valid_data && from_wire(*static_cast<const typename Wire<T>::type*>(samples[i]), plain)) {
+          out.push_back(plain);
+          ++n;
+        }
+      }
+      dds_return_loan(reader_.get(), samples, got);
+      if (got < kTakeBatch) break;
+    }
+    return n;
+  }
+  bool wait(std::chrono::nanoseconds timeout) override {
+    return dds_waitset_wait(waitset_.get(), nullptr, 0, std::max<dds_duration_t>(0, timeout.count())) > 0;
+  }
+  int matched() const override {
+    dds_subscription_matched_status_t st;
+    return dds_get_subscription_matched_status(reader_.get(), &st) >= 0 ? static_cast<int>(st.current_count) : 0;
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+  Entity reader_;
+  Entity condition_;
+  Entity waitset_;
+};
+
+class CycloneParticipant final : public ParticipantImpl<CycloneParticipant> {
+ public:
+  explicit CycloneParticipant(const BusConfig& c) : ParticipantImpl(c), core_(std::make_shared<Core>(c)) {}
+  Vendor vendor() const override { return Vendor::cyclone; }
+  std::string guid() const override { return core_->guid(); }
+  template <class T>
+  std::unique_ptr<Writer<T>> new_writer(const EndpointQos& q) {
+    return std::make_unique<CycloneWriter<T>>(core_, q);
+  }
+  template <class T>
+  std::unique_ptr<Reader<T>> new_reader(const EndpointQos& q) {
+    return std::make_unique<CycloneReader<T>>(core_, q);
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+};
+
+}  // namespace
+}  // namespace cyclone
+
+std::unique_ptr<Participant> make_cyclone_participant(const BusConfig& config) {
+  return std::make_unique<cyclone::CycloneParticipant>(config);
+}
+
+}  // namespace swarmsim::bus::detail

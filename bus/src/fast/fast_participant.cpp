@@ -1,0 +1,346 @@
+// Fast DDS 2.9 backend (C++ DCPS API). Every create call is checked; entities are deleted in reverse order
+// of creation: endpoints (each holding the core alive), then topics, publisher, subscriber, participant.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/TCPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "../backends.hpp"
+#include "../participant_impl.hpp"
+#include "adapters.hpp"
+
+namespace swarmsim::bus::detail {
+namespace fast {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+constexpr int kHeartbeatPeriodMs = 100;   // default 3 s would stall a lockstep run 3 s per lost packet
+
+[[noreturn]] void fail(const std::string& call, const BusConfig& c) {
+  throw std::runtime_error("Fast DDS: " + call + " failed (domain " + std::to_string(c.domain_id) + ", partition '" +
+                           c.partition + "')");
+}
+
+void warn_if(bool failed, const char* call) {
+  if (failed) std::fprintf(stderr, "swarmsim bus: Fast DDS: %s failed during teardown\n", call);
+}
+
+// RTPS well-known port of participant index k's metatraffic unicast locator (spec 9.6.1.1).
+std::uint32_t metatraffic_unicast_port(int domain, int k) { return 7400u + 250u * domain + 10u + 2u * k; }
+
+// True if nothing on this host holds UDP port (any address); Fast DDS and Cyclone bind their unicast
+// discovery ports without address reuse.
+bool udp_port_free(std::uint32_t port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool ok = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  ::close(fd);
+  return ok;
+}
+
+// Loopback discovery only reaches participant indices 0..max_participants-1, but Fast DDS's automatic
+// participant id only ever grows within a process. So pick the lowest index that neither this process nor
+// another (of either vendor) holds; Fast DDS still moves to the next port if it loses a race for it.
+class ParticipantIds {
+ public:
+  static int acquire(const BusConfig& c) {
+    std::lock_guard lock(mu());
+    for (int k = 0; k < c.max_participants; ++k)
+      if (!used().count(k) && udp_port_free(metatraffic_unicast_port(c.domain_id, k))) {
+        used().insert(k);
+        return k;
+      }
+    throw std::runtime_error("Fast DDS: no free participant index in 0.." + std::to_string(c.max_participants - 1) +
+                             " on domain " + std::to_string(c.domain_id) + " (raise BusConfig.max_participants)");
+  }
+  static void release(int k) {
+    std::lock_guard lock(mu());
+    used().erase(k);
+  }
+
+ private:
+  static std::mutex& mu() {
+    static std::mutex m;
+    return m;
+  }
+  static std::set<int>& used() {
+    static std::set<int> s;
+    return s;
+  }
+};
+
+rtps::Locator_t loopback_locator(std::int32_t kind, std::uint32_t port) {
+  rtps::Locator_t l;
+  l.kind = kind;
+  rtps::IPLocator::setIPv4(l, 127, 0, 0, 1);
+  l.port = port;
+  return l;
+}
+
+dds::DomainParticipantQos participant_qos(const BusConfig& c, int participant_index) {
+  dds::DomainParticipantQos q = dds::PARTICIPANT_QOS_DEFAULT;
+  q.name("swarmsim");
+  q.wire_protocol().participant_id = participant_index;
+  auto& transport = q.transport();
+  auto& builtin = q.wire_protocol().builtin;
+  if (c.network == Network::system && c.fast_transport != FastTransport::udp) return q;  // vendor defaults
+  transport.use_builtin_transports = false;
+  const bool loopback = c.network == Network::loopback;
+  if (c.fast_transport == FastTransport::tcp) {
+    auto tcp = std::make_shared<eprosima::fastdds::rtps::TCPv4TransportDescriptor>();
+    tcp->add_listener_port(static_cast<std::uint16_t>(c.tcp_base_port + c.tcp_index));
+    tcp->interfaceWhiteList.push_back("127.0.0.1");
+    transport.user_transports.push_back(tcp);
+    for (int k = 0; k < c.max_participants; ++k)
+      if (k != c.tcp_index)
+        builtin.initialPeersList.push_back(
+            loopback_locator(LOCATOR_KIND_TCPv4, static_cast<std::uint32_t>(c.tcp_base_port + k)));
+    return q;
+  }
+  if (c.fast_transport == FastTransport::udp_shm)
+    transport.user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  if (loopback) {
+    udp->interfaceWhiteList.push_back("127.0.0.1");
+    // Unicast discovery: announce to every participant index this run may use (Cyclone does the same).
+    for (int k = 0; k < c.max_participants; ++k)
+      builtin.initialPeersList.push_back(
+          loopback_locator(LOCATOR_KIND_UDPv4, metatraffic_unicast_port(c.domain_id, k)));
+  }
+  transport.user_transports.push_back(udp);
+  return q;
+}
+
+eprosima::fastrtps::Duration_t duration(std::chrono::nanoseconds d) {
+  const auto ns = std::max<std::int64_t>(0, d.count());
+  return {static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000)};
+}
+
+template <class Q>
+void apply(const EndpointQos& e, const BusConfig& c, Q& q) {
+  q.reliability().kind = e.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.durability().kind = e.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = e.depth;
+  // Pitfall 1: the defaults hold 10 instances; size every limit from max_participants.
+  q.resource_limits().max_instances = e.max_instances;
+  q.resource_limits().max_samples_per_instance = e.max_samples_per_instance;
+  q.resource_limits().max_samples = e.max_samples;
+  q.resource_limits().allocated_samples = std::min(e.max_samples, 100);
+  if (c.fast_transport != FastTransport::udp_shm) q.data_sharing().off();  // same-host shortcut bypasses UDP
+}
+
+// Owns the participant and the entities shared by its endpoints.
+class Core {
+ public:
+  explicit Core(const BusConfig& c) : config_(c) {
+    if (c.network == Network::loopback && c.fast_transport != FastTransport::tcp) index_ = ParticipantIds::acquire(c);
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_), nullptr, dds::StatusMask::none());
+    if (!participant_) {
+      if (index_ >= 0) ParticipantIds::release(index_);
+      fail("DomainParticipantFactory::create_participant", c);
+    }
+    try {
+      register_type<ErrorStateMsg>();
+      register_type<DroneStateMsg>();
+      register_type<CommandMsg>();
+      register_type<ClockMsg>();
+      register_type<RunControlMsg>();
+      register_type<StatusMsg>();
+      dds::PublisherQos pq = dds::PUBLISHER_QOS_DEFAULT;
+      dds::SubscriberQos sq = dds::SUBSCRIBER_QOS_DEFAULT;
+      if (!c.partition.empty()) {
+        pq.partition().push_back(c.partition.c_str());
+        sq.partition().push_back(c.partition.c_str());
+      }
+      publisher_ = participant_->create_publisher(pq, nullptr, dds::StatusMask::none());
+      if (!publisher_) fail("DomainParticipant::create_publisher", c);
+      subscriber_ = participant_->create_subscriber(sq, nullptr, dds::StatusMask::none());
+      if (!subscriber_) fail("DomainParticipant::create_subscriber", c);
+    } catch (...) {
+      teardown();
+      throw;
+    }
+  }
+  ~Core() { teardown(); }
+  Core(const Core&) = delete;
+  Core& operator=(const Core&) = delete;
+
+  template <class T>
+  dds::Topic* topic() {
+    std::lock_guard lock(mu_);
+    auto& t = topics_[Topic<T>::name];
+    if (!t) {
+      t = participant_->create_topic(Topic<T>::name, type_names_.at(Topic<T>::name), dds::TOPIC_QOS_DEFAULT);
+      if (!t) fail(std::string("DomainParticipant::create_topic(") + Topic<T>::name + ")", config_);
+    }
+    return t;
+  }
+  dds::Publisher* publisher() const { return publisher_; }
+  dds::Subscriber* subscriber() const { return subscriber_; }
+  const BusConfig& config() const { return config_; }
+  std::string guid() const {
+    const rtps::GUID_t& g = participant_->guid();
+    char buf[33];
+    for (int i = 0; i < 12; ++i) std::snprintf(buf + 2 * i, 3, "%02x", g.guidPrefix.value[i]);
+    for (int i = 0; i < 4; ++i) std::snprintf(buf + 24 + 2 * i, 3, "%02x", g.entityId.value[i]);
+    return buf;
+  }
+
+ private:
+  template <class T>
+  void register_type() {
+    dds::TypeSupport ts(new typename Wire<T>::pubsub());
+    if (ts.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+      fail(std::string("TypeSupport::register_type(") + ts.get_type_name() + ")", config_);
+    type_names_[Topic<T>::name] = ts.get_type_name();
+  }
+  void teardown() {
+    if (!participant_) return;
+    for (auto& [name, t] : topics_)
+      if (t) warn_if(participant_->delete_topic(t) != ReturnCode_t::RETCODE_OK, "delete_topic");
+    if (subscriber_) warn_if(participant_->delete_subscriber(subscriber_) != ReturnCode_t::RETCODE_OK, "delete_subscriber");
+    if (publisher_) warn_if(participant_->delete_publisher(publisher_) != ReturnCode_t::RETCODE_OK, "delete_publisher");
+    warn_if(dds::DomainParticipantFactory::get_instance()->delete_participant(participant_) != ReturnCode_t::RETCODE_OK,
+            "delete_participant");
+    participant_ = nullptr;
+    if (index_ >= 0) ParticipantIds::release(index_);
+  }
+
+  BusConfig config_;
+  int index_ = -1;  // participant id (= port index), -1: Fast DDS chooses
+  std::mutex mu_;
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, std::string> type_names_;
+  std::map<std::string, dds::Topic*> topics_;
+};
+
+template <class T>
+class FastWriter final : public Writer<T> {
+ public:
+  FastWriter(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)), reliable_(e.reliable) {
+    dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+    apply(e, core_->config(), q);
+    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, kHeartbeatPeriodMs * 1000000u);
+    writer_ = core_->publisher()->create_datawriter(core_->topic<T>(), q, nullptr, dds::StatusMask::none());
+    if (!writer_) fail(std::string("Publisher::create_datawriter(") + Topic<T>::name + ")", core_->config());
+  }
+  ~FastWriter() override {
+    warn_if(core_->publisher()->delete_datawriter(writer_) != ReturnCode_t::RETCODE_OK, "delete_datawriter");
+  }
+  bool write(const T& s) override {
+    if (!strings_fit(s)) return false;
+    to_wire(s, wire_);
+    return writer_->write(&wire_);
+  }
+  bool wait_acknowledged(std::chrono::nanoseconds timeout) override {
+    return !reliable_ || writer_->wait_for_acknowledgments(duration(timeout)) == ReturnCode_t::RETCODE_OK;
+  }
+  int matched() const override {
+    dds::PublicationMatchedStatus st;
+    return writer_->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK ? st.current_count : 0;
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+  bool reliable_;
+  dds::DataWriter* writer_ = nullptr;
+  typename Wire<T>::type wire_;
+};
+
+template <class T>
+class FastReader final : public Reader<T> {
+ public:
+  FastReader(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)) {
+    dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+    apply(e, core_->config(), q);
+    reader_ = core_->subscriber()->create_datareader(core_->topic<T>(), q, nullptr, dds::StatusMask::none());
+    if (!reader_) fail(std::string("Subscriber::create_datareader(") + Topic<T>::name + ")", core_->config());
+  }
+  ~FastReader() override {
+    warn_if(core_->subscriber()->delete_datareader(reader_) != ReturnCode_t::RETCODE_OK, "delete_datareader");
+  }
+  std::size_t take(std::vector<T>& out) override {
+    std::size_t n = 0;
+    dds::SampleInfo info;
+    T plain;
+    while (reader_->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && from_wire(wire_, plain)) {
+        out.push_back(plain);
+        ++n;
+      }
+    }
+    return n;
+  }
+  bool wait(std::chrono::nanoseconds timeout) override {
+    return reader_->wait_for_unread_message(duration(timeout));
+  }
+  int matched() const override {
+    dds::SubscriptionMatchedStatus st;
+    return reader_->get_subscription_matched_status(st) == ReturnCode_t::RETCODE_OK ? st.current_count : 0;
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+  dds::DataReader* reader_ = nullptr;
+  typename Wire<T>::type wire_;
+};
+
+class FastParticipant final : public ParticipantImpl<FastParticipant> {
+ public:
+  explicit FastParticipant(const BusConfig& c) : ParticipantImpl(c), core_(std::make_shared<Core>(c)) {}
+  Vendor vendor() const override { return Vendor::fast; }
+  std::string guid() const override { return core_->guid(); }
+  template <class T>
+  std::unique_ptr<Writer<T>> new_writer(const EndpointQos& q) {
+    return std::make_unique<FastWriter<T>>(core_, q);
+  }
+  template <class T>
+  std::unique_ptr<Reader<T>> new_reader(const EndpointQos& q) {
+    return std::make_unique<FastReader<T>>(core_, q);
+  }
+
+ private:
+  std::shared_ptr<Core> core_;
+};
+
+}  // namespace
+}  // namespace fast
+
+std::unique_ptr<Participant> make_fast_participant(const BusConfig& config) {
+  return std::make_unique<fast::FastParticipant>(config);
+}
+
+}  // namespace swarmsim::bus::detail

@@ -1,0 +1,66 @@
+#include "topics.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace swarmsim::bus::detail {
+
+EndpointQos resolve_qos(TopicClass topic_class, bool keyed, const QosProfile& profile, const BusConfig& config) {
+  validate(profile);
+  EndpointQos q;
+  if (topic_class == TopicClass::control) {
+    q.reliable = true;
+    q.transient_local = true;
+    q.depth = kControlDepth;
+  } else {
+    q.reliable = profile.reliability == Reliability::reliable;
+    q.transient_local = false;
+    q.depth = profile.depth;
+  }
+  // Pitfall 1: one instance per participant (drone, plant, orchestrator), never a vendor default.
+  q.max_instances = keyed ? config.max_participants : 1;
+  q.max_samples_per_instance = q.depth;
+  q.max_samples = q.depth * q.max_instances;
+  return q;
+}
+
+void validate(const QosProfile& profile) {
+  if (profile.depth < 1 || profile.depth > 100000)
+    throw std::invalid_argument("QosProfile.depth: must be in 1..100000, got " + std::to_string(profile.depth));
+}
+
+void validate(const BusConfig& c) {
+  // RTPS ports are 7400 + 250 * domain + ...: domains above 232 overflow 16 bits.
+  if (c.domain_id < 0 || c.domain_id > 230)
+    throw std::invalid_argument("BusConfig.domain_id: must be in 0..230, got " + std::to_string(c.domain_id));
+  if (c.max_participants < 1 || c.max_participants > 120)
+    throw std::invalid_argument("BusConfig.max_participants: must be in 1..120, got " +
+                                std::to_string(c.max_participants));
+  if (c.partition.size() > kMaxStringLength)
+    throw std::invalid_argument("BusConfig.partition: longer than " + std::to_string(kMaxStringLength));
+  if (c.partition.find_first_of("*?[]\\") != std::string::npos)
+    throw std::invalid_argument("BusConfig.partition: '" + c.partition + "' contains a wildcard character");
+  validate(c.qos);
+  if (c.fast_transport == FastTransport::tcp) {
+    if (c.vendor != Vendor::fast)
+      throw std::invalid_argument("BusConfig.fast_transport: tcp is a Fast DDS transport, vendor is " +
+                                  std::string(to_string(c.vendor)));
+    if (c.network != Network::loopback)
+      throw std::invalid_argument("BusConfig.fast_transport: tcp is implemented for network loopback only");
+    if (c.tcp_base_port < 1024 || c.tcp_base_port + c.max_participants > 65535)
+      throw std::invalid_argument("BusConfig.tcp_base_port: must be in 1024..65535-max_participants, got " +
+                                  std::to_string(c.tcp_base_port));
+    if (c.tcp_index < 0 || c.tcp_index >= c.max_participants)
+      throw std::invalid_argument("BusConfig.tcp_index: must be in 0..max_participants-1, got " +
+                                  std::to_string(c.tcp_index));
+  }
+}
+
+bool strings_fit(const RunControlMsg& m) { return m.run_id.size() <= kMaxStringLength; }
+
+bool strings_fit(const StatusMsg& m) {
+  return m.run_id.size() <= kMaxStringLength && m.participant_guid.size() <= kMaxStringLength &&
+         m.message.size() <= kMaxStringLength;
+}
+
+}  // namespace swarmsim::bus::detail

@@ -1,0 +1,94 @@
+#pragma once
+// Topic names, keys and QoS: the one place that decides them for every backend.
+#include <cstdint>
+
+#include "swarmsim/bus/bus.hpp"
+
+namespace swarmsim::bus::detail {
+
+enum class TopicClass { data, control };
+
+template <class T>
+struct Topic;
+
+template <>
+struct Topic<ErrorStateMsg> {
+  static constexpr const char* name = "swarmsim_error_state";
+  static constexpr TopicClass topic_class = TopicClass::data;
+  static constexpr bool keyed = true;
+  static std::int64_t key(const ErrorStateMsg& m) { return m.id; }
+};
+template <>
+struct Topic<DroneStateMsg> {
+  static constexpr const char* name = "swarmsim_drone_state";
+  static constexpr TopicClass topic_class = TopicClass::data;
+  static constexpr bool keyed = true;
+  static std::int64_t key(const DroneStateMsg& m) { return m.id; }
+};
+template <>
+struct Topic<CommandMsg> {
+  static constexpr const char* name = "swarmsim_command";
+  static constexpr TopicClass topic_class = TopicClass::data;
+  static constexpr bool keyed = true;
+  static std::int64_t key(const CommandMsg& m) { return m.id; }
+};
+template <>
+struct Topic<ClockMsg> {
+  static constexpr const char* name = "swarmsim_clock";
+  static constexpr TopicClass topic_class = TopicClass::data;
+  static constexpr bool keyed = false;
+  static std::int64_t key(const ClockMsg&) { return 0; }
+};
+template <>
+struct Topic<RunControlMsg> {
+  static constexpr const char* name = "swarmsim_run_control";
+  static constexpr TopicClass topic_class = TopicClass::control;
+  static constexpr bool keyed = false;
+  static std::int64_t key(const RunControlMsg&) { return 0; }
+};
+template <>
+struct Topic<StatusMsg> {
+  static constexpr const char* name = "swarmsim_status";
+  static constexpr TopicClass topic_class = TopicClass::control;
+  static constexpr bool keyed = true;
+  static std::int64_t key(const StatusMsg& m) {
+    return (static_cast<std::int64_t>(m.kind) << 32) | static_cast<std::uint32_t>(m.id);
+  }
+};
+
+// Vendor-neutral endpoint QoS; every backend maps exactly these fields.
+struct EndpointQos {
+  bool reliable = true;
+  bool transient_local = false;
+  int depth = 1;                     // KEEP_LAST depth per instance
+  int max_instances = 1;
+  int max_samples_per_instance = 1;  // = depth
+  int max_samples = 1;               // = depth * max_instances
+};
+
+EndpointQos resolve_qos(TopicClass topic_class, bool keyed, const QosProfile& profile, const BusConfig& config);
+
+template <class T>
+EndpointQos resolve_qos(const QosProfile& profile, const BusConfig& config) {
+  return resolve_qos(Topic<T>::topic_class, Topic<T>::keyed, profile, config);
+}
+
+// Throws std::invalid_argument naming the field.
+void validate(const QosProfile& profile);
+void validate(const BusConfig& config);
+
+// False if a string field is longer than kMaxStringLength (Writer::write then refuses the sample).
+template <class T>
+bool strings_fit(const T&) { return true; }
+bool strings_fit(const RunControlMsg& m);
+bool strings_fit(const StatusMsg& m);
+
+// Wire enums arrive as integers from any vendor: accept only the values the plain enum defines.
+template <class E>
+bool enum_from_wire(std::int64_t v, E last, E& out) {
+  if (v < 0 || v > static_cast<std::int64_t>(last)) return false;
+  out = static_cast<E>(v);
+  return true;
+}
+
+}  // namespace swarmsim::bus::detail

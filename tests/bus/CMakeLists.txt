@@ -1,0 +1,6 @@
+# Bus tests (label bus). Each DDS test case uses its own domain id (140..179) and partition "<test>_<pid>".
+swarmsim_add_test(test_bus_config SOURCES test_bus_config.cpp LIBS swarmsim_bus LABELS bus)
+foreach(backend memory fast cyclone mixed)
+  swarmsim_add_test(test_bus_${backend} SOURCES test_bus_${backend}.cpp LIBS swarmsim_bus Threads::Threads LABELS bus)
+  set_tests_properties(test_bus_${backend} PROPERTIES TIMEOUT 60)
+endforeach()

@@ -1,0 +1,218 @@
+#pragma once
+// Test bodies shared by every vendor and by the mixed-vendor tests: writers live on a participant of vendor
+// wv, readers on one of vendor rv. Each function is one claim about the bus, asserted with Catch2.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <set>
+#include <thread>
+
+#include "bus_test_support.hpp"
+
+namespace swarmsim::bus::test {
+
+// True (and a WARN "SKIPPED: ...") when a vendor the test needs is not built into this binary.
+inline bool skip_unless_built(std::initializer_list<Vendor> vendors) {
+  for (Vendor v : vendors)
+    if (!vendor_available(v)) {
+      WARN("SKIPPED: vendor " << to_string(v) << " not built (SWARMSIM_WITH_FASTDDS/CYCLONEDDS=OFF)");
+      return true;
+    }
+  return false;
+}
+
+template <class T>
+void check_round_trip(Writer<T>& w, Reader<T>& r, const std::vector<T>& sent) {
+  for (const T& s : sent) REQUIRE(w.write(s));
+  const std::vector<T> got = collect(r, sent.size());
+  REQUIRE(got.size() == sent.size());
+  for (const T& s : sent) {
+    INFO("a sent sample arrives with every field bit for bit");
+    CHECK(std::any_of(got.begin(), got.end(), [&](const T& g) { return same_bits(g, s); }));
+  }
+}
+
+// Every topic, one writer and one reader: three samples each arrive with every field exact.
+inline void round_trip_all_topics(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  auto pw = make_participant(config_for(wv, domain, name));
+  auto pr = make_participant(config_for(rv, domain, name));
+  auto w1 = pw->writer<ErrorStateMsg>();
+  auto w2 = pw->writer<DroneStateMsg>();
+  auto w3 = pw->writer<CommandMsg>();
+  auto w4 = pw->writer<ClockMsg>();
+  auto w5 = pw->writer<RunControlMsg>();
+  auto w6 = pw->writer<StatusMsg>();
+  auto r1 = pr->reader<ErrorStateMsg>();
+  auto r2 = pr->reader<DroneStateMsg>();
+  auto r3 = pr->reader<CommandMsg>();
+  auto r4 = pr->reader<ClockMsg>();
+  auto r5 = pr->reader<RunControlMsg>();
+  auto r6 = pr->reader<StatusMsg>();
+  const std::vector<const Endpoint*> all{w1.get(), w2.get(), w3.get(), w4.get(), w5.get(), w6.get(),
+                                         r1.get(), r2.get(), r3.get(), r4.get(), r5.get(), r6.get()};
+  if (!wait_matched(all, 1, kDiscoveryTimeout)) FAIL("not all matched: " << matched_counts(all));
+  check_round_trip(*w1, *r1, {sample_error_state(0), sample_error_state(1), sample_error_state(2)});
+  check_round_trip(*w2, *r2, {sample_drone_state(0), sample_drone_state(1), sample_drone_state(2)});
+  check_round_trip(*w3, *r3, {sample_command(0), sample_command(1), sample_command(2)});
+  check_round_trip(*w4, *r4, {sample_clock(0), sample_clock(1), sample_clock(2)});
+  check_round_trip(*w5, *r5, {sample_run_control(0), sample_run_control(1), sample_run_control(2)});
+  check_round_trip(*w6, *r6, {sample_status(0), sample_status(1), sample_status(2)});
+}
+
+// 24 agents' ErrorState writers (24 instances) into one reader: all 24 ids arrive (Fast DDS pitfall 1:
+// default limits keep 10 instances). Also one writer with 24 instances (the plant's DroneState).
+inline void keyed_instances(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  constexpr int kN = 24;
+  auto pw = make_participant(config_for(wv, domain, name, kN + 2));
+  auto pr = make_participant(config_for(rv, domain, name, kN + 2));
+  std::vector<std::unique_ptr<Writer<ErrorStateMsg>>> writers;
+  std::vector<const Endpoint*> endpoints;
+  for (int i = 0; i < kN; ++i) {
+    writers.push_back(pw->writer<ErrorStateMsg>());
+    endpoints.push_back(writers.back().get());
+  }
+  auto plant = pw->writer<DroneStateMsg>();
+  auto reader = pr->reader<ErrorStateMsg>();
+  auto state_reader = pr->reader<DroneStateMsg>();
+  endpoints.push_back(plant.get());
+  endpoints.push_back(state_reader.get());
+  if (!wait_matched(endpoints, 1, kDiscoveryTimeout)) FAIL("not all matched: " << matched_counts(endpoints));
+  if (!wait_matched({reader.get()}, kN, kDiscoveryTimeout)) FAIL("reader matched " << reader->matched() << " writers");
+
+  std::set<std::int32_t> ids;
+  for (int i = 0; i < kN; ++i) {
+    ErrorStateMsg m = sample_error_state(0);
+    m.id = i;
+    REQUIRE(writers[static_cast<std::size_t>(i)]->write(m));
+    DroneStateMsg s = sample_drone_state(0);
+    s.id = i;
+    REQUIRE(plant->write(s));
+    ids.insert(i);
+  }
+  std::vector<ErrorStateMsg> errors;
+  CHECK(wait_for_ids(*reader, ids, errors, kDeliveryTimeout).empty());
+  CHECK(errors.size() == static_cast<std::size_t>(kN));
+  std::vector<DroneStateMsg> states;
+  CHECK(wait_for_ids(*state_reader, ids, states, kDeliveryTimeout).empty());
+  CHECK(states.size() == static_cast<std::size_t>(kN));
+}
+
+// Lockstep QoS (RELIABLE, KEEP_LAST 64): 1000 samples written at 2 kHz arrive all, in order, and are acked.
+inline void reliable_in_order(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  constexpr int kCount = 1000;
+  auto pw = make_participant(config_for(wv, domain, name));
+  auto pr = make_participant(config_for(rv, domain, name));
+  auto w = pw->writer<ErrorStateMsg>(QosProfile::lockstep());
+  auto r = pr->reader<ErrorStateMsg>(QosProfile::lockstep());
+  REQUIRE(wait_matched({w.get(), r.get()}, 1, kDiscoveryTimeout));
+  std::atomic<int> write_failures{0};
+  std::thread producer([&] {
+    auto next = std::chrono::steady_clock::now();
+    for (int k = 0; k < kCount; ++k) {
+      ErrorStateMsg m = sample_error_state(k);
+      m.id = 1;
+      m.seq = k;
+      if (!w->write(m)) ++write_failures;
+      next += 500us;
+      std::this_thread::sleep_until(next);
+    }
+  });
+  const std::vector<ErrorStateMsg> got = collect(*r, kCount, 10s);
+  producer.join();
+  CHECK(write_failures == 0);
+  CHECK(w->wait_acknowledged(kDeliveryTimeout));  // the reader is alive and has everything
+  REQUIRE(got.size() == static_cast<std::size_t>(kCount));
+  bool in_order = true;
+  for (int k = 0; k < kCount; ++k) in_order = in_order && got[static_cast<std::size_t>(k)].seq == k;
+  CHECK(in_order);
+}
+
+// Same domain, partitions "<name>_a" and "<name>_b": endpoints match only inside their partition.
+inline void partitions_isolated(Vendor v, int domain, const std::string& name) {
+  auto a1 = make_participant(config_for(v, domain, name + "_a"));
+  auto a2 = make_participant(config_for(v, domain, name + "_a"));
+  auto b = make_participant(config_for(v, domain, name + "_b"));
+  auto wa = a1->writer<ClockMsg>();
+  auto ra = a2->reader<ClockMsg>();
+  auto wb = b->writer<ClockMsg>();
+  auto rb = b->reader<ClockMsg>();
+  // Positive control first: the same-partition pair matches (so discovery has run) ...
+  REQUIRE(wait_matched({wa.get(), ra.get()}, 1, kDiscoveryTimeout));
+  for (int k = 0; k < 5; ++k) {
+    REQUIRE(wa->write({.tick = k, .t = 0.005 * k}));
+    REQUIRE(wb->write({.tick = 1000 + k, .t = 0.0}));
+  }
+  // b's own pair matches too (same participant), but nothing crosses partitions.
+  REQUIRE(wait_matched({wb.get(), rb.get()}, 1, kDiscoveryTimeout));
+  const std::vector<ClockMsg> got_a = collect(*ra, 5);
+  CHECK(got_a.size() == 5);
+  CHECK(std::all_of(got_a.begin(), got_a.end(), [](const ClockMsg& m) { return m.tick < 1000; }));
+  CHECK(ra->matched() == 1);  // only wa
+  CHECK(wa->matched() == 1);  // only ra
+  CHECK(wb->matched() == 1);  // only rb
+  std::vector<ClockMsg> got_b;
+  rb->take(got_b);
+  CHECK(std::all_of(got_b.begin(), got_b.end(), [](const ClockMsg& m) { return m.tick >= 1000; }));
+}
+
+// RunControl/Status are transient-local: a reader created after the write still gets the latest samples.
+inline void late_joiner_gets_control(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  auto pw = make_participant(config_for(wv, domain, name));
+  auto w = pw->writer<RunControlMsg>();
+  RunControlMsg prepare = sample_run_control(1);
+  prepare.command = RunCommand::prepare;
+  REQUIRE(w->write(prepare));
+  auto pr = make_participant(config_for(rv, domain, name));
+  auto r = pr->reader<RunControlMsg>();
+  const std::vector<RunControlMsg> got = collect(*r, 1, kDiscoveryTimeout);
+  REQUIRE(got.size() == 1);
+  CHECK(same_bits(got[0], prepare));
+}
+
+// DDS request/offer: a best-effort writer never matches a reliable reader; the reverse matches.
+inline void reliability_request_offer(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  auto pw = make_participant(config_for(wv, domain, name));
+  auto pr = make_participant(config_for(rv, domain, name));
+  auto w_be = pw->writer<ErrorStateMsg>(QosProfile::udp_like());
+  auto r_rel = pr->reader<ErrorStateMsg>(QosProfile::lockstep());
+  auto w_rel = pw->writer<CommandMsg>(QosProfile::lockstep());
+  auto r_be = pr->reader<CommandMsg>(QosProfile::udp_like());
+  REQUIRE(wait_matched({w_rel.get(), r_be.get()}, 1, kDiscoveryTimeout));
+  REQUIRE(w_rel->write(sample_command(0)));
+  CHECK(collect(*r_be, 1).size() == 1);
+  // The compatible pair on the same participants has been discovered; the incompatible one stays apart.
+  CHECK(w_be->matched() == 0);
+  CHECK(r_rel->matched() == 0);
+}
+
+// Strings above kMaxStringLength are refused by write() on every vendor, and nothing is sent.
+inline void long_strings_refused(Vendor v, int domain, const std::string& name) {
+  auto p = make_participant(config_for(v, domain, name));
+  auto w = p->writer<StatusMsg>();
+  StatusMsg s = sample_status(0);
+  s.message = std::string(kMaxStringLength, 'm');
+  CHECK(w->write(s));
+  s.message.push_back('!');
+  CHECK_FALSE(w->write(s));
+  RunControlMsg rc = sample_run_control(0);
+  rc.run_id = std::string(kMaxStringLength + 1, 'r');
+  CHECK_FALSE(p->writer<RunControlMsg>()->write(rc));
+}
+
+// guid(): 32 lowercase hex digits, distinct per participant.
+inline void guids_distinct(Vendor v, int domain, const std::string& name) {
+  auto p1 = make_participant(config_for(v, domain, name));
+  auto p2 = make_participant(config_for(v, domain, name));
+  const auto hex = [](const std::string& g) {
+    return g.size() == 32 && std::all_of(g.begin(), g.end(), [](char c) {
+             return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+           });
+  };
+  CHECK(hex(p1->guid()));
+  CHECK(hex(p2->guid()));
+  CHECK(p1->guid() != p2->guid());
+  CHECK(p1->vendor() == v);
+}
+
+}  // namespace swarmsim::bus::test

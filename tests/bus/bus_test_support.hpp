@@ -1,0 +1,127 @@
+#pragma once
+// Shared helpers of the bus tests: per-test configs, samples with awkward doubles, bitwise comparison,
+// bounded collection. Every DDS test gets its own domain id (150..179) and a partition "<test>_<pid>".
+#include <unistd.h>
+
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "swarmsim/bus/bus.hpp"
+#include "swarmsim/bus/discovery.hpp"
+
+namespace swarmsim::bus::test {
+
+using namespace std::chrono_literals;
+
+inline constexpr auto kDiscoveryTimeout = 10s;  // DESIGN 5: N = 2 discovers in 10-25 ms; generous under load
+inline constexpr auto kDeliveryTimeout = 5s;
+
+inline BusConfig config_for(Vendor v, int domain_id, const std::string& test_name, int max_participants = 4) {
+  BusConfig c;
+  c.vendor = v;
+  c.domain_id = domain_id;
+  c.partition = test_name + "_" + std::to_string(::getpid());
+  c.max_participants = max_participants;
+  return c;
+}
+
+// Values a text or float conversion anywhere on the path would not survive unchanged.
+inline double awkward(int i) {
+  static const double values[] = {
+      -0.0,
+      std::numeric_limits<double>::denorm_min(),
+      std::numeric_limits<double>::max(),
+      0.1,
+      -1.0 / 3.0,
+      std::nextafter(1.0, 2.0),
+      -1e-300,
+      std::bit_cast<double>(std::uint64_t{0x7ff8000000012345}),  // quiet NaN with a payload
+      std::numeric_limits<double>::lowest(),
+      std::numeric_limits<double>::infinity(),
+      3.141592653589793,
+  };
+  return values[static_cast<unsigned>(i) % (sizeof values / sizeof values[0])];
+}
+template <std::size_t N>
+std::array<double, N> awkward_array(int i) {
+  std::array<double, N> a{};
+  for (std::size_t k = 0; k < N; ++k) a[k] = awkward(i + static_cast<int>(k));
+  return a;
+}
+
+inline bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+template <std::size_t N>
+bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
+  for (std::size_t k = 0; k < N; ++k)
+    if (!same_bits(a[k], b[k])) return false;
+  return true;
+}
+
+inline ErrorStateMsg sample_error_state(int i) {
+  return {.id = 7 + i, .seq = (std::int64_t{1} << 40) + i, .t_send = awkward(i), .stamp_wall_ns = -5 - i,
+          .p_e = awkward_array<3>(i + 1), .v_e = awkward_array<3>(i + 4)};
+}
+inline DroneStateMsg sample_drone_state(int i) {
+  return {.id = 3 + i, .tick = 123456789012 + i, .t = awkward(i + 2), .rho = awkward_array<3>(i + 3),
+          .v = awkward_array<3>(i + 6), .q = awkward_array<4>(i + 9), .w = awkward_array<3>(i + 13),
+          .on_ground = (i % 2) == 0};
+}
+inline CommandMsg sample_command(int i) {
+  return {.id = 11 + i, .tick = 42 + i, .f = awkward(i + 5), .tau = awkward_array<3>(i + 7), .status = -3 - i,
+          .stamp_wall_ns = std::numeric_limits<std::int64_t>::max() - i};
+}
+inline ClockMsg sample_clock(int i) { return {.tick = std::numeric_limits<std::int64_t>::min() + i, .t = awkward(i + 8)}; }
+inline RunControlMsg sample_run_control(int i) {
+  return {.run_id = "run-\xc3\xa9t\xc3\xa9 \"quoted\" \\ " + std::to_string(i), .command = RunCommand::start,
+          .time_mode = TimeMode::realtime, .t0_wall_ns = 1700000000123456789 + i, .duration_s = awkward(i + 3),
+          .n_drones = 32 + i, .seed = std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(i)};
+}
+inline StatusMsg sample_status(int i) {
+  return {.kind = ProcessKind::orchestrator, .id = 5 + i, .run_id = "r" + std::to_string(i), .pid = 99999 + i,
+          .vendor = Vendor::cyclone, .participant_guid = std::string(32, 'a'), .state = ProcessState::failed,
+          .message = std::string(200, 'x') + "\n\t\x01" + std::to_string(i), .tick = -1 - i,
+          .samples_sent = std::uint64_t{1} << 63, .samples_received = 17 + static_cast<std::uint64_t>(i),
+          .deadline_misses = 0, .stamp_wall_ns = 9 + i};
+}
+
+inline bool same_bits(const ErrorStateMsg& a, const ErrorStateMsg& b) {
+  return a.id == b.id && a.seq == b.seq && same_bits(a.t_send, b.t_send) && a.stamp_wall_ns == b.stamp_wall_ns &&
+         same_bits(a.p_e, b.p_e) && same_bits(a.v_e, b.v_e);
+}
+inline bool same_bits(const DroneStateMsg& a, const DroneStateMsg& b) {
+  return a.id == b.id && a.tick == b.tick && same_bits(a.t, b.t) && same_bits(a.rho, b.rho) && same_bits(a.v, b.v) &&
+         same_bits(a.q, b.q) && same_bits(a.w, b.w) && a.on_ground == b.on_ground;
+}
+inline bool same_bits(const CommandMsg& a, const CommandMsg& b) {
+  return a.id == b.id && a.tick == b.tick && same_bits(a.f, b.f) && same_bits(a.tau, b.tau) && a.status == b.status &&
+         a.stamp_wall_ns == b.stamp_wall_ns;
+}
+inline bool same_bits(const ClockMsg& a, const ClockMsg& b) { return a.tick == b.tick && same_bits(a.t, b.t); }
+inline bool same_bits(const RunControlMsg& a, const RunControlMsg& b) {
+  return a.run_id == b.run_id && a.command == b.command && a.time_mode == b.time_mode && a.t0_wall_ns == b.t0_wall_ns &&
+         same_bits(a.duration_s, b.duration_s) && a.n_drones == b.n_drones && a.seed == b.seed;
+}
+inline bool same_bits(const StatusMsg& a, const StatusMsg& b) {
+  return a == b;  // no doubles
+}
+
+// Takes until at least n samples arrived or the timeout passed.
+template <class T>
+std::vector<T> collect(Reader<T>& reader, std::size_t n, std::chrono::nanoseconds timeout = kDeliveryTimeout) {
+  std::vector<T> out;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (out.size() < n) {
+    reader.take(out);
+    const auto now = std::chrono::steady_clock::now();
+    if (out.size() >= n || now >= deadline) break;
+    reader.wait(deadline - now);
+  }
+  return out;
+}
+
+}  // namespace swarmsim::bus::test

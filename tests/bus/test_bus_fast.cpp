@@ -1,0 +1,49 @@
+// The bus scenarios on the fast backend (domains 150..157).
+#include "bus_scenarios.hpp"
+
+using namespace swarmsim::bus;
+using namespace swarmsim::bus::test;
+
+namespace {
+constexpr Vendor kV = Vendor::fast;
+}
+
+TEST_CASE("fast: every topic round-trips every field bit for bit", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  round_trip_all_topics(kV, kV, 150, "fast_round_trip");
+}
+
+TEST_CASE("fast: 24 keyed instances all reach one reader", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  keyed_instances(kV, kV, 151, "fast_keyed");
+}
+
+TEST_CASE("fast: reliable KEEP_LAST delivers 1000 samples in order", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  reliable_in_order(kV, kV, 152, "fast_in_order");
+}
+
+TEST_CASE("fast: partitions of one domain never see each other", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  partitions_isolated(kV, 153, "fast_partitions");
+}
+
+TEST_CASE("fast: a late reader gets the transient-local RunControl", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  late_joiner_gets_control(kV, kV, 154, "fast_late");
+}
+
+TEST_CASE("fast: best-effort writers do not match reliable readers", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  reliability_request_offer(kV, kV, 155, "fast_request_offer");
+}
+
+TEST_CASE("fast: strings longer than kMaxStringLength are refused", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  long_strings_refused(kV, 156, "fast_strings");
+}
+
+TEST_CASE("fast: participant GUIDs are 32 hex digits and distinct", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  guids_distinct(kV, 157, "fast_guid");
+}
