@@ -15,6 +15,7 @@ void add_check_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("check", "Validate scenario files without running them");
   cmd->add_option("FILE", *files, "Scenario files (YAML, docs/SCENARIO.md)")->required();
   cmd->callback([files] {
+    std::cout.precision(15);  // durations as written (27.995, 26.49), not rounded to 6 digits
     bool all_ok = true;
     for (const std::string& file : *files) {
       try {

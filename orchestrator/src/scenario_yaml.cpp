@@ -368,6 +368,7 @@ Scenario load_scenario_file(const std::string& path) {
 }
 
 std::string scenario_to_yaml(const Scenario& s) {
+  validate_scenario(s);  // an invalid scenario would write a file that does not load
   std::ostringstream os;
   os << "# Scenario as run: every default explicit. Units SI; positions NED [m] (altitude h is z = -h).\n";
   if (!s.source_file.empty()) os << "# Read from: " << s.source_file << "\n";

@@ -147,6 +147,13 @@ SCENARIO("scenario_to_yaml writes a scenario that loads back equal", "[scenario]
     const Scenario back = load_scenario_string(scenario_to_yaml(s), "m");
     THEN("the attitude survives although roll and yaw are not separable there") { require_equal(s, back); }
   }
+  GIVEN("an invalid scenario built in code") {
+    Scenario s = load_scenario_string(kEverything, "m");
+    s.drones[1].gains.kp = 0.0;
+    THEN("nothing is written: a file that would not load is refused") {
+      CHECK_THROWS_AS(scenario_to_yaml(s), ScenarioError);
+    }
+  }
 }
 
 SCENARIO("validate_scenario checks scenarios built in code", "[scenario]") {

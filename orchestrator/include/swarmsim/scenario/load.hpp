@@ -18,6 +18,7 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& name_f
 
 // "The scenario as run": every key written out, every default explicit, one entry per drone with
 // its full gains, attitude and body. load_scenario_string(scenario_to_yaml(s), ...) equals s.
+// Throws ScenarioError (from validate_scenario) if s is invalid.
 std::string scenario_to_yaml(const Scenario& s);
 
 // Semantic checks for a Scenario however it was built (file or code): throws ScenarioError with
