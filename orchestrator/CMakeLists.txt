@@ -14,3 +14,8 @@ add_executable(swarm
   cli/check_command.cpp
 )
 target_link_libraries(swarm PRIVATE swarmsim_scenario CLI11::CLI11)
+
+# The simulation engine (inproc backend, metrics, results) and `swarm run`.
+add_subdirectory(sim)
+target_sources(swarm PRIVATE cli/run_command.cpp)
+target_link_libraries(swarm PRIVATE swarmsim_sim)

@@ -7,9 +7,15 @@ namespace swarmsim::cli {
 
 // Exit codes shared by the subcommands. A callback fails by throwing CLI::RuntimeError(code),
 // which CLI::App::exit() turns into the process exit code without printing anything more.
+inline constexpr int kExitRunFailed = 1;        // the run itself failed (I/O, a process died)
 inline constexpr int kExitInvalidScenario = 2;  // a scenario file failed to load or validate
+inline constexpr int kExitUsage = 3;            // bad arguments the parser could not catch (e.g. --out exists)
+inline constexpr int kExitCollision = 4;        // --fail-on-collision and a pair came closer than 2 r
+inline constexpr int kExitInterrupted = 130;    // SIGINT/SIGTERM: nothing was written
 
 // `swarm check FILE...`: load and validate scenario files without running them.
 void add_check_command(CLI::App& app);
+// `swarm run FILE`: run a scenario, write results/<run-id>/, print the summary.
+void add_run_command(CLI::App& app);
 
 }  // namespace swarmsim::cli

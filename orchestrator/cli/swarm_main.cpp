@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"swarmsim: formation tracking with collision avoidance (de Jonge 2020) over DDS"};
   app.require_subcommand(1);
   swarmsim::cli::add_check_command(app);
+  swarmsim::cli::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

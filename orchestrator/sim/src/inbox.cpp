@@ -32,7 +32,7 @@ Inbox::Incoming& Inbox::incoming(DroneId from) {
 
 void Inbox::preroll(DroneId from, const ErrorState& resting) {
   Incoming& in = incoming(from);
-  if (in.link) in.link->preroll(netem::Sample{resting, -1, 0.0});
+  if (in.link) in.link->preroll(resting);
 }
 
 void Inbox::deliver(DroneId from, const ErrorState& e, std::int64_t seq, double t_send) {
@@ -55,10 +55,23 @@ nlohmann::json Inbox::stats_json() const {
   nlohmann::json out = nlohmann::json::array();
   for (const Incoming& in : incoming_) {
     if (!in.link) continue;
-    nlohmann::json j = netem::to_json(in.link->stats());
-    j["from"] = in.from;
-    j["to"] = receiver_;
-    out.push_back(j);
+    const netem::LinkStats st = in.link->stats();
+    out.push_back({{"from", in.from},
+                   {"to", receiver_},
+                   {"preset", in.link->config().preset},
+                   {"sent", st.sent},
+                   {"delivered", st.delivered},
+                   {"lost", st.lost},
+                   {"retransmissions", st.retransmissions},
+                   {"late", st.late},
+                   {"superseded", st.superseded},
+                   {"rejected", st.rejected},
+                   {"reads", {{"total", st.reads}, {"fresh", st.fresh_reads}, {"stale", st.stale_reads},
+                              {"no_data", st.no_data_reads}}},
+                   {"latency_s", {{"min", st.latency_min_s}, {"median", st.latency_median_s},
+                                  {"p99", st.latency_p99_s}, {"max", st.latency_max_s}}},
+                   {"longest_outage_s", st.longest_outage_s},
+                   {"age_used_s", {{"median", st.age_median_s}, {"max", st.age_max_s}}}});
   }
   return out;
 }
