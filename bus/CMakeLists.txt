@@ -17,3 +17,8 @@ if(SWARMSIM_WITH_CYCLONEDDS)
   target_link_libraries(swarmsim_bus PRIVATE swarmsim_idl_cyclone)
   target_compile_definitions(swarmsim_bus PRIVATE SWARMSIM_BUS_HAVE_CYCLONEDDS)
 endif()
+
+# swarmsim-bus-peer: the echo process of the multi-process bus tests and the one-way latency bench.
+add_executable(swarmsim_bus_peer bench/bus_peer.cpp)
+set_target_properties(swarmsim_bus_peer PROPERTIES OUTPUT_NAME swarmsim-bus-peer)
+target_link_libraries(swarmsim_bus_peer PRIVATE swarmsim_bus CLI11::CLI11 Threads::Threads)

@@ -41,19 +41,6 @@ void validate(const BusConfig& c) {
   if (c.partition.find_first_of("*?[]\\") != std::string::npos)
     throw std::invalid_argument("BusConfig.partition: '" + c.partition + "' contains a wildcard character");
   validate(c.qos);
-  if (c.fast_transport == FastTransport::tcp) {
-    if (c.vendor != Vendor::fast)
-      throw std::invalid_argument("BusConfig.fast_transport: tcp is a Fast DDS transport, vendor is " +
-                                  std::string(to_string(c.vendor)));
-    if (c.network != Network::loopback)
-      throw std::invalid_argument("BusConfig.fast_transport: tcp is implemented for network loopback only");
-    if (c.tcp_base_port < 1024 || c.tcp_base_port + c.max_participants > 65535)
-      throw std::invalid_argument("BusConfig.tcp_base_port: must be in 1024..65535-max_participants, got " +
-                                  std::to_string(c.tcp_base_port));
-    if (c.tcp_index < 0 || c.tcp_index >= c.max_participants)
-      throw std::invalid_argument("BusConfig.tcp_index: must be in 0..max_participants-1, got " +
-                                  std::to_string(c.tcp_index));
-  }
 }
 
 bool strings_fit(const RunControlMsg& m) { return m.run_id.size() <= kMaxStringLength; }

@@ -47,16 +47,6 @@ TEST_CASE("make_participant rejects bad configs naming the field", "[bus]") {
   c.qos = QosProfile::lockstep();
   c.partition = "run*";
   CHECK_THAT(what_of(c), Catch::Contains("BusConfig.partition"));
-  c.partition = "run";
-  c.fast_transport = FastTransport::tcp;
-  CHECK_THAT(what_of(c), Catch::Contains("BusConfig.fast_transport"));
-  c.vendor = Vendor::fast;
-  c.tcp_base_port = 80;
-  c.tcp_index = 0;
-  CHECK_THAT(what_of(c), Catch::Contains("BusConfig.tcp_base_port"));
-  c.tcp_base_port = 20000;
-  c.tcp_index = 4;
-  CHECK_THAT(what_of(c), Catch::Contains("BusConfig.tcp_index"));
 }
 
 TEST_CASE("a data-topic QoS override applies per endpoint", "[bus]") {

@@ -11,7 +11,6 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/TCPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -115,17 +114,6 @@ dds::DomainParticipantQos participant_qos(const BusConfig& c, int participant_in
   if (c.network == Network::system && c.fast_transport != FastTransport::udp) return q;  // vendor defaults
   transport.use_builtin_transports = false;
   const bool loopback = c.network == Network::loopback;
-  if (c.fast_transport == FastTransport::tcp) {
-    auto tcp = std::make_shared<eprosima::fastdds::rtps::TCPv4TransportDescriptor>();
-    tcp->add_listener_port(static_cast<std::uint16_t>(c.tcp_base_port + c.tcp_index));
-    tcp->interfaceWhiteList.push_back("127.0.0.1");
-    transport.user_transports.push_back(tcp);
-    for (int k = 0; k < c.max_participants; ++k)
-      if (k != c.tcp_index)
-        builtin.initialPeersList.push_back(
-            loopback_locator(LOCATOR_KIND_TCPv4, static_cast<std::uint32_t>(c.tcp_base_port + k)));
-    return q;
-  }
   if (c.fast_transport == FastTransport::udp_shm)
     transport.user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
@@ -163,7 +151,7 @@ void apply(const EndpointQos& e, const BusConfig& c, Q& q) {
 class Core {
  public:
   explicit Core(const BusConfig& c) : config_(c) {
-    if (c.network == Network::loopback && c.fast_transport != FastTransport::tcp) index_ = ParticipantIds::acquire(c);
+    if (c.network == Network::loopback) index_ = ParticipantIds::acquire(c);
     auto* factory = dds::DomainParticipantFactory::get_instance();
     participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_), nullptr, dds::StatusMask::none());
     if (!participant_) {

@@ -34,13 +34,11 @@ inline constexpr int kControlDepth = 8;
 //             and the Fast DDS XML profile environment; for runs across hosts.
 enum class Network { loopback, system };
 
-// Fast DDS transport (Cyclone always speaks UDPv4).
+// Fast DDS transport (Cyclone always speaks UDPv4). A Fast DDS TCPv4 option is not implemented.
 //   udp: UDPv4 only (builtin transports off), interoperates with Cyclone. The default.
-//   udp_shm: the builtin transports, shared memory + UDPv4 (Fast DDS peers on this host use shared memory,
-//            which costs more CPU per sample than UDP, DESIGN 5).
-//   tcp: TCPv4 on loopback only (Fast DDS <-> Fast DDS); every participant listens on
-//        tcp_base_port + tcp_index and connects to the other indices 0..max_participants-1.
-enum class FastTransport { udp, udp_shm, tcp };
+//   udp_shm: shared memory + UDPv4 (Fast DDS peers on this host then use shared memory, which costs more
+//            CPU per sample than UDP, DESIGN 5; Cyclone peers are still reached over UDP).
+enum class FastTransport { udp, udp_shm };
 
 struct BusConfig {
   Vendor vendor = Vendor::memory;
@@ -50,8 +48,6 @@ struct BusConfig {
   QosProfile qos = QosProfile::lockstep();
   Network network = Network::loopback;
   FastTransport fast_transport = FastTransport::udp;
-  int tcp_base_port = 0;        // tcp only: 1024..65535 - max_participants
-  int tcp_index = -1;           // tcp only: this participant's index in 0..max_participants-1
 };
 
 // Anything that matches remote endpoints.
