@@ -5,7 +5,10 @@
 
 namespace swarmsim::agent {
 
-Mat3 Formation::R_f(double t) const { return R_f0 * exp_so3(omega_f_F * t); }
+Mat3 Formation::R_f(double t) const {
+  if (omega_f_F.isZero(0.0)) return R_f0;  // the shipped scenarios: F fixed
+  return R_f0 * exp_so3(omega_f_F * t);
+}
 
 Reference reference_at(const Formation& F, const Vec3& p_r_F, double mass_kg, double t) {
   Reference r;
@@ -16,6 +19,14 @@ Reference reference_at(const Formation& F, const Vec3& p_r_F, double mass_kg, do
   const Vec3 s_F = S * j_F;        // rho_r'''' = R_f S^4 p_r
   r.rho_r_W = F.rho_f_W + r.R_f * p_r_F;
   r.v_r_F = S * p_r_F;
+  if (F.omega_f_F.isZero(0.0)) {  // constant reference: hover, level (what the general case gives too)
+    r.f_r_N = mass_kg * kGravity;
+    r.f_r_dot = 0.0;
+    r.R_r = Mat3::Identity();
+    r.omega_r_B = Vec3::Zero();
+    r.omega_r_dot_B = Vec3::Zero();
+    return r;
+  }
   // Reference thrust vector T_r = m (g e3 - rho_r'') in W and its derivatives.
   const Vec3 T = mass_kg * (kGravity * e3 - r.R_f * a_F);
   const Vec3 T_dot = -mass_kg * (r.R_f * j_F);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "swarmsim/core/so3.hpp"
 
 namespace swarmsim::plant {
 
@@ -12,37 +11,38 @@ DroneState add(const DroneState& x, const StateDot& d, double h) {
   DroneState y;
   y.rho_W = x.rho_W + h * d.rho_dot;
   y.v_W = x.v_W + h * d.v_dot;
-  y.q_WB.coeffs() = x.q_WB.coeffs();  // coeffs() order is x, y, z, w
-  y.q_WB.w() += h * d.q_dot[0];
-  y.q_WB.x() += h * d.q_dot[1];
-  y.q_WB.y() += h * d.q_dot[2];
-  y.q_WB.z() += h * d.q_dot[3];
+  y.q_WB = Quat(x.q_WB.w() + h * d.q_dot[0], x.q_WB.x() + h * d.q_dot[1], x.q_WB.y() + h * d.q_dot[2],
+                x.q_WB.z() + h * d.q_dot[3]);
   y.w_B = x.w_B + h * d.w_dot;
   return y;
+}
+
+// R e3 of a unit quaternion: the body z axis in W.
+Vec3 body_z_axis(const Quat& q) {
+  return Vec3(2.0 * (q.x() * q.z() + q.w() * q.y()), 2.0 * (q.y() * q.z() - q.w() * q.x()),
+              1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
 }
 
 }  // namespace
 
 StateDot free_flight_derivative(const DroneState& x, const Command& u, const BodyParams& body) {
   const Quat q = x.q_WB.normalized();
-  const Mat3 R = q.toRotationMatrix();
-  const Mat3 J = body.J();
+  const Vec3& J = body.inertia_diag_kgm2;  // J is diagonal in B
   StateDot d;
   d.rho_dot = x.v_W;                                                     // (3.76a), W form
-  d.v_dot = kGravity * e3 - (u.f_N / body.mass_kg) * (R * e3);           // (3.76b), W form
+  d.v_dot = kGravity * e3 - (u.f_N / body.mass_kg) * body_z_axis(q);     // (3.76b), W form
   const Vec3& w = x.w_B;                                                  // (4.1c): q' = 1/2 q (x) [0 w]
   d.q_dot[0] = -0.5 * (q.x() * w.x() + q.y() * w.y() + q.z() * w.z());
   d.q_dot[1] = 0.5 * (q.w() * w.x() + q.y() * w.z() - q.z() * w.y());
   d.q_dot[2] = 0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z());
   d.q_dot[3] = 0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
-  d.w_dot = J.ldlt().solve(skew(J * w) * w + u.tau_B);                  // (3.76d)
+  d.w_dot = (J.cwiseProduct(w).cross(w) + u.tau_B).cwiseQuotient(J);    // (3.76d): S(J w) w = (J w) x w
   return d;
 }
 
 bool resting_on_ground(const DroneState& x, const Command& u, const BodyParams& body) {
   if (x.rho_W.z() < 0.0) return false;
-  const Mat3 R = x.q_WB.normalized().toRotationMatrix();
-  const double a_z = kGravity - (u.f_N / body.mass_kg) * (R * e3).z();
+  const double a_z = kGravity - (u.f_N / body.mass_kg) * body_z_axis(x.q_WB.normalized()).z();
   return a_z >= 0.0 && x.v_W.z() >= 0.0;
 }
 
