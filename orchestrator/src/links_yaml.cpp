@@ -14,9 +14,20 @@ namespace {
 using netem::LinkConfig;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::vector<std::string> names_of(std::initializer_list<std::string_view> v) {
-  return {v.begin(), v.end()};
+// The names a scenario file may use for each enum.
+template <typename E>
+std::vector<std::string> names_of(std::initializer_list<E> values) {
+  std::vector<std::string> out;
+  for (E v : values) out.emplace_back(netem::to_string(v));
+  return out;
 }
+const std::vector<std::string> kModes = names_of({netem::Mode::best_effort, netem::Mode::reliable_fifo});
+const std::vector<std::string> kDists =
+    names_of({netem::JitterDist::none, netem::JitterDist::uniform, netem::JitterDist::normal,
+              netem::JitterDist::lognormal, netem::JitterDist::pareto});
+const std::vector<std::string> kStales =
+    names_of({netem::StalePolicy::zero, netem::StalePolicy::hold, netem::StalePolicy::predict});
+const std::vector<std::string> kInitials = names_of({netem::Initial::preroll, netem::Initial::none});
 
 // A nested section given as a map, or as the scalar `none` (all zero).
 std::optional<YamlMap> section_or_none(YamlMap& m, const std::string& key) {
@@ -30,11 +41,7 @@ netem::JitterConfig parse_jitter(YamlMap& m, double delay_s) {
   netem::JitterConfig j;
   auto s = section_or_none(m, "jitter");
   if (!s) return j;
-  std::vector<std::string> dists;
-  for (auto d : {netem::JitterDist::none, netem::JitterDist::uniform, netem::JitterDist::normal,
-                 netem::JitterDist::lognormal, netem::JitterDist::pareto})
-    dists.emplace_back(netem::to_string(d));
-  j.dist = *netem::parse_jitter_dist(s->choice("dist", dists));
+  j.dist = *netem::parse_jitter_dist(s->choice("dist", kDists));
   switch (j.dist) {
     case netem::JitterDist::none:
       break;
@@ -105,9 +112,7 @@ struct SectionDefaults {
 LinkConfig parse_link_map(YamlMap& m, const LinkConfig& base, const SectionDefaults& section) {
   LinkConfig c = m.has("preset") ? netem::preset(m.choice("preset", netem::preset_names())) : base;
   if (m.has("mode"))
-    c.mode = *netem::parse_mode(
-        m.choice("mode", names_of({to_string(netem::Mode::best_effort),
-                                   to_string(netem::Mode::reliable_fifo)})));
+    c.mode = *netem::parse_mode(m.choice("mode", kModes));
   c.delay_s = m.number("delay", c.delay_s, 0.0, kInf);
   if (m.has("jitter")) c.jitter = parse_jitter(m, c.delay_s);
   c.drift = m.number("drift", c.drift, 0.0, kInf);
@@ -150,23 +155,16 @@ LinkConfig parse_link_map(YamlMap& m, const LinkConfig& base, const SectionDefau
       s->finish();
     }
   }
-  std::vector<std::string> stales, initials;
-  for (auto p : {netem::StalePolicy::zero, netem::StalePolicy::hold, netem::StalePolicy::predict})
-    stales.emplace_back(netem::to_string(p));
-  for (auto i : {netem::Initial::preroll, netem::Initial::none})
-    initials.emplace_back(netem::to_string(i));
-  if (m.has("stale")) c.stale = *netem::parse_stale(m.choice("stale", stales));
+  if (m.has("stale")) c.stale = *netem::parse_stale(m.choice("stale", kStales));
   else if (section.stale) c.stale = *section.stale;
-  if (m.has("initial")) c.initial = *netem::parse_initial(m.choice("initial", initials));
+  if (m.has("initial")) c.initial = *netem::parse_initial(m.choice("initial", kInitials));
   else if (section.initial) c.initial = *section.initial;
   m.finish();
 
+  // Cross-field errors: at the field if it was given here, else at the map (preset's value).
   if (auto e = netem::check(c)) {
-    const std::string reason = e->reason + (node_of(m.self(), e->key)
-                                                ? std::string()
-                                                : " (value of preset '" + c.preset + "')");
-    if (auto n = node_of(m.self(), e->key)) m.fail_at(*n, e->key, reason);
-    m.fail_at(m.self(), e->key, reason);
+    if (auto n = node_of(m.self(), e->key)) m.fail_at(*n, e->key, e->reason);
+    m.fail_at(m.self(), e->key, e->reason + " (value of preset '" + c.preset + "')");
   }
   return c;
 }
@@ -186,13 +184,8 @@ LinkConfig parse_default(YamlMap& links, const SectionDefaults& section) {
 
 netem::LinksSpec parse_links(YamlMap links) {
   SectionDefaults section;
-  std::vector<std::string> stales, initials;
-  for (auto p : {netem::StalePolicy::zero, netem::StalePolicy::hold, netem::StalePolicy::predict})
-    stales.emplace_back(netem::to_string(p));
-  for (auto i : {netem::Initial::preroll, netem::Initial::none})
-    initials.emplace_back(netem::to_string(i));
-  if (links.has("stale")) section.stale = netem::parse_stale(links.choice("stale", stales));
-  if (links.has("initial")) section.initial = netem::parse_initial(links.choice("initial", initials));
+  if (links.has("stale")) section.stale = netem::parse_stale(links.choice("stale", kStales));
+  if (links.has("initial")) section.initial = netem::parse_initial(links.choice("initial", kInitials));
 
   netem::LinksSpec spec;
   spec.default_link = parse_default(links, section);
