@@ -1,1 +1,5 @@
-# Benchmarks (Google Benchmark or bench executables printing figures).
+# Benchmarks (Google Benchmark from Debian). Run: build/bench/swarmsim_bench
+find_package(benchmark REQUIRED)
+add_executable(swarmsim_bench bench_inproc.cpp)
+target_link_libraries(swarmsim_bench PRIVATE swarmsim_sim benchmark::benchmark)
+target_compile_definitions(swarmsim_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
