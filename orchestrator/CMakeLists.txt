@@ -19,3 +19,6 @@ target_link_libraries(swarm PRIVATE swarmsim_scenario CLI11::CLI11)
 add_subdirectory(sim)
 target_sources(swarm PRIVATE cli/run_command.cpp)
 target_link_libraries(swarm PRIVATE swarmsim_sim)
+
+# The dds backend (processes over the bus).
+add_subdirectory(dds)

@@ -15,7 +15,7 @@ function(swarmsim_add_test name)
   endif()
 endfunction()
 
-foreach(component core plant agent netem scenario sim bus processes)
+foreach(component core plant agent netem scenario sim bus dds sweep scripts processes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -1,7 +1,6 @@
 #include "swarmsim/sim/inproc.hpp"
 
 #include <chrono>
-#include <optional>
 
 #include "swarmsim/core/so3.hpp"
 #include "swarmsim/plant/dynamics.hpp"
@@ -44,11 +43,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const std::size_t n = s.drones.size();
   const std::int64_t K = tick_count(s);
-  const int substeps = substeps_per_tick(s);
-  const double h = tick_s(s) / substeps;
   const agent::Formation F = formation_of(s);
-  std::optional<plant::CommandLimits> limits;
-  if (s.limits.enabled) limits = plant::CommandLimits{s.limits.f_min_N, s.limits.f_max_N, s.limits.tau_max_Nm};
 
   std::vector<agent::Controller> controllers;
   std::vector<Inbox> inboxes;
@@ -69,7 +64,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   // The links ran while the drones sat on the ground: preroll with every sender's t = 0 sample.
   for (std::size_t j = 0; j < n; ++j) {
     if (frame.drones[j].is_virtual) continue;
-    const ErrorState e0 = controllers[j].error_state(frame.drones[j].x, 0.0);
+    const ErrorState e0 = resting_error_state(s, j);
     for (std::size_t i = 0; i < n; ++i)
       if (i != j && !frame.drones[i].is_virtual) inboxes[i].preroll(s.drones[j].id, e0);
   }
@@ -119,7 +114,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
       } else {
         c = controllers[i].update(di.x, inboxes[i].read(t), t);
       }
-      di.u = limits ? plant::saturate(c.command, *limits) : c.command;
+      di.u = limited(s, c.command);
       di.status = c.status;
       di.d_min_seen = c.d_min;
     }
@@ -130,7 +125,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
     for (std::size_t i = 0; i < n; ++i) {
       DroneTick& di = frame.drones[i];
       if (di.is_virtual) continue;
-      for (int m = 0; m < substeps; ++m) di.x = plant::rk4_step(di.x, di.u, h, s.drones[i].body);
+      di.x = plant_tick(s, i, di.x, di.u);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "swarmsim/core/so3.hpp"
+#include "swarmsim/plant/dynamics.hpp"
 
 namespace swarmsim::sim {
 
@@ -44,6 +45,23 @@ std::int64_t tick_count(const Scenario& s) {
 
 int substeps_per_tick(const Scenario& s) {
   return static_cast<int>(std::lround(s.plant_rate_hz / s.control_rate_hz));
+}
+
+Command limited(const Scenario& s, const Command& u) {
+  if (!s.limits.enabled) return u;
+  return plant::saturate(u, plant::CommandLimits{s.limits.f_min_N, s.limits.f_max_N, s.limits.tau_max_Nm});
+}
+
+DroneState plant_tick(const Scenario& s, std::size_t i, const DroneState& x, const Command& u) {
+  const int n = substeps_per_tick(s);
+  const double h = tick_s(s) / n;
+  DroneState y = x;
+  for (int m = 0; m < n; ++m) y = plant::rk4_step(y, u, h, s.drones[i].body);
+  return y;
+}
+
+ErrorState resting_error_state(const Scenario& s, std::size_t j) {
+  return agent::Controller(controller_config(s, s.drones[j])).error_state(s.drones[j].initial, 0.0);
 }
 
 std::size_t drone_index(const Scenario& s, DroneId id) {

@@ -1,0 +1,61 @@
+#pragma once
+// The processes of the dds backend as functions over a bus::Participant, so the same code runs in
+// swarm-plant / swarm-agent / swarm (over Fast DDS or Cyclone) and in tests (over the memory bus).
+//
+// Lockstep (DESIGN 3): the plant owns sim time. Per tick k it publishes every flying drone's state;
+// each agent publishes its error state (3.81), waits for every flying neighbour's error state of
+// tick k, feeds them through its seeded link models (sim time), and answers with its command; the
+// plant integrates only when it has all commands. Transport is reliable and in order, so the run is
+// deterministic and equals run_inproc of the same scenario, to the bit.
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <string>
+
+#include "swarmsim/bus/bus.hpp"
+#include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/inproc.hpp"
+
+namespace swarmsim::dds {
+
+using namespace std::chrono_literals;
+
+struct NodeOptions {
+  std::string run_id;                               // RunControl/Status must carry it
+  bus::TimeMode time_mode = bus::TimeMode::lockstep;
+  std::chrono::nanoseconds discovery_timeout = 60s; // all readers/writers matched
+  std::chrono::nanoseconds tick_timeout = 10s;      // lockstep: longest wait for one tick's data
+  double command_hold_s = 0.1;                      // plant: hold a missing command this long, then motors off
+};
+
+// Exit codes of the nodes (also the processes').
+inline constexpr int kNodeOk = 0;
+inline constexpr int kNodeFailed = 1;         // bus error, protocol violation
+inline constexpr int kNodeDiscoveryTimeout = 3;
+inline constexpr int kNodePeerLost = 5;       // a peer stopped answering (its data never came)
+inline constexpr int kNodeStopped = 130;      // stop flag (SIGINT/SIGTERM)
+
+// swarm-plant: integrates every flying drone, owns sim time.
+int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o, const std::atomic<bool>& stop);
+
+// swarm-agent --id ID: drone ID's controller.
+int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const NodeOptions& o,
+                   const std::atomic<bool>& stop);
+
+// The orchestrator's side: waits until every node is ready, starts the run, gathers what the
+// metrics need from the bus and returns the same RunOutput as run_inproc. `peers_alive` is polled
+// while waiting (the launcher's child check); returning false aborts with std::runtime_error.
+struct CollectorOptions {
+  NodeOptions node;
+  bool record_trajectories = true;
+  std::function<bool()> peers_alive;
+  std::function<void(const std::string&)> log;  // progress lines (discovery time, ...)
+};
+sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const CollectorOptions& o,
+                             const std::atomic<bool>& stop);
+
+// Counts of remote endpoints each node waits for (self-matches included: every vendor counts a
+// reader and a writer of one participant as matched).
+int flying_count(const Scenario& s);
+
+}  // namespace swarmsim::dds

@@ -1,0 +1,210 @@
+// The orchestrator's side of a dds run: synchronised start, then every tick's states, error
+// states and commands gathered into the same frames, metrics and files as run_inproc.
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+#include "convert.hpp"
+#include "node_common.hpp"
+#include "swarmsim/dds/nodes.hpp"
+#include "swarmsim/sim/inbox.hpp"
+#include "swarmsim/sim/metrics.hpp"
+#include "swarmsim/sim/setup.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
+
+namespace swarmsim::dds {
+
+namespace {
+
+struct Partial {
+  std::vector<std::optional<bus::DroneStateMsg>> state;
+  std::vector<std::optional<bus::ErrorStateMsg>> error;
+  std::vector<std::optional<bus::CommandMsg>> command;
+  std::size_t missing = 0;
+};
+
+std::string key(bus::ProcessKind k, std::int32_t id) { return std::string(bus::to_string(k)) + " " + std::to_string(id); }
+
+}  // namespace
+
+sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const CollectorOptions& o,
+                             const std::atomic<bool>& stop) {
+  const auto wall0 = Clock::now();
+  const std::size_t N = s.drones.size();
+  const int n = flying_count(s);
+  auto log = [&](const std::string& line) {
+    if (o.log) o.log(line);
+  };
+  auto check_alive = [&] {
+    if (stop.load()) throw sim::Interrupted();
+    if (o.peers_alive && !o.peers_alive()) throw std::runtime_error("a process of the run died (see above)");
+  };
+  auto status_r = p.reader<bus::StatusMsg>();
+  auto ctl_w = p.writer<bus::RunControlMsg>();
+  auto state_r = p.reader<bus::DroneStateMsg>();
+  auto err_r = p.reader<bus::ErrorStateMsg>();
+  auto cmd_r = p.reader<bus::CommandMsg>();
+
+  // 1. Synchronised start: every node ready (its own endpoints matched) and ours matched.
+  std::set<std::string> expected{key(bus::ProcessKind::plant, 0)};
+  for (const DroneSpec& d : s.drones)
+    if (d.kind == DroneKind::flying) expected.insert(key(bus::ProcessKind::agent, d.id));
+  std::set<std::string> ready;
+  std::vector<bus::StatusMsg> statuses;
+  nlohmann::json events = nlohmann::json::array();
+  auto take_statuses = [&] {
+    statuses.clear();
+    status_r->take(statuses);
+    for (const auto& m : statuses) {
+      if (m.run_id != o.node.run_id) continue;
+      const std::string who = key(m.kind, m.id);
+      if (m.state == bus::ProcessState::ready) ready.insert(who);
+      if (m.state == bus::ProcessState::failed)
+        throw std::runtime_error(who + " (pid " + std::to_string(m.pid) + ") failed: " + m.message);
+      if (!m.message.empty() && m.state == bus::ProcessState::running)
+        events.push_back({{"process", who}, {"message", m.message}});
+    }
+  };
+  const auto discovery_deadline = Clock::now() + o.node.discovery_timeout;
+  std::string why;
+  for (;;) {
+    check_alive();
+    take_statuses();
+    bool ours = state_r->matched() >= 1 && err_r->matched() >= n && cmd_r->matched() >= n && ctl_w->matched() >= 1;
+    if (ours && ready.size() == expected.size()) break;
+    if (Clock::now() >= discovery_deadline) {
+      std::string missing;
+      for (const auto& e : expected)
+        if (!ready.count(e)) missing += " " + e;
+      throw std::runtime_error("discovery timed out; not ready:" + (missing.empty() ? std::string(" (our endpoints)") : missing));
+    }
+    status_r->wait(kPollSlice);
+  }
+  bus::RunControlMsg start;
+  start.run_id = o.node.run_id;
+  start.command = bus::RunCommand::start;
+  start.time_mode = o.node.time_mode;
+  start.t0_wall_ns = bus::wall_clock_ns();
+  start.duration_s = s.duration_s;
+  start.n_drones = static_cast<std::int32_t>(N);
+  start.seed = s.seed;
+  ctl_w->write(start);
+  const double discovery_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  log("all " + std::to_string(expected.size()) + " processes ready after " + std::to_string(discovery_s) + " s");
+  const auto run0 = Clock::now();
+
+  // 2. Gather tick by tick.
+  std::map<DroneId, std::size_t> index;
+  for (std::size_t i = 0; i < N; ++i) index[s.drones[i].id] = i;
+  std::vector<sim::Inbox> inboxes;  // the agents' link models replayed: links.json
+  for (std::size_t i = 0; i < N; ++i) inboxes.emplace_back(s, i);
+  for (std::size_t j = 0; j < N; ++j)
+    if (s.drones[j].kind == DroneKind::flying)
+      for (std::size_t i = 0; i < N; ++i)
+        if (i != j && s.drones[i].kind == DroneKind::flying) inboxes[i].preroll(s.drones[j].id, sim::resting_error_state(s, j));
+  sim::MetricsAccumulator metrics(s);
+  sim::RunOutput out;
+  const std::int64_t K = sim::tick_count(s);
+  if (o.record_trajectories) out.trajectories_csv = sim::trajectory_csv_header();
+  std::map<std::int64_t, Partial> partial;
+  auto slot = [&](std::int64_t k) -> Partial& {
+    auto it = partial.find(k);
+    if (it != partial.end()) return it->second;
+    Partial& q = partial[k];
+    q.state.resize(N);
+    q.error.resize(N);
+    q.command.resize(N);
+    q.missing = 3 * static_cast<std::size_t>(n);
+    return q;
+  };
+  std::vector<bus::DroneStateMsg> st;
+  std::vector<bus::ErrorStateMsg> er;
+  std::vector<bus::CommandMsg> cm;
+  sim::TickFrame frame;
+  for (std::size_t i = 0; i < N; ++i) {
+    sim::DroneTick d;
+    d.id = s.drones[i].id;
+    d.is_virtual = s.drones[i].kind == DroneKind::virtual_drone;
+    d.e.id = d.id;
+    frame.drones.push_back(d);
+  }
+  std::int64_t next = 0;
+  auto last_progress = Clock::now();
+  auto put = [&](auto vec_of, std::int32_t id, std::int64_t k, const auto& m) {
+    auto it = index.find(id);
+    if (it == index.end() || k < next || k >= K || s.drones[it->second].kind != DroneKind::flying) return;
+    Partial& q = slot(k);
+    auto& field = vec_of(q)[it->second];
+    if (field) return;  // duplicate
+    field = m;
+    --q.missing;
+  };
+  while (next < K) {
+    check_alive();
+    st.clear();
+    er.clear();
+    cm.clear();
+    state_r->take(st);
+    err_r->take(er);
+    cmd_r->take(cm);
+    for (const auto& m : st) put([](Partial& q) -> auto& { return q.state; }, m.id, m.tick, m);
+    for (const auto& m : er) put([](Partial& q) -> auto& { return q.error; }, m.id, m.seq, m);
+    for (const auto& m : cm) put([](Partial& q) -> auto& { return q.command; }, m.id, m.tick, m);
+    take_statuses();
+    bool progressed = false;
+    for (auto it = partial.find(next); it != partial.end() && it->second.missing == 0; it = partial.find(next)) {
+      const Partial& q = it->second;
+      const double t = sim::tick_time(s, next);
+      frame.k = next;
+      frame.t = t;
+      for (std::size_t i = 0; i < N; ++i) {
+        sim::DroneTick& d = frame.drones[i];
+        if (d.is_virtual) {
+          d.x = sim::virtual_drone_state(s, s.drones[i], t);
+          continue;
+        }
+        d.x = to_state(*q.state[i]);
+        d.e = to_error(*q.error[i]);
+        d.u = sim::limited(s, to_command(*q.command[i]));
+        d.status = static_cast<agent::Status>(q.command[i]->status);
+      }
+      for (std::size_t j = 0; j < N; ++j)
+        if (!frame.drones[j].is_virtual)
+          for (std::size_t i = 0; i < N; ++i)
+            if (i != j && !frame.drones[i].is_virtual) inboxes[i].deliver(frame.drones[j].id, frame.drones[j].e, next, t);
+      for (std::size_t i = 0; i < N; ++i)
+        if (!frame.drones[i].is_virtual) inboxes[i].read(t);
+      metrics.add(frame);
+      if (o.record_trajectories) sim::append_trajectory_rows(frame, out.trajectories_csv);
+      partial.erase(it);
+      ++next;
+      progressed = true;
+    }
+    if (progressed) {
+      last_progress = Clock::now();
+    } else {
+      if (Clock::now() - last_progress > 2 * o.node.tick_timeout)
+        throw std::runtime_error("no progress at tick " + std::to_string(next) + " for " +
+                                 std::to_string(std::chrono::duration<double>(2 * o.node.tick_timeout).count()) + " s");
+      err_r->wait(std::chrono::milliseconds(5));
+    }
+  }
+  const double run_s = std::chrono::duration<double>(Clock::now() - run0).count();
+  out.metrics = metrics.finish(run_s);
+  out.metrics["backend"] = "dds";
+  out.metrics["time_mode"] = bus::to_string(o.node.time_mode);
+  out.metrics["vendor"] = bus::to_string(p.vendor());
+  out.metrics["discovery_s"] = discovery_s;
+  out.metrics["events"] = events;
+  out.links = nlohmann::json::array();
+  for (std::size_t i = 0; i < N; ++i)
+    if (!frame.drones[i].is_virtual)
+      for (auto& l : inboxes[i].stats_json()) out.links.push_back(l);
+  bus::RunControlMsg done = start;
+  done.command = bus::RunCommand::stop;
+  ctl_w->write(done);
+  return out;
+}
+
+}  // namespace swarmsim::dds

@@ -1,0 +1,43 @@
+#pragma once
+// Bus messages <-> the plain types the libraries use (doubles copied, never recomputed).
+#include "swarmsim/bus/messages.hpp"
+#include "swarmsim/core/types.hpp"
+
+namespace swarmsim::dds {
+
+inline Vec3 vec(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
+inline std::array<double, 3> arr(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+inline bus::DroneStateMsg to_msg(DroneId id, std::int64_t tick, double t, const DroneState& x, bool on_ground) {
+  bus::DroneStateMsg m;
+  m.id = id;
+  m.tick = tick;
+  m.t = t;
+  m.rho = arr(x.rho_W);
+  m.v = arr(x.v_W);
+  m.q = {x.q_WB.w(), x.q_WB.x(), x.q_WB.y(), x.q_WB.z()};
+  m.w = arr(x.w_B);
+  m.on_ground = on_ground;
+  return m;
+}
+
+inline DroneState to_state(const bus::DroneStateMsg& m) {
+  DroneState x;
+  x.rho_W = vec(m.rho);
+  x.v_W = vec(m.v);
+  x.q_WB = Quat(m.q[0], m.q[1], m.q[2], m.q[3]);
+  x.w_B = vec(m.w);
+  return x;
+}
+
+inline ErrorState to_error(const bus::ErrorStateMsg& m) {
+  ErrorState e;
+  e.id = m.id;
+  e.p_e_F = vec(m.p_e);
+  e.v_e_F = vec(m.v_e);
+  return e;
+}
+
+inline Command to_command(const bus::CommandMsg& m) { return Command{m.f, vec(m.tau)}; }
+
+}  // namespace swarmsim::dds

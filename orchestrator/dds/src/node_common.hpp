@@ -1,0 +1,72 @@
+#pragma once
+// Pieces every node uses: bounded waits that watch the stop flag, and Status publishing.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "swarmsim/bus/bus.hpp"
+#include "swarmsim/bus/discovery.hpp"
+#include "swarmsim/bus/wall_clock.hpp"
+
+namespace swarmsim::dds {
+
+using Clock = std::chrono::steady_clock;
+inline constexpr auto kPollSlice = std::chrono::milliseconds(50);
+
+// Waits until every (endpoint, count) pair is matched, the timeout passes or stop is set.
+struct MatchGoal {
+  const bus::Endpoint* endpoint;
+  int count;
+  const char* what;
+};
+inline bool wait_all_matched(const std::vector<MatchGoal>& goals, std::chrono::nanoseconds timeout,
+                             const std::atomic<bool>& stop, std::string& why) {
+  const auto deadline = Clock::now() + timeout;
+  for (const MatchGoal& g : goals) {
+    while (g.endpoint->matched() < g.count) {
+      if (stop.load()) {
+        why = "stopped";
+        return false;
+      }
+      if (Clock::now() >= deadline) {
+        why = std::string(g.what) + " matched " + std::to_string(g.endpoint->matched()) + " of " +
+              std::to_string(g.count);
+        return false;
+      }
+      bus::wait_matched({g.endpoint}, g.count, kPollSlice);
+    }
+  }
+  return true;
+}
+
+// Publishes this process's Status (transient-local, so a late orchestrator still sees it).
+class StatusPublisher {
+ public:
+  StatusPublisher(bus::Participant& p, bus::ProcessKind kind, std::int32_t id, const std::string& run_id)
+      : writer_(p.writer<bus::StatusMsg>()) {
+    msg_.kind = kind;
+    msg_.id = id;
+    msg_.run_id = run_id;
+    msg_.pid = static_cast<std::int32_t>(::getpid());
+    msg_.vendor = p.vendor();
+    msg_.participant_guid = p.guid();
+  }
+  void publish(bus::ProcessState state, const std::string& message = "") {
+    msg_.state = state;
+    msg_.message = message.substr(0, bus::kMaxStringLength);
+    msg_.stamp_wall_ns = bus::wall_clock_ns();
+    writer_->write(msg_);
+  }
+  bus::StatusMsg& msg() { return msg_; }
+  // Lets the last Status reach the orchestrator before the process exits (bounded).
+  void flush() { writer_->wait_acknowledged(std::chrono::seconds(2)); }
+
+ private:
+  std::unique_ptr<bus::Writer<bus::StatusMsg>> writer_;
+  bus::StatusMsg msg_;
+};
+
+}  // namespace swarmsim::dds

@@ -1,0 +1,130 @@
+// swarm-plant's loop: integrates every flying drone and owns sim time.
+#include <map>
+
+#include "convert.hpp"
+#include "node_common.hpp"
+#include "swarmsim/dds/nodes.hpp"
+#include "swarmsim/plant/dynamics.hpp"
+#include "swarmsim/sim/setup.hpp"
+
+namespace swarmsim::dds {
+
+int flying_count(const Scenario& s) {
+  int n = 0;
+  for (const DroneSpec& d : s.drones) n += d.kind == DroneKind::flying;
+  return n;
+}
+
+namespace {
+
+// Waits for the orchestrator's start of this run.
+bool wait_start(bus::Reader<bus::RunControlMsg>& r, const NodeOptions& o, const std::atomic<bool>& stop) {
+  const auto deadline = Clock::now() + o.discovery_timeout;
+  std::vector<bus::RunControlMsg> got;
+  while (!stop.load() && Clock::now() < deadline) {
+    r.wait(kPollSlice);
+    got.clear();
+    r.take(got);
+    for (const auto& m : got)
+      if (m.run_id == o.run_id && m.command == bus::RunCommand::start) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o, const std::atomic<bool>& stop) {
+  const int n = flying_count(s);
+  StatusPublisher status(p, bus::ProcessKind::plant, 0, o.run_id);
+  status.publish(bus::ProcessState::starting);
+  auto state_w = p.writer<bus::DroneStateMsg>();
+  auto cmd_r = p.reader<bus::CommandMsg>();
+  auto ctl_r = p.reader<bus::RunControlMsg>();
+  std::string why;
+  if (!wait_all_matched({{state_w.get(), n + 1, "DroneState writer"}, {cmd_r.get(), n, "Command reader"}},
+                        o.discovery_timeout, stop, why)) {
+    status.publish(bus::ProcessState::failed, "discovery: " + why);
+    status.flush();
+    return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
+  }
+  status.publish(bus::ProcessState::ready);
+  if (!wait_start(*ctl_r, o, stop)) {
+    status.publish(bus::ProcessState::failed, "no start from the orchestrator");
+    status.flush();
+    return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
+  }
+  status.publish(bus::ProcessState::running);
+
+  std::vector<std::size_t> flying;
+  std::vector<DroneState> x(s.drones.size());
+  for (std::size_t i = 0; i < s.drones.size(); ++i)
+    if (s.drones[i].kind == DroneKind::flying) {
+      flying.push_back(i);
+      x[i] = s.drones[i].initial;
+    }
+  std::vector<Command> last(s.drones.size());
+  std::vector<double> missing_since(s.drones.size(), -1.0);
+  std::vector<bus::CommandMsg> got;
+  std::map<DroneId, std::size_t> index;
+  for (std::size_t i : flying) index[s.drones[i].id] = i;
+  const std::int64_t K = sim::tick_count(s);
+  std::vector<bool> have(s.drones.size()), lost(s.drones.size(), false);
+  std::vector<Command> cmd(s.drones.size());
+  int rc = kNodeOk;
+
+  for (std::int64_t k = 0; k < K; ++k) {
+    const double t = sim::tick_time(s, k);
+    for (std::size_t i : flying) {
+      const bool ground = plant::resting_on_ground(x[i], last[i], s.drones[i].body);
+      state_w->write(to_msg(s.drones[i].id, k, t, x[i], ground));
+    }
+    // Lockstep: integrate only with every agent's command of tick k (or the timeout policy).
+    // An agent already lost is not waited for again (it rejoins if its commands come back).
+    std::fill(have.begin(), have.end(), false);
+    std::size_t count = 0, expected = 0;
+    for (std::size_t i : flying) expected += !lost[i];
+    const auto deadline = Clock::now() + o.tick_timeout;
+    while (count < expected && Clock::now() < deadline && !stop.load()) {
+      cmd_r->wait(kPollSlice);
+      got.clear();
+      cmd_r->take(got);
+      for (const auto& m : got) {
+        auto it = index.find(m.id);
+        if (it == index.end() || m.tick != k || have[it->second]) continue;  // not ours / not this tick
+        have[it->second] = true;
+        cmd[it->second] = to_command(m);
+        if (!lost[it->second]) ++count;
+        lost[it->second] = false;
+      }
+    }
+    if (stop.load()) {
+      rc = kNodeStopped;
+      break;
+    }
+    for (std::size_t i : flying) {
+      if (have[i]) {
+        missing_since[i] = -1.0;
+        last[i] = sim::limited(s, cmd[i]);
+      } else {  // policy: hold the last command for command_hold_s of sim time, then motors off
+        if (missing_since[i] < 0) {
+          missing_since[i] = t;
+          lost[i] = true;
+          status.publish(bus::ProcessState::running,
+                         "agent_lost id=" + std::to_string(s.drones[i].id) + " t=" + std::to_string(t) +
+                             " policy=hold_then_motors_off");
+        }
+        if (t - missing_since[i] >= o.command_hold_s) last[i] = Command{};
+        rc = kNodePeerLost;
+      }
+      x[i] = sim::plant_tick(s, i, x[i], last[i]);
+    }
+  }
+  status.msg().tick = K;
+  status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed,
+                 rc == kNodeOk ? "" : "ended with exit code " + std::to_string(rc));
+  status.flush();
+  state_w->wait_acknowledged(std::chrono::seconds(2));
+  return rc;
+}
+
+}  // namespace swarmsim::dds

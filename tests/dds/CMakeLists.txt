@@ -1,0 +1,1 @@
+swarmsim_add_test(test_dds_nodes SOURCES test_nodes_memory.cpp LIBS swarmsim_dds swarmsim_scenario LABELS dds)
