@@ -282,3 +282,35 @@ SCENARIO("A drone started on its rotating reference stays on it", "[agent][contr
     }
   }
 }
+
+SCENARIO("The agent-mode omega_d' is a backward difference over the agent's own ticks", "[agent][controller]") {
+  GIVEN("Feedforward::agent, a drone off its reference so that omega_d changes from tick to tick") {
+    ControllerConfig cfg = hover_config();
+    cfg.feedforward = Feedforward::agent;
+    Controller c(cfg);
+    DroneState x = at(Vec3(-0.3, 0.1, -1.4));
+    x.v_W = Vec3(0.2, -0.3, 0.1);
+    auto moved = [&](double t) {  // the drone drifts; only the sampled states matter here
+      DroneState y = x;
+      y.rho_W += t * x.v_W;
+      return y;
+    };
+    const double T = cfg.tick_s;
+    const ControlOutput o0 = c.update(moved(0.0), {}, 0.0);
+    const ControlOutput o1 = c.update(moved(T), {}, T);
+    DroneState bad = moved(2 * T);
+    bad.rho_W.x() = kNaN;
+    const ControlOutput o2 = c.update(bad, {}, 2 * T);
+    const ControlOutput o3 = c.update(moved(3 * T), {}, 3 * T);
+    const ControlOutput o4 = c.update(moved(4 * T), {}, 4 * T);
+    THEN("0 at the first tick, (w_d(t_k) - w_d(t_k-1))/T after, 0 again after an invalid tick") {
+      CHECK(o0.target.omega_d_dot == Vec3::Zero());
+      CHECK(o0.target.omega_d.norm() > 0.0);
+      CHECK((o1.target.omega_d_dot - (o1.target.omega_d - o0.target.omega_d) / T).norm() < 1e-15 / T);
+      CHECK(o1.target.omega_d_dot.norm() > 0.0);
+      CHECK(o2.status == Status::state_invalid);
+      CHECK(o3.target.omega_d_dot == Vec3::Zero());
+      CHECK((o4.target.omega_d_dot - (o4.target.omega_d - o3.target.omega_d) / T).norm() < 1e-15 / T);
+    }
+  }
+}
