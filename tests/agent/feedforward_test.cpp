@@ -71,7 +71,7 @@ struct Tick {
   std::array<ControlOutput, 2> out;
 };
 
-// Runs the closed loop for T seconds: the Controllers in `ff` mode drive the plant; `shadow`
+// Runs the closed loop for T seconds: Controllers configured as in sys drive the plant; `shadow`
 // controllers in the other mode see the same states. Calls probe(k, state, commands, driven tick).
 template <class Probe>
 void fly(TwoDrones& sys, double T, Feedforward shadow_mode, std::vector<Tick>& driven, std::vector<Tick>& shadow,
