@@ -1,5 +1,6 @@
 #include "scenario_validate.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -164,6 +165,25 @@ void check_pairs(const Scenario& s, const Checker& c) {
   }
 }
 
+// Every override joins two flying drones of the scenario (a virtual drone has no agent, so no
+// link). Index i counts the overrides in (from, to) order, the order scenario_to_yaml writes.
+void check_link_ids(const Scenario& s, const Checker& c) {
+  std::size_t i = 0;
+  for (const auto& [pair, cfg] : s.links.overrides) {
+    const std::string k = "links.overrides[" + std::to_string(i++) + "]";
+    for (const auto& [end, id] : {std::pair<const char*, DroneId>{"from", pair.first}, {"to", pair.second}}) {
+      const auto d = std::find_if(s.drones.begin(), s.drones.end(), [id = id](const DroneSpec& x) { return x.id == id; });
+      if (d == s.drones.end())
+        c.fail(k + "." + end, "no drone with id " + std::to_string(id) + " (link " + std::to_string(pair.first) +
+                                  " -> " + std::to_string(pair.second) + ")");
+      if (d->kind == DroneKind::virtual_drone)
+        c.fail(k + "." + end, "drone " + std::to_string(id) + " is virtual: it has no agent, so no link (link " +
+                                  std::to_string(pair.first) + " -> " + std::to_string(pair.second) + ")",
+               "drones[" + std::to_string(d - s.drones.begin()) + "].kind");
+    }
+  }
+}
+
 }  // namespace
 
 void check_scenario(const Scenario& s, const ValidationFailure& fail) {
@@ -171,6 +191,7 @@ void check_scenario(const Scenario& s, const ValidationFailure& fail) {
   check_globals(s, c);
   for (std::size_t i = 0; i < s.drones.size(); ++i) check_drone(s, i, c);
   check_pairs(s, c);
+  check_link_ids(s, c);
 }
 
 }  // namespace detail

@@ -1,0 +1,203 @@
+// `swarm sweep FILE --grid KEY=v1,v2,... --seeds N`: every grid point x seed as its own run (forked
+// children, --jobs at a time), one row per finished run in DIR/sweep.csv, DIR/summary.csv at the end.
+#include <sched.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "stop_signal.hpp"
+#include "swarmsim/scenario/load.hpp"
+#include "swarmsim/sim/results_dir.hpp"
+#include "swarmsim/sweep/sweep.hpp"
+
+namespace swarmsim::cli {
+
+namespace {
+
+struct SweepArgs {
+  std::string file;
+  std::vector<std::string> grid;
+  int seeds = 1;
+  int jobs = 0;  // 0: the cores this process may use
+  double timeout_s = 600.0;
+  std::string backend = "inproc";
+  std::string out;
+  std::string results_root = "results";
+};
+
+std::string duration_text(double s) {
+  const auto t = static_cast<long long>(s + 0.5);
+  if (t >= 3600) return std::to_string(t / 3600) + "h" + std::to_string(t % 3600 / 60) + "m";
+  if (t >= 60) return std::to_string(t / 60) + "m" + std::to_string(t % 60) + "s";
+  return std::to_string(t) + "s";
+}
+
+// A bar redrawn in place on a terminal; otherwise one line per ~10 % of the runs.
+class Progress {
+ public:
+  explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) == 1), t0_(Clock::now()) {}
+  void update(std::size_t done, std::size_t failed) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const double eta = done > 0 ? elapsed / double(done) * double(total_ - done) : 0.0;
+    const int pct = int(100.0 * double(done) / double(total_));
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int fill = int(kWidth * double(done) / double(total_));
+      std::cerr << "\r[" << std::string(fill, '#') << std::string(kWidth - fill, '.') << "] " << done << "/" << total_
+                << " " << pct << "%  ETA " << duration_text(eta) << "  failed " << failed << "   " << std::flush;
+      if (done == total_) std::cerr << "\n";
+    } else if (done == total_ || pct / 10 > last_decile_) {
+      last_decile_ = pct / 10;
+      std::cerr << "swarm sweep: " << done << "/" << total_ << " runs (" << pct << "%), " << failed << " failed, "
+                << (done == total_ ? "took " + duration_text(elapsed) : "ETA " + duration_text(eta)) << "\n";
+    }
+  }
+  void interrupted() const {
+    if (tty_) std::cerr << "\n";
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::size_t total_;
+  bool tty_;
+  Clock::time_point t0_;
+  int last_decile_ = 0;
+};
+
+int usable_cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? int(n) : 1;
+}
+
+void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  f.flush();
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+}
+
+int sweep_command(const SweepArgs& a) {
+  Scenario base;
+  try {
+    base = load_scenario_file(a.file);
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInvalidScenario;
+  }
+  const sweep::RunOne run = sweep::find_backend(a.backend);
+  if (!run) {
+    std::cerr << "swarm sweep: --backend " << a.backend << ": not available yet: the " << a.backend
+              << " backend is not built\n";
+    return kExitUsage;
+  }
+  sweep::SweepPlan plan;
+  try {
+    std::vector<sweep::Axis> axes;
+    for (const std::string& g : a.grid) axes.push_back(sweep::parse_axis(g));
+    plan = sweep::make_plan(base, std::move(axes), a.seeds);
+  } catch (const sweep::SweepError& e) {
+    std::cerr << "swarm sweep: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  const std::filesystem::path dir =
+      a.out.empty() ? std::filesystem::path(a.results_root) / sim::make_run_id(base.name + "-sweep", a.backend)
+                    : std::filesystem::path(a.out);
+  if (std::filesystem::exists(dir)) {
+    std::cerr << "swarm sweep: --out: '" << dir.string() << "' already exists (results are never overwritten)\n";
+    return kExitUsage;
+  }
+  const int jobs = a.jobs > 0 ? a.jobs : usable_cores();
+
+  std::ofstream csv;
+  try {
+    std::filesystem::create_directories(dir);
+    write_file(dir / "scenario.yaml", scenario_to_yaml(base));
+    nlohmann::json meta;
+    meta["schema"] = "swarmsim.sweep/1";
+    meta["scenario_file"] = a.file;
+    meta["backend"] = a.backend;
+    meta["base_seed"] = base.seed;
+    meta["seeds"] = a.seeds;
+    meta["jobs"] = jobs;
+    meta["timeout_s"] = a.timeout_s;
+    meta["grid"] = nlohmann::json::object();
+    for (const sweep::Axis& ax : plan.axes) meta["grid"][ax.key] = ax.values;
+    meta["runs"] = plan.runs.size();
+    write_file(dir / "sweep.json", meta.dump(2) + "\n");
+    csv.open(dir / "sweep.csv", std::ios::binary);
+    csv << sweep::csv_header(plan) << std::flush;
+    if (!csv) throw std::runtime_error("cannot write " + (dir / "sweep.csv").string());
+  } catch (const std::exception& e) {
+    std::cerr << "swarm sweep: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+
+  const std::atomic<bool>& g_stop = install_stop_signal();
+  sweep::Results results(plan.runs.size());
+  std::size_t done = 0, failed = 0, collided = 0;
+  Progress progress(plan.runs.size());
+  sweep::PoolOptions pool;
+  pool.jobs = jobs;
+  pool.timeout_s = a.timeout_s;
+  pool.stop = &g_stop;
+  bool complete = false;
+  try {
+    complete = sweep::run_sweep(plan, run, pool, [&](std::size_t i, const sweep::RunResult& r) {
+      csv << sweep::csv_row(plan, i, r) << std::flush;  // a killed sweep keeps every finished row
+      if (!csv) throw std::runtime_error("cannot write " + (dir / "sweep.csv").string());
+      results[i] = r;
+      ++done;
+      if (!r.ok) ++failed;
+      if (r.ok && r.collided()) ++collided;
+      progress.update(done, failed);
+    });
+    write_file(dir / "summary.csv", sweep::summary_csv(plan, results));
+  } catch (const std::exception& e) {
+    std::cerr << "\nswarm sweep: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  if (!complete) {
+    progress.interrupted();
+    std::cerr << "swarm sweep: interrupted after " << done << " of " << plan.runs.size()
+              << " runs; their rows are in " << (dir / "sweep.csv").string() << " (summary.csv covers them)\n";
+    return kExitInterrupted;
+  }
+  std::cout << plan.runs.size() << " runs (" << plan.points << " grid points x " << a.seeds << " seeds), " << failed
+            << " failed, " << collided << " collided\nresults: " << dir.string() << "\n";
+  return 0;
+}
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Run a scenario over a grid of parameter values and seeds");
+  cmd->add_option("file", a->file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--grid", a->grid,
+                  "KEY=v1,v2,... (repeatable; cartesian product). Keys: kp, kv, k_avoid, drones[ID].kp|kv|k_avoid, "
+                  "duration, collision_radius, and the link keys of docs/NETEM.md (delay, loss, ...)")
+      ->expected(1, -1);
+  cmd->add_option("--seeds", a->seeds, "Runs per grid point, seeds = scenario seed + 0..N-1")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none); a run past it is killed")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--backend", a->backend, "inproc, or dds (once built)")->check(CLI::IsMember({"inproc", "dds"}));
+  cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<scenario>-sweep-<run-id>");
+  cmd->add_option("--results-root", a->results_root, "Parent of the default results directory");
+  cmd->callback([a]() {
+    const int rc = sweep_command(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace swarmsim::cli

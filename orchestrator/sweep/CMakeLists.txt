@@ -1,0 +1,13 @@
+# Sweeps and margins over the inproc backend (or any RunOne): grid, key application, forked
+# worker pool, CSV, statistics, bisection. Used by `swarm sweep` and `swarm margin`.
+add_library(swarmsim_sweep
+  src/grid.cpp
+  src/keys.cpp
+  src/run_result.cpp
+  src/pool.cpp
+  src/stats.cpp
+  src/sweep.cpp
+  src/margin.cpp
+)
+target_include_directories(swarmsim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarmsim_sweep PUBLIC swarmsim_sim swarmsim_scenario swarmsim_netem nlohmann_json::nlohmann_json)

@@ -1,0 +1,114 @@
+#include "swarmsim/sweep/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmsim/sweep/stats.hpp"
+
+namespace swarmsim::sweep {
+
+namespace {
+
+std::string cell(double v) { return std::isfinite(v) ? number_text(v) : std::string(); }
+
+// RFC 4180 quoting; a newline inside a message becomes a space (one row per run).
+std::string quoted(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  std::replace(s.begin(), s.end(), '\r', ' ');
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string key_cells(const SweepPlan& plan, const std::vector<double>& values) {
+  std::string t;
+  for (std::size_t i = 0; i < plan.axes.size(); ++i) t += number_text(values[i]) + ",";
+  return t;
+}
+
+}  // namespace
+
+bool run_sweep(const SweepPlan& plan, const RunOne& run, const PoolOptions& opt, const OnDone& on_done) {
+  std::vector<Scenario> scenarios;
+  scenarios.reserve(plan.runs.size());
+  for (const RunSpec& r : plan.runs) scenarios.push_back(r.scenario);
+  return run_forked(scenarios, run, opt, on_done);
+}
+
+void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_done) {
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) on_done(i, run_here(plan.runs[i].scenario, run));
+}
+
+std::string csv_header(const SweepPlan& plan) {
+  std::string h;
+  for (const Axis& a : plan.axes) h += a.key + ",";
+  h += "seed,status,min_distance,collided,collisions";
+  for (DroneId id : plan.flying_ids)
+    for (const char* ax : {"x", "y", "z"}) h += ",rms_modified_" + std::to_string(id) + "_" + ax;
+  return h + ",max_tilt_deg,wall_time_s,error\n";
+}
+
+std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r) {
+  const RunSpec& spec = plan.runs.at(run);
+  std::vector<std::string> c;
+  for (double v : spec.values) c.push_back(number_text(v));
+  c.push_back(std::to_string(spec.seed));
+  c.push_back(r.ok ? "ok" : "failed");
+  c.push_back(r.ok ? cell(r.min_distance) : "");
+  c.push_back(r.ok ? (r.collided() ? "1" : "0") : "");
+  c.push_back(r.ok ? std::to_string(r.collisions) : "");
+  for (DroneId id : plan.flying_ids) {
+    const auto it = std::find_if(r.rms_modified.begin(), r.rms_modified.end(), [id](const DroneRms& d) { return d.id == id; });
+    const bool has = r.ok && it != r.rms_modified.end();
+    c.push_back(has ? cell(it->x) : "");
+    c.push_back(has ? cell(it->y) : "");
+    c.push_back(has ? cell(it->z) : "");
+  }
+  c.push_back(r.ok ? cell(r.max_tilt_deg) : "");
+  c.push_back(cell(r.wall_time_s));
+  c.push_back(quoted(r.ok || !r.error.empty() ? r.error : "failed"));
+  std::string row;
+  for (std::size_t i = 0; i < c.size(); ++i) row += (i ? "," : "") + c[i];
+  return row + "\n";
+}
+
+std::string summary_csv(const SweepPlan& plan, const Results& results) {
+  std::string out;
+  for (const Axis& a : plan.axes) out += a.key + ",";
+  out += "runs,failed,collided,p_collision,p_collision_lo95,p_collision_hi95,"
+         "min_distance_min,min_distance_median,min_distance_max\n";
+  const auto grid = expand_grid(plan.axes);
+  for (std::size_t p = 0; p < grid.size(); ++p) {
+    std::int64_t runs = 0, failed = 0, collided = 0;
+    std::vector<double> dmin;
+    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+      if (plan.runs[i].point != p || !results.at(i)) continue;
+      const RunResult& r = *results[i];
+      ++runs;
+      if (!r.ok) {
+        ++failed;
+        continue;
+      }
+      if (r.collided()) ++collided;
+      if (std::isfinite(r.min_distance)) dmin.push_back(r.min_distance);
+    }
+    out += key_cells(plan, grid[p]) + std::to_string(runs) + "," + std::to_string(failed) + ",";
+    const std::int64_t n = runs - failed;
+    if (n > 0) {
+      const Interval w = wilson_interval(collided, n);
+      out += std::to_string(collided) + "," + cell(double(collided) / double(n)) + "," + cell(w.lo) + "," + cell(w.hi);
+    } else {
+      out += ",,,";
+    }
+    if (!dmin.empty())
+      out += "," + cell(*std::min_element(dmin.begin(), dmin.end())) + "," + cell(median(dmin)) + "," +
+             cell(*std::max_element(dmin.begin(), dmin.end()));
+    else
+      out += ",,,";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace swarmsim::sweep
