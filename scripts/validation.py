@@ -245,8 +245,8 @@ These hold for every row below; the rows add what is specific to them.
   inside every number.
 - **An inferred start.** The "small offset in y-direction" of the single-drone step (4.2.2) is not
   given; we use 0.01 m, inferred from Table 4.1's y/x ratio (0.0057 / 0.5709), and reuse it in the
-  virtual-drone scenarios. Any y row of Tables 4.1 and 4.3 therefore agrees with x *by
-  construction* and is no independent evidence.
+  virtual-drone scenarios. Table 4.1's y row therefore agrees with its x row *by construction*,
+  and the y rows of Table 4.3, driven by the same offset, are no independent evidence either.
 - **An unspecified feedforward.** The thesis does not say how the derivatives inside (3.119) and
   (3.125) are obtained. `agent` mode uses what an agent really has, `full` an oracle; the
   section "Feedforward" below shows how much that choice moves the numbers.
