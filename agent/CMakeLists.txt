@@ -8,3 +8,8 @@ add_library(swarmsim_agent
 )
 target_include_directories(swarmsim_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_agent PUBLIC swarmsim_core)
+
+# swarm-agent: the thin process shell around the agent node (dds backend).
+add_executable(swarm_agent swarm_agent_main.cpp)
+set_target_properties(swarm_agent PROPERTIES OUTPUT_NAME swarm-agent)
+target_link_libraries(swarm_agent PRIVATE swarmsim_dds_cli)

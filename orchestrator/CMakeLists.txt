@@ -17,8 +17,14 @@ target_link_libraries(swarm PRIVATE swarmsim_scenario CLI11::CLI11)
 
 # The simulation engine (inproc backend, metrics, results) and `swarm run`.
 add_subdirectory(sim)
-target_sources(swarm PRIVATE cli/run_command.cpp)
+target_sources(swarm PRIVATE cli/run_command.cpp cli/stop_signal.cpp)
 target_link_libraries(swarm PRIVATE swarmsim_sim)
 
 # The dds backend (processes over the bus).
 add_subdirectory(dds)
+target_link_libraries(swarm PRIVATE swarmsim_dds_launch)
+
+# Sweeps and margins (grid, forked worker pool, bisection) and `swarm sweep`, `swarm margin`.
+add_subdirectory(sweep)
+target_sources(swarm PRIVATE cli/sweep_command.cpp cli/margin_command.cpp)
+target_link_libraries(swarm PRIVATE swarmsim_sweep)

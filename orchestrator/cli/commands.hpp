@@ -17,5 +17,9 @@ inline constexpr int kExitInterrupted = 130;    // SIGINT/SIGTERM: nothing was w
 void add_check_command(CLI::App& app);
 // `swarm run FILE`: run a scenario, write results/<run-id>/, print the summary.
 void add_run_command(CLI::App& app);
+// `swarm sweep FILE --grid KEY=v1,... --seeds N`: grid x seeds in forked runs -> sweep.csv, summary.csv.
+void add_sweep_command(CLI::App& app);
+// `swarm margin FILE --vary KEY`: bisection for the smallest value of KEY at which it collides.
+void add_margin_command(CLI::App& app);
 
 }  // namespace swarmsim::cli

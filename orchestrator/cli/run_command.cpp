@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "stop_signal.hpp"
+#include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/inproc.hpp"
 #include "swarmsim/sim/results.hpp"
@@ -12,8 +14,6 @@
 namespace swarmsim::cli {
 
 namespace {
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct RunArgs {
   std::string file;
@@ -25,6 +25,11 @@ struct RunArgs {
   bool fail_on_collision = false;
   bool quiet = false;
   std::int64_t seed = -1;
+  std::string vendor = "cyclone";
+  std::string time_mode = "lockstep";
+  int domain = -1;
+  bool attach = false;
+  double discovery_timeout_s = 60.0;
 };
 
 int run(const RunArgs& a) {
@@ -39,21 +44,35 @@ int run(const RunArgs& a) {
     std::cerr << e.what() << "\n";
     return kExitInvalidScenario;
   }
+  const std::string run_id = sim::make_run_id(s.name, a.backend);
   const std::filesystem::path dir =
-      a.out.empty() ? std::filesystem::path(a.results_root) / sim::make_run_id(s.name, a.backend)
-                    : std::filesystem::path(a.out);
+      a.out.empty() ? std::filesystem::path(a.results_root) / run_id : std::filesystem::path(a.out);
   if (std::filesystem::exists(dir)) {
     std::cerr << "swarm run: --out: '" << dir.string() << "' already exists (results are never overwritten)\n";
     return kExitUsage;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>& g_stop = install_stop_signal();
   sim::RunOutput out;
   try {
-    sim::InprocOptions opt;
-    opt.record_trajectories = !a.no_trajectories;
-    opt.stop = &g_stop;
-    out = sim::run_inproc(s, opt);
+    if (a.backend == "dds") {
+      dds::LaunchOptions opt;
+      opt.run_id = run_id;
+      opt.vendor = a.vendor;
+      opt.time_mode = a.time_mode == "realtime" ? bus::TimeMode::realtime : bus::TimeMode::lockstep;
+      opt.domain_id = a.domain;
+      opt.attach = a.attach;
+      opt.record_trajectories = !a.no_trajectories;
+      opt.discovery_timeout_s = a.discovery_timeout_s;
+      opt.log = [&a](const std::string& line) {
+        if (!a.quiet) std::cerr << "swarm run: " << line << "\n";
+      };
+      out = dds::run_dds(s, opt, g_stop);
+    } else {
+      sim::InprocOptions opt;
+      opt.record_trajectories = !a.no_trajectories;
+      opt.stop = &g_stop;
+      out = sim::run_inproc(s, opt);
+    }
     out.metrics["results_dir"] = dir.string();
     sim::write_results(dir, s, out);
   } catch (const sim::Interrupted&) {
@@ -74,7 +93,15 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "Run a scenario and write results/<run-id>/");
   cmd->add_option("file", a->file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--backend", a->backend, "inproc (all in one process) or dds (processes over DDS)")
-      ->check(CLI::IsMember({"inproc"}));
+      ->check(CLI::IsMember({"inproc", "dds"}));
+  cmd->add_option("--vendor", a->vendor, "dds: fast | cyclone | mixed (agents alternate vendors)")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}));
+  cmd->add_option("--time", a->time_mode, "dds: lockstep (plant owns sim time) | realtime (wall clock, 200 Hz)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  cmd->add_option("--domain", a->domain, "dds: DDS domain id (default 200 + pid % 30; tests use 100..199)")->check(CLI::Range(1, 230));
+  cmd->add_flag("--attach", a->attach, "dds: do not spawn agents; wait for agents started by hand");
+  cmd->add_option("--discovery-timeout", a->discovery_timeout_s, "dds: seconds to wait for every process")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<run-id>");
   cmd->add_option("--results-root", a->results_root, "Parent of results/<run-id> when --out is not given");
   cmd->add_option("--feedforward", a->feedforward, "Override the scenario's feedforward: agent | full")

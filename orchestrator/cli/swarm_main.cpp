@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   swarmsim::cli::add_check_command(app);
   swarmsim::cli::add_run_command(app);
+  swarmsim::cli::add_sweep_command(app);
+  swarmsim::cli::add_margin_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

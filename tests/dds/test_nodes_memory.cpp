@@ -19,7 +19,7 @@ sim::RunOutput run_threads(const Scenario& s, const std::string& partition) {
   cfg.vendor = bus::Vendor::memory;
   cfg.domain_id = 150;
   cfg.partition = partition;
-  cfg.max_participants = static_cast<int>(s.drones.size()) + 2;
+  cfg.max_participants = dds::bus_capacity(s);
   dds::NodeOptions opt;
   opt.run_id = partition;
   opt.discovery_timeout = std::chrono::seconds(20);

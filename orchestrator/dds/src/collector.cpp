@@ -184,9 +184,20 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     if (progressed) {
       last_progress = Clock::now();
     } else {
-      if (Clock::now() - last_progress > 2 * o.node.tick_timeout)
+      if (Clock::now() - last_progress > 2 * o.node.tick_timeout) {
+        std::string missing;
+        auto it = partial.find(next);
+        for (std::size_t i = 0; i < N; ++i) {
+          if (s.drones[i].kind != DroneKind::flying) continue;
+          const std::string d = std::to_string(s.drones[i].id);
+          if (it == partial.end() || !it->second.state[i]) missing += " state " + d;
+          if (it == partial.end() || !it->second.error[i]) missing += " error " + d;
+          if (it == partial.end() || !it->second.command[i]) missing += " command " + d;
+        }
         throw std::runtime_error("no progress at tick " + std::to_string(next) + " for " +
-                                 std::to_string(std::chrono::duration<double>(2 * o.node.tick_timeout).count()) + " s");
+                                 std::to_string(std::chrono::duration<double>(2 * o.node.tick_timeout).count()) +
+                                 " s; missing:" + missing);
+      }
       err_r->wait(std::chrono::milliseconds(5));
     }
   }

@@ -58,4 +58,9 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
 // reader and a writer of one participant as matched).
 int flying_count(const Scenario& s);
 
+// BusConfig::max_participants of every participant of a run: the N + 2 processes and a margin, so
+// Cyclone's automatic participant index (0..max-1 on loopback) finds a free slot even while a
+// previous run's sockets are still closing, and a late or restarted agent can join.
+inline int bus_capacity(const Scenario& s) { return static_cast<int>(s.drones.size()) + 2 + 6; }
+
 }  // namespace swarmsim::dds

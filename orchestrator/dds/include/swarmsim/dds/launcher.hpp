@@ -1,0 +1,37 @@
+#pragma once
+// `swarm run --backend dds`: spawns swarm-plant and one swarm-agent per flying drone as child
+// processes (or attaches to agents started by hand), runs the collector, supervises the children,
+// and tears everything down on exit, on a child's death and on SIGINT/SIGTERM: no orphans.
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "swarmsim/bus/messages.hpp"
+#include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/inproc.hpp"
+
+namespace swarmsim::dds {
+
+struct LaunchOptions {
+  std::string run_id;                    // also the DDS partition's suffix
+  std::string vendor = "cyclone";        // fast | cyclone | mixed (plant cyclone, agents alternate, collector fast)
+  bus::TimeMode time_mode = bus::TimeMode::lockstep;
+  int domain_id = -1;                    // -1: 200 + pid % 30 (tests use 100..199)
+  bool attach = false;                   // agents are started by hand: spawn only the plant
+  bool record_trajectories = true;
+  double discovery_timeout_s = 60.0;
+  std::string plant_exe, agent_exe;      // default: the build's, or $SWARMSIM_BIN_DIR/swarm-{plant,agent}
+  std::function<void(const std::string&)> log;
+};
+
+// The partition and domain a run uses (printed for --attach).
+std::string partition_of(const std::string& run_id);
+int domain_of(const LaunchOptions& o);
+
+// The command that starts agent `id` by hand for an --attach run.
+std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id);
+
+// Throws std::runtime_error (a child died, discovery timed out, ...) or sim::Interrupted.
+sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::atomic<bool>& stop);
+
+}  // namespace swarmsim::dds

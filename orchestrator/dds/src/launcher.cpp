@@ -1,0 +1,220 @@
+#include "swarmsim/dds/launcher.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include "swarmsim/bus/bus.hpp"
+#include "swarmsim/dds/nodes.hpp"
+#include "swarmsim/scenario/load.hpp"
+
+namespace swarmsim::dds {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string exe(const std::string& given, const char* env_name, const char* built) {
+  if (!given.empty()) return given;
+  if (const char* dir = std::getenv("SWARMSIM_BIN_DIR")) return std::string(dir) + "/" + env_name;
+  return built;
+}
+
+struct Child {
+  pid_t pid = -1;
+  std::string name;
+  bool reaped = false;
+  int status = 0;
+};
+
+std::string describe(const Child& c) {
+  if (WIFEXITED(c.status)) return c.name + " (pid " + std::to_string(c.pid) + ") exited with code " + std::to_string(WEXITSTATUS(c.status));
+  if (WIFSIGNALED(c.status))
+    return c.name + " (pid " + std::to_string(c.pid) + ") killed by signal " + strsignal(WTERMSIG(c.status));
+  return c.name + " (pid " + std::to_string(c.pid) + ") ended";
+}
+
+// Owns the children: every exit path ends them (SIGTERM, then SIGKILL) and reaps them.
+class Children {
+ public:
+  ~Children() { terminate(std::chrono::seconds(3)); }
+  void spawn(const std::string& name, std::vector<std::string> argv) {
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+      ::execv(args[0], args.data());
+      std::fprintf(stderr, "swarm: cannot start %s: %s\n", args[0], std::strerror(errno));
+      ::_exit(127);
+    }
+    children_.push_back({pid, name});
+  }
+  // Reaps what has ended; returns the first child that ended badly (non-zero or signal), if any.
+  const Child* poll() {
+    for (Child& c : children_) {
+      if (c.reaped) continue;
+      if (::waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.reaped = true;
+    }
+    for (const Child& c : children_)
+      if (c.reaped && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) return &c;
+    return nullptr;
+  }
+  // Waits up to `grace` for every child to end by itself; true if all did.
+  bool wait_all(std::chrono::nanoseconds grace) {
+    const auto deadline = Clock::now() + grace;
+    for (;;) {
+      poll();
+      bool all = true;
+      for (const Child& c : children_) all = all && c.reaped;
+      if (all) return true;
+      if (Clock::now() >= deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  void terminate(std::chrono::nanoseconds grace) {
+    for (const Child& c : children_)
+      if (!c.reaped) ::kill(c.pid, SIGTERM);
+    if (wait_all(grace)) return;
+    for (const Child& c : children_)
+      if (!c.reaped) ::kill(c.pid, SIGKILL);
+    wait_all(std::chrono::seconds(5));
+  }
+  const std::vector<Child>& all() const { return children_; }
+
+ private:
+  std::vector<Child> children_;
+};
+
+// The scenario as run, in a file the children read; removed with the run.
+class ScenarioFile {
+ public:
+  ScenarioFile(const Scenario& s, const std::string& run_id)
+      : path_(fs::temp_directory_path() / ("swarmsim-" + run_id + ".yaml")) {
+    std::ofstream f(path_);
+    f << scenario_to_yaml(s);
+    if (!f) throw std::runtime_error("cannot write " + path_.string());
+  }
+  ~ScenarioFile() {
+    std::error_code ec;
+    fs::remove(path_, ec);
+  }
+  std::string path() const { return path_.string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::vector<std::string> node_args(const std::string& exe_path, const LaunchOptions& o, const std::string& file,
+                                   const std::string& vendor) {
+  return {exe_path,
+          "--scenario", file,
+          "--vendor", vendor,
+          "--domain", std::to_string(domain_of(o)),
+          "--partition", partition_of(o.run_id),
+          "--run-id", o.run_id,
+          "--time", bus::to_string(o.time_mode),
+          "--discovery-timeout", std::to_string(o.discovery_timeout_s),
+          "--die-with-parent"};
+}
+
+}  // namespace
+
+std::string partition_of(const std::string& run_id) { return "swarmsim." + run_id; }
+
+int domain_of(const LaunchOptions& o) { return o.domain_id > 0 ? o.domain_id : 200 + static_cast<int>(::getpid() % 30); }
+
+std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id) {
+  std::string cmd = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE) + " --id " + std::to_string(id);
+  auto args = node_args("", o, scenario_file, o.vendor == "fast" ? "fast" : "cyclone");
+  for (std::size_t i = 1; i + 1 < args.size(); i += 2) cmd += " " + args[i] + " " + args[i + 1];
+  return cmd;
+}
+
+sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::atomic<bool>& stop) {
+  if (s.feedforward == Feedforward::full)
+    throw std::runtime_error("feedforward: full needs every drone's true state: only the inproc backend has it");
+  if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
+    throw std::runtime_error("--vendor: '" + o.vendor + "' is not one of fast, cyclone, mixed");
+  auto log = [&](const std::string& l) {
+    if (o.log) o.log(l);
+  };
+  const ScenarioFile file(s, o.run_id);
+  const std::string plant = exe(o.plant_exe, "swarm-plant", SWARMSIM_PLANT_EXE);
+  const std::string agent = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE);
+  for (const std::string& e : {plant, agent})
+    if (::access(e.c_str(), X_OK) != 0) throw std::runtime_error("cannot execute " + e + " (set SWARMSIM_BIN_DIR)");
+  auto vendor_of = [&](std::size_t k) -> std::string {
+    if (o.vendor != "mixed") return o.vendor;
+    return k % 2 == 0 ? "fast" : "cyclone";
+  };
+  Children children;
+  children.spawn("swarm-plant", node_args(plant, o, file.path(), o.vendor == "mixed" ? "cyclone" : o.vendor));
+  std::size_t k = 0;
+  for (const DroneSpec& d : s.drones) {
+    if (d.kind != DroneKind::flying) continue;
+    if (o.attach) {
+      log("waiting for agent " + std::to_string(d.id) + ": " + agent_command(o, file.path(), d.id));
+      continue;
+    }
+    auto args = node_args(agent, o, file.path(), vendor_of(k++));
+    args.insert(args.begin() + 1, {"--id", std::to_string(d.id)});
+    children.spawn("swarm-agent " + std::to_string(d.id), args);
+  }
+  bus::BusConfig cfg;
+  cfg.vendor = bus::parse_vendor(o.vendor == "mixed" ? "fast" : o.vendor);
+  cfg.domain_id = domain_of(o);
+  cfg.partition = partition_of(o.run_id);
+  cfg.max_participants = bus_capacity(s);
+  cfg.qos = bus::QosProfile::lockstep();
+  auto participant = bus::make_participant(cfg);
+  CollectorOptions co;
+  co.node.run_id = o.run_id;
+  co.node.time_mode = o.time_mode;
+  co.node.discovery_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(o.discovery_timeout_s * 1e9));
+  co.record_trajectories = o.record_trajectories;
+  co.log = o.log;
+  std::string death;
+  co.peers_alive = [&] {
+    if (const Child* c = children.poll()) {
+      death = describe(*c);
+      log(death);
+      return false;
+    }
+    return true;
+  };
+  sim::RunOutput out;
+  try {
+    out = run_collector(s, *participant, co, stop);
+  } catch (const std::runtime_error& e) {
+    children.terminate(std::chrono::seconds(3));
+    if (!death.empty() && std::string(e.what()).find(death) == std::string::npos)
+      throw std::runtime_error(std::string(e.what()) + ": " + death);
+    throw;
+  }
+  // The nodes end by themselves after the last tick; give them a bounded grace.
+  const bool clean = children.wait_all(std::chrono::seconds(10));
+  if (!clean) children.terminate(std::chrono::seconds(3));
+  nlohmann::json exits = nlohmann::json::array();
+  for (const Child& c : children.all())
+    exits.push_back({{"process", c.name}, {"pid", c.pid}, {"exit", describe(c)},
+                     {"ok", c.reaped && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0}});
+  out.metrics["processes"] = exits;
+  out.metrics["domain_id"] = domain_of(o);
+  out.metrics["partition"] = partition_of(o.run_id);
+  out.metrics["vendor"] = o.vendor;
+  return out;
+}
+
+}  // namespace swarmsim::dds

@@ -1,0 +1,61 @@
+#include "swarmsim/dds/node_cli.hpp"
+
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <stdexcept>
+
+#include "swarmsim/scenario/load.hpp"
+
+namespace swarmsim::dds {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+}  // namespace
+
+void add_node_options(CLI::App& app, NodeArgs& a) {
+  app.add_option("--scenario", a.scenario_file, "Scenario file (as run)")->required()->check(CLI::ExistingFile);
+  app.add_option("--vendor", a.vendor, "DDS vendor: fast | cyclone | memory")->check(CLI::IsMember({"fast", "cyclone", "memory"}));
+  app.add_option("--domain", a.domain_id, "DDS domain id (1..230)")->required()->check(CLI::Range(1, 230));
+  app.add_option("--partition", a.partition, "DDS partition of the run")->required();
+  app.add_option("--run-id", a.run_id, "Run id (RunControl/Status)")->required();
+  app.add_option("--time", a.time_mode, "lockstep | realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--network", a.network, "loopback (this host) | system (every interface, multicast discovery)")
+      ->check(CLI::IsMember({"loopback", "system"}));
+  app.add_option("--discovery-timeout", a.discovery_timeout_s, "Seconds to wait for every peer")->check(CLI::PositiveNumber);
+  app.add_option("--tick-timeout", a.tick_timeout_s, "Lockstep: seconds to wait for one tick's data")->check(CLI::PositiveNumber);
+  app.add_flag("--die-with-parent", a.die_with_parent, "Exit when the parent process dies (set by the orchestrator)");
+}
+
+NodeSetup make_node_setup(const NodeArgs& a) {
+  NodeSetup st;
+  st.scenario = load_scenario_file(a.scenario_file);
+  bus::BusConfig cfg;
+  cfg.vendor = bus::parse_vendor(a.vendor);
+  cfg.domain_id = a.domain_id;
+  cfg.partition = a.partition;
+  cfg.max_participants = bus_capacity(st.scenario);
+  cfg.network = a.network == "system" ? bus::Network::system : bus::Network::loopback;
+  cfg.qos = bus::QosProfile::lockstep();
+  st.participant = bus::make_participant(cfg);
+  st.options.run_id = a.run_id;
+  st.options.time_mode = a.time_mode == "realtime" ? bus::TimeMode::realtime : bus::TimeMode::lockstep;
+  st.options.discovery_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(a.discovery_timeout_s * 1e9));
+  st.options.tick_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(a.tick_timeout_s * 1e9));
+  return st;
+}
+
+const std::atomic<bool>& install_stop_signals(bool die_with_parent) {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGPIPE, SIG_IGN);
+  if (die_with_parent) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() == 1) g_stop.store(true);  // the parent died before prctl
+  }
+  return g_stop;
+}
+
+}  // namespace swarmsim::dds

@@ -1,0 +1,20 @@
+// swarm-plant: integrates every flying drone of a run and owns its sim time (dds backend).
+#include <iostream>
+
+#include "swarmsim/dds/node_cli.hpp"
+#include "swarmsim/scenario/yaml_reader.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-plant: the dynamics of every drone of a swarmsim run, on DDS"};
+  swarmsim::dds::NodeArgs a;
+  swarmsim::dds::add_node_options(app, a);
+  CLI11_PARSE(app, argc, argv);
+  const auto& stop = swarmsim::dds::install_stop_signals(a.die_with_parent);
+  try {
+    auto st = swarmsim::dds::make_node_setup(a);
+    return swarmsim::dds::run_plant_node(st.scenario, *st.participant, st.options, stop);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm-plant: " << e.what() << "\n";
+    return swarmsim::dds::kNodeFailed;
+  }
+}
