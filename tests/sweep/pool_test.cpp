@@ -53,6 +53,7 @@ RunResult synthetic(const Scenario& s) {
   RunResult r;
   r.ok = true;
   r.min_distance = delay + 0.001 * double(s.seed);
+  r.min_distance_t = 0.1 * double(s.seed);
   r.collisions = delay > 0.15 ? 2 : 0;
   r.rms_modified = {{1, delay, double(s.seed), 0.5}, {2, 0.25, 0.125, delay}};
   r.max_tilt_deg = 10.0 * delay;
@@ -103,6 +104,7 @@ SCENARIO("children that abort, segfault, throw or hang give failed rows; the res
       CHECK(r.ok);
       CHECK(row[2] == "ok");
       CHECK(r.min_distance == spec.values[0] + 0.001 * double(spec.seed));  // the bits survive the pipe
+      CHECK(r.min_distance_t == 0.1 * double(spec.seed));
       CHECK(r.collided() == (spec.values[0] > 0.15));
       CHECK(r.rms_modified == synthetic(spec.scenario).rms_modified);
     }
@@ -174,7 +176,19 @@ SCENARIO("forked rows equal the rows of the same runs made sequentially in this 
         CHECK(forked[i] == sequential[i]);
       }
       CHECK(cells(sequential[0])[4] != cells(sequential[7])[4]);  // min_distance of two different points
-      CHECK(cells(sequential[4])[7] != cells(sequential[5])[7]);  // rms_modified_1_x of two seeds, k_avoid > 0
+      CHECK(cells(sequential[4])[8] != cells(sequential[5])[8]);  // rms_modified_1_x of two seeds, k_avoid > 0
     }
   }
+}
+
+TEST_CASE("sweep.csv columns: keys, seed, status, figures, per-drone (4.15) per axis, error", "[sweep]") {
+  const SweepPlan plan = make_plan(sweep_test::short_tcp_crossing(1.0), {{"k_avoid", {0.5}}, {"loss", {0.1}}}, 1);
+  CHECK(csv_header(plan) ==
+        "k_avoid,loss,seed,status,min_distance,min_distance_t,collided,collisions,"
+        "rms_modified_1_x,rms_modified_1_y,rms_modified_1_z,rms_modified_2_x,rms_modified_2_y,rms_modified_2_z,"
+        "max_tilt_deg,wall_time_s,error\n");
+  RunResult failed;
+  failed.error = "signal SIGSEGV (Segmentation fault)";
+  failed.wall_time_s = 0.5;
+  CHECK(csv_row(plan, 0, failed) == "0.5,0.1,1,failed,,,,,,,,,,,,0.5,signal SIGSEGV (Segmentation fault)\n");
 }

@@ -22,7 +22,7 @@ TEST_CASE("Wilson 95 % interval", "[sweep]") {
   SECTION("n of n mirrors 0 of n") {
     const Interval a = wilson_interval(0, 7), b = wilson_interval(7, 7);
     CHECK(b.lo == Approx(1.0 - a.hi).epsilon(1e-12));
-    CHECK(b.hi == Approx(1.0).epsilon(1e-12));
+    CHECK(b.hi == 1.0);
   }
   SECTION("the interval holds p and shrinks like 1 / sqrt(n)") {
     const Interval w100 = wilson_interval(50, 100), w10000 = wilson_interval(5000, 10000);

@@ -27,7 +27,10 @@ std::mutex& registry_mutex() {
 
 RunResult result_from_metrics(const json& m) {
   RunResult r;
-  if (m.contains("min_distance") && m["min_distance"].is_object()) r.min_distance = m["min_distance"]["value"].get<double>();
+  if (m.contains("min_distance") && m["min_distance"].is_object()) {
+    r.min_distance = m["min_distance"]["value"].get<double>();
+    r.min_distance_t = m["min_distance"]["t"].get<double>();
+  }
   r.collisions = static_cast<std::int64_t>(m.at("collisions").size());
   for (const json& d : m.at("drones")) {
     const json& q = d.at("rms_modified");
@@ -62,6 +65,7 @@ std::string encode(const RunResult& r) {
   j["ok"] = r.ok;
   j["error"] = r.error;
   j["min_distance"] = number_or_null(r.min_distance);
+  j["min_distance_t"] = number_or_null(r.min_distance_t);
   j["collisions"] = r.collisions;
   json rms = json::array();
   for (const DroneRms& d : r.rms_modified)
@@ -79,6 +83,7 @@ RunResult decode(std::string_view line) {
     r.ok = j.at("ok").get<bool>();
     r.error = j.at("error").get<std::string>();
     r.min_distance = number_of(j.at("min_distance"));
+    r.min_distance_t = number_of(j.at("min_distance_t"));
     r.collisions = j.at("collisions").get<std::int64_t>();
     for (const json& d : j.at("rms_modified"))
       r.rms_modified.push_back({d.at(0).get<DroneId>(), number_of(d.at(1)), number_of(d.at(2)), number_of(d.at(3))});

@@ -13,7 +13,8 @@ Interval wilson_interval(std::int64_t k, std::int64_t n, double z) {
   const double z2 = z * z;
   const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
   const double half = z / (1.0 + z2 / nn) * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // The ends are exact for k = 0 and k = n (where centre - half = 0 and centre + half = 1).
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double median(std::vector<double> v) {

@@ -43,7 +43,7 @@ void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_d
 std::string csv_header(const SweepPlan& plan) {
   std::string h;
   for (const Axis& a : plan.axes) h += a.key + ",";
-  h += "seed,status,min_distance,collided,collisions";
+  h += "seed,status,min_distance,min_distance_t,collided,collisions";
   for (DroneId id : plan.flying_ids)
     for (const char* ax : {"x", "y", "z"}) h += ",rms_modified_" + std::to_string(id) + "_" + ax;
   return h + ",max_tilt_deg,wall_time_s,error\n";
@@ -56,6 +56,7 @@ std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r) 
   c.push_back(std::to_string(spec.seed));
   c.push_back(r.ok ? "ok" : "failed");
   c.push_back(r.ok ? cell(r.min_distance) : "");
+  c.push_back(r.ok ? cell(r.min_distance_t) : "");
   c.push_back(r.ok ? (r.collided() ? "1" : "0") : "");
   c.push_back(r.ok ? std::to_string(r.collisions) : "");
   for (DroneId id : plan.flying_ids) {

@@ -24,6 +24,7 @@ struct RunResult {
   bool ok = false;
   std::string error;  // why it failed: "signal SIGSEGV (...)", "exception: ...", "timeout after 600 s"
   double min_distance = std::numeric_limits<double>::quiet_NaN();  // min d_ij over pairs and ticks [m]; NaN: one drone
+  double min_distance_t = std::numeric_limits<double>::quiet_NaN(); // when it occurred [s]
   std::int64_t collisions = 0;        // collision episodes (d_ij < 2 r)
   std::vector<DroneRms> rms_modified; // per flying drone, scenario order
   double max_tilt_deg = 0.0;          // over all flying drones

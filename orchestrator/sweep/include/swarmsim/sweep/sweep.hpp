@@ -19,7 +19,7 @@ bool run_sweep(const SweepPlan& plan, const RunOne& run, const PoolOptions& opt,
 // The same runs one after the other in this process (run_here), in plan order.
 void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_done);
 
-// sweep.csv: swept keys, seed, status, min_distance, collided, collisions,
+// sweep.csv: swept keys, seed, status, min_distance, min_distance_t, collided, collisions,
 // rms_modified_<id>_<axis> per flying drone and axis, max_tilt_deg, wall_time_s, error.
 std::string csv_header(const SweepPlan& plan);
 std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r);  // ends in '\n'

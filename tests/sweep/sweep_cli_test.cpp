@@ -1,0 +1,146 @@
+// `swarm sweep` and `swarm margin` as processes: exit codes, files, SIGINT keeps finished rows.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSwarm = std::string(SWARMSIM_BINARY_DIR) + "/orchestrator/swarm";
+const std::string kCrossing = std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/stress/crossing-tcp-k5-0.5.yaml";
+
+struct Proc {
+  int status = -1;
+  std::string err, out;
+};
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("swarmsim-sweep-cli-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Starts `swarm ARGS...` with stdout/stderr in files; returns its pid.
+pid_t start(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(out.c_str(), "w", stdout);
+    std::freopen(err.c_str(), "w", stderr);
+    std::vector<char*> argv{const_cast<char*>(kSwarm.c_str())};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kSwarm.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+Proc run(const std::vector<std::string>& args) {
+  const fs::path tmp = fresh_dir("io");
+  fs::create_directories(tmp);
+  const pid_t pid = start(args, tmp / "out", tmp / "err");
+  Proc p;
+  ::waitpid(pid, &p.status, 0);
+  p.out = slurp(tmp / "out");
+  p.err = slurp(tmp / "err");
+  fs::remove_all(tmp);
+  return p;
+}
+
+int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+
+std::size_t lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST_CASE("swarm sweep writes one row per run, a summary and refuses bad input", "[sweep]") {
+  const fs::path dir = fresh_dir("ok");
+  const Proc p = run({"sweep", kCrossing, "--grid", "delay=0,0.25", "--grid", "k_avoid=0.5", "--seeds", "3",
+                      "--jobs", "2", "--out", dir.string()});
+  INFO(p.err);
+  REQUIRE(exit_code(p.status) == 0);
+  CHECK_THAT(p.out, Contains("6 runs (2 grid points x 3 seeds), 0 failed"));
+  CHECK(lines(slurp(dir / "sweep.csv")) == 1 + 6);
+  CHECK(lines(slurp(dir / "summary.csv")) == 1 + 2);
+  CHECK(fs::exists(dir / "scenario.yaml"));
+  CHECK(fs::exists(dir / "sweep.json"));
+  SECTION("an existing --out, an unknown key, a bad value, the dds backend: exit 3, one line naming it") {
+    const Proc again = run({"sweep", kCrossing, "--out", dir.string()});
+    CHECK(exit_code(again.status) == 3);
+    CHECK_THAT(again.err, Contains("already exists"));
+    const Proc key = run({"sweep", kCrossing, "--grid", "dleay=0.1", "--out", (dir / "x").string()});
+    CHECK(exit_code(key.status) == 3);
+    CHECK_THAT(key.err, Contains("swarm sweep: dleay: unknown sweep key"));
+    CHECK(lines(key.err) == 1);
+    const Proc val = run({"sweep", kCrossing, "--grid", "loss=0.5,1.5", "--out", (dir / "x").string()});
+    CHECK(exit_code(val.status) == 3);
+    CHECK_THAT(val.err, Contains("loss: value 1.5 is invalid"));
+    const Proc dds = run({"sweep", kCrossing, "--backend", "dds", "--out", (dir / "x").string()});
+    CHECK(exit_code(dds.status) == 3);
+    CHECK_THAT(dds.err, Contains("not available yet: the dds backend is not built"));
+    CHECK_FALSE(fs::exists(dir / "x"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("SIGINT stops a sweep: exit 130, finished rows kept whole, no child left", "[sweep]") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);  // orphaned run processes would come to us
+  const fs::path dir = fresh_dir("int");
+  const fs::path tmp = fresh_dir("int-io");
+  fs::create_directories(tmp);
+  const pid_t pid = start({"sweep", kCrossing, "--grid", "delay=0,0.05,0.1,0.15,0.2,0.25,0.3,0.35,0.4,0.45",
+                           "--seeds", "100", "--jobs", "2", "--out", dir.string()},
+                          tmp / "out", tmp / "err");
+  const auto t0 = std::chrono::steady_clock::now();
+  while (lines(slurp(dir / "sweep.csv")) < 4 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  INFO(slurp(tmp / "err"));
+  CHECK(exit_code(status) == 130);
+  const std::string csv = slurp(dir / "sweep.csv");
+  CHECK(lines(csv) >= 4);
+  CHECK(lines(csv) < 1 + 1000);
+  CHECK(csv.back() == '\n');  // whole rows only
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  while (std::getline(in, line)) CHECK(std::count(line.begin(), line.end(), ',') == columns);
+  CHECK_THAT(slurp(tmp / "err"), Contains("interrupted after"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  errno = 0;
+  CHECK((::waitpid(-1, nullptr, WNOHANG) == -1 && errno == ECHILD));
+  fs::remove_all(dir);
+  fs::remove_all(tmp);
+}
+
+TEST_CASE("swarm margin prints per-seed brackets and the any-seed margin", "[sweep]") {
+  const std::string ideal = std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/crossing-k5-0.5.yaml";
+  const Proc p = run({"margin", ideal, "--vary", "delay", "--lo", "0", "--hi", "0.4", "--tol", "0.01", "--jobs", "2"});
+  INFO(p.err);
+  REQUIRE(exit_code(p.status) == 0);
+  CHECK_THAT(p.out, Contains("seed 1") && Contains("any seed: collides from delay = "));
+  const Proc bad = run({"margin", ideal, "--vary", "kp"});
+  CHECK(exit_code(bad.status) == 3);
+  CHECK_THAT(bad.err, Contains("give --lo and --hi"));
+}
