@@ -5,6 +5,7 @@
 
 #include "convert.hpp"
 #include "node_common.hpp"
+#include "realtime.hpp"
 #include "swarmsim/dds/nodes.hpp"
 #include "swarmsim/sim/inbox.hpp"
 #include "swarmsim/sim/setup.hpp"
@@ -23,6 +24,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   auto err_r = p.reader<bus::ErrorStateMsg>();
   auto err_w = p.writer<bus::ErrorStateMsg>();
   auto cmd_w = p.writer<bus::CommandMsg>();
+  auto ctl_r = p.reader<bus::RunControlMsg>();
   std::string why;
   if (!wait_all_matched({{state_r.get(), 1, "DroneState reader"},
                          {err_r.get(), n, "ErrorState reader"},
@@ -43,6 +45,16 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
       senders.push_back(j);
       inbox.preroll(s.drones[j].id, sim::resting_error_state(s, j));
     }
+  if (o.time_mode == bus::TimeMode::realtime) {
+    const auto start = wait_run_command(*ctl_r, o, bus::RunCommand::start, o.discovery_timeout, stop);
+    if (!start) {
+      status.publish(bus::ProcessState::failed, "no start from the orchestrator");
+      status.flush();
+      return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
+    }
+    return agent_realtime_loop(s, me, senders, *start, ctl, inbox, *state_r, *err_r, *err_w, *cmd_w, *ctl_r, o,
+                               status, stop);
+  }
   std::map<std::int64_t, std::map<DroneId, ErrorState>> pending;  // error states by tick, then sender
   std::set<DroneId> lost;  // neighbours that missed a tick: not waited for again until they are back
   std::vector<bus::DroneStateMsg> states;

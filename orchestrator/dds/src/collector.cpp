@@ -7,6 +7,7 @@
 
 #include "convert.hpp"
 #include "node_common.hpp"
+#include "realtime.hpp"
 #include "swarmsim/dds/nodes.hpp"
 #include "swarmsim/sim/inbox.hpp"
 #include "swarmsim/sim/metrics.hpp"
@@ -85,7 +86,8 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   start.run_id = o.node.run_id;
   start.command = bus::RunCommand::start;
   start.time_mode = o.node.time_mode;
-  start.t0_wall_ns = bus::wall_clock_ns();
+  // Real time: sim time 0 a little ahead, so every process starts its clock at the same instant.
+  start.t0_wall_ns = bus::wall_clock_ns() + (o.node.time_mode == bus::TimeMode::realtime ? 500'000'000 : 0);
   start.duration_s = s.duration_s;
   start.n_drones = static_cast<std::int32_t>(N);
   start.seed = s.seed;
@@ -93,6 +95,10 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   const double discovery_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   log("all " + std::to_string(expected.size()) + " processes ready after " + std::to_string(discovery_s) + " s");
   const auto run0 = Clock::now();
+  if (o.node.time_mode == bus::TimeMode::realtime) {
+    RealtimeInputs in{*state_r, *err_r, *cmd_r, *status_r, *ctl_w, start, discovery_s, events};
+    return collect_realtime(s, o, in, check_alive, stop);
+  }
 
   // 2. Gather tick by tick.
   std::map<DroneId, std::size_t> index;

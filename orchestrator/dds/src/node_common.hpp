@@ -4,12 +4,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/bus/discovery.hpp"
 #include "swarmsim/bus/wall_clock.hpp"
+#include "swarmsim/dds/nodes.hpp"
 
 namespace swarmsim::dds {
 
@@ -68,5 +70,10 @@ class StatusPublisher {
   std::unique_ptr<bus::Writer<bus::StatusMsg>> writer_;
   bus::StatusMsg msg_;
 };
+
+// The orchestrator's RunControl `command` for this run (transient-local: a late reader gets it).
+std::optional<bus::RunControlMsg> wait_run_command(bus::Reader<bus::RunControlMsg>& r, const NodeOptions& o,
+                                                   bus::RunCommand command, std::chrono::nanoseconds timeout,
+                                                   const std::atomic<bool>& stop);
 
 }  // namespace swarmsim::dds

@@ -1,8 +1,10 @@
 // swarm-plant's loop: integrates every flying drone and owns sim time.
 #include <map>
+#include <optional>
 
 #include "convert.hpp"
 #include "node_common.hpp"
+#include "realtime.hpp"
 #include "swarmsim/dds/nodes.hpp"
 #include "swarmsim/plant/dynamics.hpp"
 #include "swarmsim/sim/setup.hpp"
@@ -17,21 +19,22 @@ int flying_count(const Scenario& s) {
 
 namespace {
 
-// Waits for the orchestrator's start of this run.
-bool wait_start(bus::Reader<bus::RunControlMsg>& r, const NodeOptions& o, const std::atomic<bool>& stop) {
-  const auto deadline = Clock::now() + o.discovery_timeout;
+}  // namespace
+
+std::optional<bus::RunControlMsg> wait_run_command(bus::Reader<bus::RunControlMsg>& r, const NodeOptions& o,
+                                                   bus::RunCommand command, std::chrono::nanoseconds timeout,
+                                                   const std::atomic<bool>& stop) {
+  const auto deadline = Clock::now() + timeout;
   std::vector<bus::RunControlMsg> got;
   while (!stop.load() && Clock::now() < deadline) {
-    r.wait(kPollSlice);
     got.clear();
     r.take(got);
     for (const auto& m : got)
-      if (m.run_id == o.run_id && m.command == bus::RunCommand::start) return true;
+      if (m.run_id == o.run_id && m.command == command) return m;
+    r.wait(kPollSlice);
   }
-  return false;
+  return std::nullopt;
 }
-
-}  // namespace
 
 int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o, const std::atomic<bool>& stop) {
   const int n = flying_count(s);
@@ -48,12 +51,14 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
     return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
   }
   status.publish(bus::ProcessState::ready);
-  if (!wait_start(*ctl_r, o, stop)) {
+  const auto start = wait_run_command(*ctl_r, o, bus::RunCommand::start, o.discovery_timeout, stop);
+  if (!start) {
     status.publish(bus::ProcessState::failed, "no start from the orchestrator");
     status.flush();
     return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
   }
   status.publish(bus::ProcessState::running);
+  if (o.time_mode == bus::TimeMode::realtime) return plant_realtime_loop(s, o, *start, *state_w, *cmd_r, status, stop);
 
   std::vector<std::size_t> flying;
   std::vector<DroneState> x(s.drones.size());

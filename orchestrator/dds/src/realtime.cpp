@@ -1,0 +1,350 @@
+#include "realtime.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "convert.hpp"
+#include "swarmsim/plant/dynamics.hpp"
+#include "swarmsim/sim/metrics.hpp"
+#include "swarmsim/sim/setup.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
+
+namespace swarmsim::dds {
+
+bool sleep_until_wall(std::int64_t wall_ns, const std::atomic<bool>& stop) {
+  const std::int64_t slice = 50'000'000;  // wake at least every 50 ms to see stop
+  for (;;) {
+    if (stop.load()) return false;
+    const std::int64_t now = bus::wall_clock_ns();
+    if (now >= wall_ns) return true;
+    const std::int64_t target = std::min(wall_ns, now + slice);
+    timespec ts{static_cast<time_t>(target / 1'000'000'000), static_cast<long>(target % 1'000'000'000)};
+    ::clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &ts, nullptr);
+  }
+}
+
+Percentiles percentiles(std::vector<double>& v) {
+  Percentiles p;
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  p.median = v[v.size() / 2];
+  p.p99 = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size()))) - 1)];
+  p.max = v.back();
+  return p;
+}
+
+int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunControlMsg& start,
+                        bus::Writer<bus::DroneStateMsg>& state_w, bus::Reader<bus::CommandMsg>& cmd_r,
+                        StatusPublisher& status, const std::atomic<bool>& stop) {
+  const std::int64_t K = sim::tick_count(s);
+  const std::int64_t tick_ns = static_cast<std::int64_t>(std::llround(1e9 * sim::tick_s(s)));
+  std::vector<std::size_t> flying;
+  std::map<DroneId, std::size_t> index;
+  std::vector<DroneState> x(s.drones.size());
+  for (std::size_t i = 0; i < s.drones.size(); ++i)
+    if (s.drones[i].kind == DroneKind::flying) {
+      flying.push_back(i);
+      index[s.drones[i].id] = i;
+      x[i] = s.drones[i].initial;
+    }
+  std::vector<Command> applied(s.drones.size());
+  std::vector<std::int64_t> newest_tick(s.drones.size(), -1);
+  std::vector<Command> newest(s.drones.size());
+  std::vector<double> missing_since(s.drones.size(), -1.0);
+  std::uint64_t command_misses = 0, late_wakeups = 0;
+  std::vector<bus::CommandMsg> got;
+  for (std::int64_t k = 0; k < K; ++k) {
+    if (!sleep_until_wall(start.t0_wall_ns + k * tick_ns, stop)) return kNodeStopped;
+    if (bus::wall_clock_ns() - (start.t0_wall_ns + k * tick_ns) > tick_ns) ++late_wakeups;
+    const double t = sim::tick_time(s, k);
+    if (k > 0) {  // integrate [t_{k-1}, t_k] with the newest command received by now
+      got.clear();
+      cmd_r.take(got);
+      for (const auto& m : got) {
+        auto it = index.find(m.id);
+        if (it == index.end() || m.tick <= newest_tick[it->second] || m.tick > k - 1) continue;
+        newest_tick[it->second] = m.tick;
+        newest[it->second] = to_command(m);
+      }
+      for (std::size_t i : flying) {
+        if (newest_tick[i] == k - 1) {
+          applied[i] = sim::limited(s, newest[i]);
+          missing_since[i] = -1.0;
+        } else {
+          ++command_misses;
+          if (newest_tick[i] >= 0) applied[i] = sim::limited(s, newest[i]);  // the newest one held
+          if (missing_since[i] < 0) missing_since[i] = t;
+          if (t - missing_since[i] >= o.command_hold_s) applied[i] = Command{};  // motors off
+        }
+        x[i] = sim::plant_tick(s, i, x[i], applied[i]);
+      }
+    }
+    for (std::size_t i : flying)
+      state_w.write(to_msg(s.drones[i].id, k, t, x[i], plant::resting_on_ground(x[i], applied[i], s.drones[i].body)));
+  }
+  status.msg().tick = K;
+  status.msg().deadline_misses = command_misses;
+  status.publish(bus::ProcessState::done, "command_misses=" + std::to_string(command_misses) +
+                                              " late_wakeups=" + std::to_string(late_wakeups));
+  status.flush();
+  state_w.wait_acknowledged(std::chrono::seconds(2));
+  return kNodeOk;
+}
+
+int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std::size_t>& senders,
+                        const bus::RunControlMsg& start, agent::Controller& ctl, sim::Inbox& inbox,
+                        bus::Reader<bus::DroneStateMsg>& state_r, bus::Reader<bus::ErrorStateMsg>& err_r,
+                        bus::Writer<bus::ErrorStateMsg>& err_w, bus::Writer<bus::CommandMsg>& cmd_w,
+                        bus::Reader<bus::RunControlMsg>& ctl_r, const NodeOptions& o, StatusPublisher& status,
+                        const std::atomic<bool>& stop) {
+  const DroneId id = s.drones[me].id;
+  const std::int64_t K = sim::tick_count(s);
+  const std::int64_t tick_ns = static_cast<std::int64_t>(std::llround(1e9 * sim::tick_s(s)));
+  const std::int64_t end_wall = start.t0_wall_ns + K * tick_ns + 2'000'000'000;  // plant done + 2 s
+  std::map<DroneId, std::int64_t> last_seq;
+  for (std::size_t j : senders) last_seq[s.drones[j].id] = -1;
+  std::vector<bus::DroneStateMsg> states;
+  std::vector<bus::ErrorStateMsg> errs;
+  std::vector<bus::RunControlMsg> ctl_msgs;
+  std::vector<double> age_us;  // age of each neighbour sample when this agent first used it
+  age_us.reserve(static_cast<std::size_t>(K) * senders.size());
+  std::int64_t last_k = -1, skipped = 0, late = 0, ticks = 0;
+  double now_prev = 0.0;
+  int rc = kNodeOk;
+  while (last_k < K - 1) {
+    if (stop.load()) {
+      rc = kNodeStopped;
+      break;
+    }
+    ctl_msgs.clear();
+    ctl_r.take(ctl_msgs);
+    bool stopped = false;
+    for (const auto& m : ctl_msgs) stopped = stopped || (m.run_id == o.run_id && m.command == bus::RunCommand::stop);
+    if (stopped || bus::wall_clock_ns() > end_wall) break;
+    states.clear();
+    state_r.take(states);
+    const bus::DroneStateMsg* newest = nullptr;
+    for (const auto& m : states)
+      if (m.id == id && m.tick > last_k && (!newest || m.tick > newest->tick)) newest = &m;
+    if (!newest) {
+      state_r.wait(std::chrono::milliseconds(20));
+      continue;
+    }
+    const std::int64_t k = newest->tick;
+    if (last_k >= 0) skipped += k - last_k - 1;  // states this agent had no time for
+    last_k = k;
+    ++ticks;
+    const DroneState x = to_state(*newest);
+    const double t = sim::tick_time(s, k);
+    const ErrorState e = ctl.error_state(x, t);
+    bus::ErrorStateMsg em;
+    em.id = id;
+    em.seq = k;
+    em.t_send = t;
+    em.p_e = arr(e.p_e_F);
+    em.v_e = arr(e.v_e_F);
+    em.stamp_wall_ns = bus::wall_clock_ns();
+    err_w.write(em);
+    errs.clear();
+    err_r.take(errs);
+    const std::int64_t now_wall = bus::wall_clock_ns();
+    for (const auto& m : errs) {
+      auto it = last_seq.find(m.id);
+      if (it == last_seq.end() || m.seq <= it->second) continue;  // own, unknown, or stale
+      age_us.push_back(1e-3 * static_cast<double>(now_wall - m.stamp_wall_ns));
+      it->second = m.seq;
+      inbox.deliver(m.id, to_error(m), m.seq, m.t_send);
+    }
+    // The link models run in wall time since t0: a sample is readable once its modelled delay has passed.
+    const double now_sim = std::max(now_prev, 1e-9 * static_cast<double>(now_wall - start.t0_wall_ns));
+    now_prev = now_sim;
+    const agent::ControlOutput c = ctl.update(x, inbox.read(now_sim), t);
+    bus::CommandMsg cm;
+    cm.id = id;
+    cm.tick = k;
+    cm.f = c.command.f_N;
+    cm.tau = arr(c.command.tau_B);
+    cm.status = static_cast<std::int32_t>(c.status);
+    cm.stamp_wall_ns = bus::wall_clock_ns();
+    cmd_w.write(cm);
+    if (cm.stamp_wall_ns > start.t0_wall_ns + (k + 1) * tick_ns) ++late;  // after the plant integrated
+  }
+  const Percentiles lat = percentiles(age_us);
+  char msg[200];
+  std::snprintf(msg, sizeof msg, "ticks=%lld skipped=%lld late=%lld age_us_median=%.1f age_us_p99=%.1f age_us_max=%.1f",
+                static_cast<long long>(ticks), static_cast<long long>(skipped), static_cast<long long>(late), lat.median,
+                lat.p99, lat.max);
+  status.msg().tick = last_k;
+  status.msg().deadline_misses = static_cast<std::uint64_t>(skipped + late);
+  status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed, msg);
+  status.flush();
+  cmd_w.wait_acknowledged(std::chrono::seconds(1));
+  return rc;
+}
+
+namespace {
+// "a=1 b=2.5" -> {"a": 1, "b": 2.5}
+nlohmann::json parse_pairs(const std::string& text) {
+  nlohmann::json j = nlohmann::json::object();
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find(' ', pos), text.size());
+    const std::string kv = text.substr(pos, end - pos);
+    const std::size_t eq = kv.find('=');
+    if (eq != std::string::npos) {
+      try {
+        j[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+      } catch (const std::exception&) {
+        j[kv.substr(0, eq)] = kv.substr(eq + 1);
+      }
+    }
+    pos = end + 1;
+  }
+  return j;
+}
+}  // namespace
+
+sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, RealtimeInputs& in,
+                                const std::function<void()>& check_alive, const std::atomic<bool>& stop) {
+  const std::size_t N = s.drones.size();
+  const std::int64_t K = sim::tick_count(s);
+  const std::int64_t tick_ns = static_cast<std::int64_t>(std::llround(1e9 * sim::tick_s(s)));
+  std::map<DroneId, std::size_t> index;
+  for (std::size_t i = 0; i < N; ++i) index[s.drones[i].id] = i;
+  std::vector<std::vector<std::optional<bus::DroneStateMsg>>> states(static_cast<std::size_t>(K), std::vector<std::optional<bus::DroneStateMsg>>(N));
+  std::vector<std::map<std::int64_t, bus::CommandMsg>> commands(N);
+  std::vector<std::map<std::int64_t, bus::ErrorStateMsg>> errors(N);
+  std::vector<double> err_latency_us, cmd_latency_us;
+  nlohmann::json agents = nlohmann::json::array(), plant_report;
+  std::size_t done = 0;
+  const std::size_t expected_done = 1 + static_cast<std::size_t>(flying_count(s));
+  const std::int64_t give_up = in.start.t0_wall_ns + K * tick_ns + 10'000'000'000;
+  std::vector<bus::DroneStateMsg> st;
+  std::vector<bus::ErrorStateMsg> er;
+  std::vector<bus::CommandMsg> cm;
+  std::vector<bus::StatusMsg> ss;
+  while (done < expected_done) {
+    check_alive();
+    if (stop.load()) throw sim::Interrupted();
+    if (bus::wall_clock_ns() > give_up) throw std::runtime_error("real-time run did not finish 10 s after its end");
+    st.clear();
+    er.clear();
+    cm.clear();
+    ss.clear();
+    in.state_r.take(st);
+    in.err_r.take(er);
+    in.cmd_r.take(cm);
+    in.status_r.take(ss);
+    const std::int64_t now = bus::wall_clock_ns();
+    for (const auto& m : st) {
+      auto it = index.find(m.id);
+      if (it != index.end() && m.tick >= 0 && m.tick < K) states[static_cast<std::size_t>(m.tick)][it->second] = m;
+    }
+    for (const auto& m : er) {
+      auto it = index.find(m.id);
+      if (it == index.end()) continue;
+      err_latency_us.push_back(1e-3 * static_cast<double>(now - m.stamp_wall_ns));
+      errors[it->second][m.seq] = m;
+    }
+    for (const auto& m : cm) {
+      auto it = index.find(m.id);
+      if (it == index.end()) continue;
+      cmd_latency_us.push_back(1e-3 * static_cast<double>(now - m.stamp_wall_ns));
+      commands[it->second][m.tick] = m;
+    }
+    for (const auto& m : ss) {
+      if (m.run_id != o.node.run_id) continue;
+      if (m.state == bus::ProcessState::failed)
+        throw std::runtime_error(std::string(bus::to_string(m.kind)) + " " + std::to_string(m.id) + " failed: " + m.message);
+      if (m.state != bus::ProcessState::done) continue;
+      ++done;
+      nlohmann::json r = parse_pairs(m.message);
+      r["deadline_misses"] = m.deadline_misses;
+      if (m.kind == bus::ProcessKind::plant) {
+        plant_report = r;
+      } else {
+        r["id"] = m.id;
+        agents.push_back(r);
+      }
+    }
+    in.err_r.wait(std::chrono::milliseconds(20));  // wakes as error states arrive: their latency is one hop
+  }
+  const double run_s = 1e-9 * static_cast<double>(bus::wall_clock_ns() - in.start.t0_wall_ns);
+  bus::RunControlMsg stop_msg = in.start;
+  stop_msg.command = bus::RunCommand::stop;
+  in.ctl_w.write(stop_msg);
+
+  // Frames: the plant's states; each agent's command and error state of that tick, or its newest earlier one.
+  sim::MetricsAccumulator metrics(s);
+  sim::RunOutput out;
+  if (o.record_trajectories) out.trajectories_csv = sim::trajectory_csv_header();
+  sim::TickFrame frame;
+  for (std::size_t i = 0; i < N; ++i) {
+    sim::DroneTick d;
+    d.id = s.drones[i].id;
+    d.is_virtual = s.drones[i].kind == DroneKind::virtual_drone;
+    d.e.id = d.id;
+    frame.drones.push_back(d);
+  }
+  std::int64_t frames_missing = 0;
+  for (std::int64_t k = 0; k < K; ++k) {
+    const double t = sim::tick_time(s, k);
+    bool complete = true;
+    for (std::size_t i = 0; i < N; ++i) {
+      sim::DroneTick& d = frame.drones[i];
+      if (d.is_virtual) {
+        d.x = sim::virtual_drone_state(s, s.drones[i], t);
+        continue;
+      }
+      const auto& sk = states[static_cast<std::size_t>(k)][i];
+      if (!sk) {
+        complete = false;
+        break;
+      }
+      d.x = to_state(*sk);
+      auto c = commands[i].upper_bound(k);
+      if (c != commands[i].begin()) {
+        --c;
+        d.u = sim::limited(s, to_command(c->second));
+        d.status = static_cast<agent::Status>(c->second.status);
+      }
+      auto e = errors[i].upper_bound(k);
+      if (e != errors[i].begin()) d.e = to_error(std::prev(e)->second);
+    }
+    if (!complete) {
+      ++frames_missing;
+      continue;
+    }
+    frame.k = k;
+    frame.t = t;
+    metrics.add(frame);
+    if (o.record_trajectories) sim::append_trajectory_rows(frame, out.trajectories_csv);
+  }
+  out.metrics = metrics.finish(run_s);
+  out.metrics["backend"] = "dds";
+  out.metrics["time_mode"] = "realtime";
+  out.metrics["discovery_s"] = in.discovery_s;
+  out.metrics["events"] = in.events;
+  const Percentiles le = percentiles(err_latency_us), lc = percentiles(cmd_latency_us);
+  double misses = plant_report.value("command_misses", 0.0);
+  const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));
+  out.metrics["realtime"] = {
+      {"plant", plant_report},
+      {"agents", agents},
+      {"frames_missing", frames_missing},
+      {"command_deadline_miss_fraction", slots > 0 ? misses / slots : 0.0},
+      {"holds_rate", slots > 0 && misses / slots < 0.01},
+      {"one_hop_latency_us",
+       {{"error_state", {{"median", le.median}, {"p99", le.p99}, {"max", le.max}}},
+        {"command", {{"median", lc.median}, {"p99", lc.p99}, {"max", lc.max}}}}}};
+  out.links = nlohmann::json::array();  // the agents' link statistics stay with the agents in real time
+  return out;
+}
+
+}  // namespace swarmsim::dds
