@@ -186,8 +186,10 @@ ControlOutput Controller::update(const DroneState& x, std::span<const NeighbourV
   out.target.omega_r = d.ref.omega_r_B;
   out.target.omega_r_dot = d.ref.omega_r_dot_B;
   out.target.R_d = d.R_d;
-  out.target.omega_d = d.omega_d;
-  if (cfg_.feedforward == Feedforward::full) {
+  out.target.omega_d = cfg_.feedforward == Feedforward::none ? Vec3::Zero() : d.omega_d;
+  if (cfg_.feedforward == Feedforward::none) {
+    // ablation: no rate feedforward at all
+  } else if (cfg_.feedforward == Feedforward::full) {
     out.target.omega_d_dot = omega_d_dot_full(x, nbrs, t, rates, d.f);
   } else if (have_prev_omega_d_ && t > prev_t_) {
     out.target.omega_d_dot = (d.omega_d - prev_omega_d_) / (t - prev_t_);

@@ -38,6 +38,7 @@ int run(const RunArgs& a) {
     s = load_scenario_file(a.file);
     if (a.seed >= 0) s.seed = static_cast<std::uint64_t>(a.seed);
     if (a.feedforward == "full") s.feedforward = Feedforward::full;
+    if (a.feedforward == "none") s.feedforward = Feedforward::none;
     if (a.feedforward == "agent") s.feedforward = Feedforward::agent;
     validate_scenario(s);
   } catch (const ScenarioError& e) {
@@ -104,8 +105,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<run-id>");
   cmd->add_option("--results-root", a->results_root, "Parent of results/<run-id> when --out is not given");
-  cmd->add_option("--feedforward", a->feedforward, "Override the scenario's feedforward: agent | full")
-      ->check(CLI::IsMember({"agent", "full"}));
+  cmd->add_option("--feedforward", a->feedforward, "Override the scenario's feedforward: agent | full | none (ablation)")
+      ->check(CLI::IsMember({"agent", "full", "none"}));
   cmd->add_option("--seed", a->seed, "Override the scenario's seed")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-trajectories", a->no_trajectories, "Do not write trajectories.csv");
   cmd->add_flag("--fail-on-collision", a->fail_on_collision, "Exit 4 if any pair came closer than 2 r");

@@ -83,8 +83,8 @@ class Parser {
     s.collision_radius_m = number(root, "collision_radius", s.collision_radius_m);
     s.seed = std::uint64_t(root.integer("seed", std::int64_t(s.seed), 0));
     note(root, "seed");
-    s.feedforward = root.choice("feedforward", {"agent", "full"}, std::string("agent")) == "full"
-                        ? Feedforward::full
+    const std::string ff = root.choice("feedforward", {"agent", "full", "none"}, std::string("agent"));
+    s.feedforward = ff == "full" ? Feedforward::full : ff == "none" ? Feedforward::none
                         : Feedforward::agent;
     note(root, "feedforward");
     if (root.has("actuator_limits")) s.limits = read_limits(section(root, "actuator_limits"));
@@ -378,7 +378,8 @@ std::string scenario_to_yaml(const Scenario& s) {
   os << "plant_rate: " << format_number(s.plant_rate_hz) << "  # [Hz]\n";
   os << "collision_radius: " << format_number(s.collision_radius_m) << "  # [m]\n";
   os << "seed: " << s.seed << "\n";
-  os << "feedforward: " << (s.feedforward == Feedforward::full ? "full" : "agent") << "\n";
+  os << "feedforward: "
+     << (s.feedforward == Feedforward::full ? "full" : s.feedforward == Feedforward::none ? "none" : "agent") << "\n";
   if (s.limits.enabled)
     os << "actuator_limits: {f_min: " << format_number(s.limits.f_min_N) << ", f_max: "
        << format_number(s.limits.f_max_N) << ", tau_max: " << format_number(s.limits.tau_max_Nm)

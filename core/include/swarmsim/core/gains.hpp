@@ -21,7 +21,8 @@ struct AttitudeGains {
 
 // How an agent gets d/dt u_ie (for omega_d (3.119)) and d/dt omega_d (for tau (3.125)).
 // agent: what one agent really has (own state, received p_je/v_je, own ticks);
-// full: full-information oracle, only the inproc backend can compute it.
-enum class Feedforward { agent, full };
+// full: full-information oracle, only the inproc backend can compute it;
+// none: w_d = w_d' = 0 (an ablation: what the feedforward of (3.125) is worth).
+enum class Feedforward { agent, full, none };
 
 }  // namespace swarmsim
