@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "swarmsim/dds/launcher.hpp"
+#include "swarmsim/sim/results_dir.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/results_dir.hpp"
@@ -87,6 +89,20 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   if (!f) throw std::runtime_error("cannot write " + p.string());
 }
 
+// The dds backend for sweeps: each run is a whole lockstep dds run (its own partition; the domain
+// from the child's pid), so its row equals the inproc row of the same point and seed.
+void register_dds_backend() {
+  sweep::register_backend("dds", [](const Scenario& s) {
+    static const std::atomic<bool> never{false};
+    dds::LaunchOptions o;
+    o.run_id = sim::make_run_id(s.name, "dds") + "-s" + std::to_string(s.seed);
+    o.record_trajectories = false;
+    sweep::RunResult r = sweep::result_from_metrics(dds::run_dds(s, o, never).metrics);
+    r.ok = true;
+    return r;
+  });
+}
+
 int sweep_command(const SweepArgs& a) {
   Scenario base;
   try {
@@ -95,6 +111,7 @@ int sweep_command(const SweepArgs& a) {
     std::cerr << e.what() << "\n";
     return kExitInvalidScenario;
   }
+  register_dds_backend();
   const sweep::RunOne run = sweep::find_backend(a.backend);
   if (!run) {
     std::cerr << "swarm sweep: --backend " << a.backend << ": not available yet: the " << a.backend
@@ -191,7 +208,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::PositiveNumber);
   cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none); a run past it is killed")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--backend", a->backend, "inproc, or dds (once built)")->check(CLI::IsMember({"inproc", "dds"}));
+  cmd->add_option("--backend", a->backend, "inproc, or dds (each run a lockstep dds run: slow, equal to inproc)")->check(CLI::IsMember({"inproc", "dds"}));
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<scenario>-sweep-<run-id>");
   cmd->add_option("--results-root", a->results_root, "Parent of the default results directory");
   cmd->callback([a]() {

@@ -82,7 +82,7 @@ TEST_CASE("swarm sweep writes one row per run, a summary and refuses bad input",
   CHECK(lines(slurp(dir / "summary.csv")) == 1 + 2);
   CHECK(fs::exists(dir / "scenario.yaml"));
   CHECK(fs::exists(dir / "sweep.json"));
-  SECTION("an existing --out, an unknown key, a bad value, the dds backend: exit 3, one line naming it") {
+  SECTION("an existing --out, an unknown key, a bad value: exit 3, one line naming it") {
     const Proc again = run({"sweep", kCrossing, "--out", dir.string()});
     CHECK(exit_code(again.status) == 3);
     CHECK_THAT(again.err, Contains("already exists"));
@@ -93,12 +93,44 @@ TEST_CASE("swarm sweep writes one row per run, a summary and refuses bad input",
     const Proc val = run({"sweep", kCrossing, "--grid", "loss=0.5,1.5", "--out", (dir / "x").string()});
     CHECK(exit_code(val.status) == 3);
     CHECK_THAT(val.err, Contains("loss: value 1.5 is invalid"));
-    const Proc dds = run({"sweep", kCrossing, "--backend", "dds", "--out", (dir / "x").string()});
-    CHECK(exit_code(dds.status) == 3);
-    CHECK_THAT(dds.err, Contains("not available yet: the dds backend is not built"));
     CHECK_FALSE(fs::exists(dir / "x"));
   }
   fs::remove_all(dir);
+}
+
+TEST_CASE("a dds sweep gives the rows of the inproc sweep (lockstep equals inproc)", "[sweep][dds]") {
+  const fs::path a = fresh_dir("dds-a"), b = fresh_dir("dds-b");
+  const std::vector<std::string> grid{"--grid", "duration=1", "--grid", "k_avoid=0,0.5", "--seeds", "1", "--jobs", "1"};
+  auto args = [&](const char* backend, const fs::path& out) {
+    std::vector<std::string> v{"sweep", kCrossing, "--backend", backend, "--out", out.string()};
+    v.insert(v.end(), grid.begin(), grid.end());
+    return v;
+  };
+  const Proc in = run(args("inproc", a));
+  const Proc dd = run(args("dds", b));
+  INFO(dd.err);
+  REQUIRE(exit_code(in.status) == 0);
+  REQUIRE(exit_code(dd.status) == 0);
+  // Every column but wall_time_s agrees.
+  auto strip = [](const std::string& csv) {
+    std::istringstream is(csv);
+    std::string line, out, header;
+    std::getline(is, header);
+    std::vector<std::string> names;
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+    while (std::getline(is, line)) {
+      std::stringstream ls(line);
+      std::size_t i = 0;
+      for (std::string c; std::getline(ls, c, ','); ++i)
+        if (i < names.size() && names[i] != "wall_time_s") out += c + ",";
+      out += "\n";
+    }
+    return out;
+  };
+  CHECK(strip(slurp(b / "sweep.csv")) == strip(slurp(a / "sweep.csv")));
+  fs::remove_all(a);
+  fs::remove_all(b);
 }
 
 TEST_CASE("SIGINT stops a sweep: exit 130, finished rows kept whole, no child left", "[sweep]") {
