@@ -1,5 +1,7 @@
 // swarm-agent --id N: one drone's controller (dds backend). Can be started by hand on another
 // host against `swarm run --backend dds --attach` (same scenario file, domain and partition).
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include "swarmsim/dds/node_cli.hpp"
@@ -14,7 +16,19 @@ int main(int argc, char** argv) {
   const auto& stop = swarmsim::dds::install_stop_signals(a.die_with_parent);
   try {
     auto st = swarmsim::dds::make_node_setup(a);
-    return swarmsim::dds::run_agent_node(st.scenario, id, *st.participant, st.options, stop);
+    nlohmann::json links;
+    const int rc = swarmsim::dds::run_agent_node(st.scenario, id, *st.participant, st.options, stop, &links);
+    if (!a.stats_dir.empty()) {
+      const std::string path = a.stats_dir + "/links-" + std::to_string(id) + ".json";
+      std::ofstream f(path + ".tmp");
+      f << links.dump() << "\n";
+      f.close();
+      if (!f || std::rename((path + ".tmp").c_str(), path.c_str()) != 0) {
+        std::cerr << "swarm-agent " << id << ": cannot write " << path << "\n";
+        return swarmsim::dds::kNodeFailed;
+      }
+    }
+    return rc;
   } catch (const std::exception& e) {
     std::cerr << "swarm-agent " << id << ": " << e.what() << "\n";
     return swarmsim::dds::kNodeFailed;

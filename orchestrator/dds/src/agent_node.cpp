@@ -13,7 +13,7 @@
 namespace swarmsim::dds {
 
 int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const NodeOptions& o,
-                   const std::atomic<bool>& stop) {
+                   const std::atomic<bool>& stop, nlohmann::json* links) {
   const std::size_t me = sim::drone_index(s, id);
   if (s.drones[me].kind != DroneKind::flying)
     throw std::invalid_argument("drone " + std::to_string(id) + " is virtual: it has no agent");
@@ -21,8 +21,8 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   StatusPublisher status(p, bus::ProcessKind::agent, id, o.run_id);
   status.publish(bus::ProcessState::starting);
   auto state_r = p.reader<bus::DroneStateMsg>();
-  auto err_r = p.reader<bus::ErrorStateMsg>();
-  auto err_w = p.writer<bus::ErrorStateMsg>();
+  auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.time_mode));
+  auto err_w = p.writer<bus::ErrorStateMsg>(error_state_qos(s, o.time_mode));
   auto cmd_w = p.writer<bus::CommandMsg>();
   auto ctl_r = p.reader<bus::RunControlMsg>();
   std::string why;
@@ -52,8 +52,10 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
       status.flush();
       return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
     }
-    return agent_realtime_loop(s, me, senders, *start, ctl, inbox, *state_r, *err_r, *err_w, *cmd_w, *ctl_r, o,
-                               status, stop);
+    const int rc = agent_realtime_loop(s, me, senders, *start, ctl, inbox, *state_r, *err_r, *err_w, *cmd_w,
+                                       *ctl_r, o, status, stop);
+    if (links) *links = inbox.stats_json();
+    return rc;
   }
   std::map<std::int64_t, std::map<DroneId, ErrorState>> pending;  // error states by tick, then sender
   std::set<DroneId> lost;  // neighbours that missed a tick: not waited for again until they are back
@@ -134,6 +136,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     cm.stamp_wall_ns = bus::wall_clock_ns();
     cmd_w->write(cm);
   }
+  if (links) *links = inbox.stats_json();
   status.msg().tick = K;
   status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed,
                  rc == kNodeOk ? "" : "ended with exit code " + std::to_string(rc));

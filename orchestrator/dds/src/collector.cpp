@@ -44,7 +44,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   auto status_r = p.reader<bus::StatusMsg>();
   auto ctl_w = p.writer<bus::RunControlMsg>();
   auto state_r = p.reader<bus::DroneStateMsg>();
-  auto err_r = p.reader<bus::ErrorStateMsg>();
+  auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.node.time_mode));
   auto cmd_r = p.reader<bus::CommandMsg>();
 
   // 1. Synchronised start: every node ready (its own endpoints matched) and ours matched.

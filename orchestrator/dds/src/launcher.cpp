@@ -116,6 +116,34 @@ class ScenarioFile {
   fs::path path_;
 };
 
+// A scratch directory for the agents' link statistics (real time); removed with the run.
+class StatsDir {
+ public:
+  explicit StatsDir(const std::string& run_id) : path_(fs::temp_directory_path() / ("swarmsim-" + run_id + "-links")) {
+    fs::create_directories(path_);
+  }
+  ~StatsDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string path() const { return path_.string(); }
+  // Every agent's links-<id>.json, concatenated in drone order.
+  nlohmann::json merged(const Scenario& s) const {
+    nlohmann::json all = nlohmann::json::array();
+    for (const DroneSpec& d : s.drones) {
+      std::ifstream f(path_ / ("links-" + std::to_string(d.id) + ".json"));
+      if (!f) continue;
+      nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
+      if (j.is_array())
+        for (auto& l : j) all.push_back(l);
+    }
+    return all;
+  }
+
+ private:
+  fs::path path_;
+};
+
 std::vector<std::string> node_args(const std::string& exe_path, const LaunchOptions& o, const std::string& file,
                                    const std::string& vendor) {
   return {exe_path,
@@ -159,6 +187,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
     if (o.vendor != "mixed") return o.vendor;
     return k % 2 == 0 ? "fast" : "cyclone";
   };
+  const StatsDir stats(o.run_id);
   Children children;
   children.spawn("swarm-plant", node_args(plant, o, file.path(), o.vendor == "mixed" ? "cyclone" : o.vendor));
   std::size_t k = 0;
@@ -169,7 +198,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
       continue;
     }
     auto args = node_args(agent, o, file.path(), vendor_of(k++));
-    args.insert(args.begin() + 1, {"--id", std::to_string(d.id)});
+    args.insert(args.begin() + 1, {"--id", std::to_string(d.id), "--stats-dir", stats.path()});
     children.spawn("swarm-agent " + std::to_string(d.id), args);
   }
   bus::BusConfig cfg;
@@ -211,6 +240,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
     exits.push_back({{"process", c.name}, {"pid", c.pid}, {"exit", describe(c)},
                      {"ok", c.reaped && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0}});
   out.metrics["processes"] = exits;
+  if (o.time_mode == bus::TimeMode::realtime) out.links = stats.merged(s);  // lockstep: replayed, identical
   out.metrics["domain_id"] = domain_of(o);
   out.metrics["partition"] = partition_of(o.run_id);
   out.metrics["vendor"] = o.vendor;

@@ -26,6 +26,7 @@ void add_node_options(CLI::App& app, NodeArgs& a) {
       ->check(CLI::IsMember({"loopback", "system"}));
   app.add_option("--discovery-timeout", a.discovery_timeout_s, "Seconds to wait for every peer")->check(CLI::PositiveNumber);
   app.add_option("--tick-timeout", a.tick_timeout_s, "Lockstep: seconds to wait for one tick's data")->check(CLI::PositiveNumber);
+  app.add_option("--stats-dir", a.stats_dir, "Agent: write links-<id>.json into this directory at the end");
   app.add_flag("--die-with-parent", a.die_with_parent, "Exit when the parent process dies (set by the orchestrator)");
 }
 

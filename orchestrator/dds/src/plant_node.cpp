@@ -17,6 +17,13 @@ int flying_count(const Scenario& s) {
   return n;
 }
 
+bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode) {
+  if (mode == bus::TimeMode::lockstep) return bus::QosProfile::lockstep();
+  const netem::LinkConfig& l = s.links.default_link;
+  if (l.preset != "ideal" && l.mode == netem::Mode::best_effort) return bus::QosProfile::udp_like();
+  return bus::QosProfile::tcp_like();
+}
+
 namespace {
 
 }  // namespace

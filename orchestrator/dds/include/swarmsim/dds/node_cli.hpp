@@ -19,6 +19,7 @@ struct NodeArgs {
   std::string time_mode = "lockstep";
   std::string network = "loopback";
   bool die_with_parent = false;
+  std::string stats_dir;  // agent: write links-<id>.json (its incoming links' statistics) here at the end
   double discovery_timeout_s = 60.0;
   double tick_timeout_s = 10.0;
 };

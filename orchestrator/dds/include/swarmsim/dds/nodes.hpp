@@ -12,6 +12,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/inproc.hpp"
@@ -38,9 +40,10 @@ inline constexpr int kNodeStopped = 130;      // stop flag (SIGINT/SIGTERM)
 // swarm-plant: integrates every flying drone, owns sim time.
 int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o, const std::atomic<bool>& stop);
 
-// swarm-agent --id ID: drone ID's controller.
+// swarm-agent --id ID: drone ID's controller. `links` (optional) receives the statistics of its
+// incoming links (links.json entries) when the run ends.
 int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const NodeOptions& o,
-                   const std::atomic<bool>& stop);
+                   const std::atomic<bool>& stop, nlohmann::json* links = nullptr);
 
 // The orchestrator's side: waits until every node is ready, starts the run, gathers what the
 // metrics need from the bus and returns the same RunOutput as run_inproc. `peers_alive` is polled
@@ -57,6 +60,12 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
 // Counts of remote endpoints each node waits for (self-matches included: every vendor counts a
 // reader and a writer of one participant as matched).
 int flying_count(const Scenario& s);
+
+// QoS of the ErrorState topic (every endpoint of a run uses the same): lockstep is always reliable
+// (the link model decides losses); in real time it follows the scenario's default link: a
+// best-effort (UDP-like) link -> BEST_EFFORT KEEP_LAST 1, otherwise (TCP-like, ideal) RELIABLE
+// with 1 s of history.
+bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode);
 
 // BusConfig::max_participants of every participant of a run: the N + 2 processes and a margin, so
 // Cyclone's automatic participant index (0..max-1 on loopback) finds a free slot even while a
