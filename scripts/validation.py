@@ -13,6 +13,7 @@ Exit codes: 0 written, 1 a run failed or metrics.json disagrees (the report is s
 """
 
 import argparse
+import csv
 import json
 import math
 import os
@@ -29,6 +30,9 @@ SCENARIO_DIR = os.path.join(REPO, "scenarios", "thesis")
 SCENARIOS = ("step-single", "virtual-k5-0", "virtual-k5-1", "crossing-k5-0", "crossing-k5-0.5",
              "swap8-k0", "swap8-kavoid")
 MODES = ("agent", "full")
+ABLATION = "none"  # --feedforward none: w_d = w_d' = 0, run for the thesis scenarios only
+STRESS = (("crossing-tcp-k5-0", 0.240, "crashed"), ("crossing-tcp-k5-0.5", 0.275, "no collision"))
+STRESS_SEEDS = 10
 SAMPLE_RATE_HZ = 200  # (4.15): n = 200 Delta t samples
 AXES = ("x", "y", "z")
 CROSS_CHECK_TOL = 1e-9  # relative; both sides compute the same numbers from the same doubles
@@ -486,6 +490,18 @@ def section_feedforward(runs):
     lines += [f"Over the thesis's scenarios the two modes differ by at most {thesis_d * 1000:.2f} mm "
               f"in a min d and {thesis_rms:.1e} in a (4.15) value: the feedforward choice, as "
               f"implemented, explains none of the differences to the thesis above.", ""]
+    lines += ["Ablation: the same scenarios with `--feedforward none` (w_d = w_d' = 0 in (3.125)), "
+              "which shows what the feedforward is worth at all:", ""]
+    rows = []
+    for name in SCENARIOS:
+        if (name, ABLATION) not in runs or not runs[(name, "agent")].pairs:
+            continue
+        a, z = runs[(name, "agent")], runs[(name, ABLATION)]
+        ma, mz = a.pairs[a.min_pair()]["min"], z.pairs[z.min_pair()]["min"]
+        rows.append((name, f4(ma), f4(mz), f"{(mz - ma) / ma:+.1%}",
+                     "yes" if any(v["episodes"] for v in z.pairs.values()) else "no"))
+    lines += table(("scenario", "min d agent [m]", "min d none [m]", "none vs agent",
+                    "collision with none"), rows)
     return lines
 
 
@@ -513,6 +529,48 @@ def section_swap8(runs):
     return lines
 
 
+def run_stress(swarm, tmp):
+    """The 4.3 crossing over the thesis-tcp link, STRESS_SEEDS seeds each, through `swarm sweep`."""
+    out = {}
+    for name, _, _ in STRESS:
+        scenario = os.path.join(REPO, "scenarios", "stress", f"{name}.yaml")
+        if not os.path.isfile(scenario):
+            raise InputError(f"{scenario}: no such file")
+        d = os.path.join(tmp, f"sweep-{name}")
+        cmd = [swarm, "sweep", scenario, "--seeds", str(STRESS_SEEDS), "--out", d]
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            raise RuntimeError(f"`{' '.join(cmd)}` exited {proc.returncode}:\n{proc.stderr.strip()}")
+        with open(os.path.join(d, "sweep.csv"), newline="", encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        out[name] = sorted(float(r["min_distance"]) for r in rows if r["status"] == "ok")
+    return out
+
+
+def section_stress(stress):
+    lines = ["## Under the thesis's TCP link: our model beside the thesis's EXPERIMENTS", "",
+             f"The 4.3 crossing with `links: {{default: thesis-tcp}}` (docs/NETEM.md: 0.25 s delay, "
+             f"start-up instability read as zeros, occasional dropouts), seeds 1..{STRESS_SEEDS}, "
+             f"run by `swarm sweep scenarios/stress/NAME.yaml --seeds {STRESS_SEEDS}`. The thesis's "
+             f"values here are its experimental (estimated) min d_12, not simulations.", ""]
+    rows = []
+    for name, thesis, outcome in STRESS:
+        v = stress[name]
+        n_col = sum(1 for d in v if d < 0.18)
+        rows.append((name, f4(v[0]), f4(v[len(v) // 2]), f4(v[-1]), f"{n_col} of {len(v)}",
+                     f"{thesis:.3f} ({outcome})", f"{v[len(v) // 2] / thesis:.3f}"))
+    lines += table(("scenario", "min d min [m]", "median", "max", "collided",
+                    "thesis experiment [m]", "median / thesis"), rows)
+    lines += ["With k5 = 0.5 our model collides where the real drones did not. Our drones react to "
+              "the delayed, partly zeroed neighbour data at full strength from the first tick; the "
+              "real ones took off with the firmware's own behaviour and had state-estimator errors, "
+              "and the thesis reports one run per setting without saying how it was chosen. "
+              "docs/STRESS.md has the margins "
+              "(the smallest constant delay at which the crossing first collides) and the "
+              "initial approach the thesis describes, with numbers.", ""]
+    return lines
+
+
 def section_cross_check(runs):
     bad = [(name, mode, *b) for (name, mode), run in sorted(runs.items()) for b in run.cross_check()]
     lines = ["## Cross-check against metrics.json", ""]
@@ -528,7 +586,7 @@ def section_cross_check(runs):
     return lines, bad
 
 
-def report(runs, command, swarm):
+def report(runs, stress, command, swarm):
     commit, changed = git_state()
     lines = ["<!-- GENERATED FILE: do not edit by hand. Regenerate with scripts/validation.py. -->",
              "# Validation against the thesis's simulations", "",
@@ -546,6 +604,7 @@ def report(runs, command, swarm):
     for section in (section_min_d, section_t41, section_t42, section_t43, section_t44,
                     section_thesis_consistency, section_feedforward, section_swap8):
         lines += section(runs)
+    lines += section_stress(stress)
     check_lines, bad = section_cross_check(runs)
     lines += check_lines
     return "\n".join(lines).rstrip() + "\n", bad
@@ -572,13 +631,16 @@ def main(argv=None):
             for name in SCENARIOS:
                 for mode in MODES:
                     runs[(name, mode)] = run_swarm(swarm, name, mode, tmp)
+                if not name.startswith("swap8"):
+                    runs[(name, ABLATION)] = run_swarm(swarm, name, ABLATION, tmp)
+            stress = run_stress(swarm, tmp)
         except InputError as e:
             print(f"validation.py: {e}", file=sys.stderr)
             return 2
         except RuntimeError as e:
             print(f"validation.py: {e}", file=sys.stderr)
             return 1
-    text, bad = report(runs, command, swarm)
+    text, bad = report(runs, stress, command, swarm)
     out_dir = os.path.dirname(os.path.abspath(args.out))
     os.makedirs(out_dir, exist_ok=True)
     with open(args.out, "w", encoding="utf-8") as f:
