@@ -1,0 +1,106 @@
+// Teardown of `swarm run --backend dds` mid-run: SIGINT / SIGTERM to the orchestrator, Ctrl-C to its
+// process group, and kill -9 of one swarm-agent. Never a results directory (not even a hidden
+// staging one), never a leftover scenario file, never a swarm-plant / swarm-agent outliving the run.
+// This process is a child subreaper: a child the orchestrator failed to reap would be re-parented
+// here and stay visible in /proc. Domains 114..117.
+#include <catch2/catch.hpp>
+
+#include <sys/prctl.h>
+
+#include <algorithm>
+
+#include "dds_test_support.hpp"
+
+using namespace swarmsim::dds::test;
+
+namespace {
+
+constexpr int kInterrupted = 130;  // swarm's exit code after SIGINT/SIGTERM (orchestrator/cli/commands.hpp)
+
+struct Started {
+  SwarmRun run;
+  std::vector<pid_t> children;  // swarm-plant and the swarm-agents, as spawned by the orchestrator
+};
+
+// Starts a long crossing (60 s of sim time: many wall seconds in lockstep) and returns once every
+// process is ready and the run has ticked for a while.
+Started start_mid_run(const TempDir& dir, int domain, bool own_group) {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 60.0);
+  Started s{start_swarm(dir, "run", file, dds_args("cyclone", domain), dir / "tmp", own_group), {}};
+  INFO(read_file(s.run.stderr_file));
+  REQUIRE(wait_for_text(s.run.stderr_file, "processes ready after", *s.run.process, 30s));
+  s.children = children_of(s.run.process->pid());
+  std::string names;
+  for (pid_t c : s.children) names += cmdline_of(c) + "\n";
+  INFO(names);
+  REQUIRE(s.children.size() == 3);  // the plant and two agents
+  CHECK(std::count_if(s.children.begin(), s.children.end(),
+                      [](pid_t c) { return cmdline_of(c).find("swarm-agent --id") != std::string::npos; }) == 2);
+  CHECK(std::count_if(s.children.begin(), s.children.end(),
+                      [](pid_t c) { return cmdline_of(c).find("swarm-plant") != std::string::npos; }) == 1);
+  std::this_thread::sleep_for(300ms);
+  REQUIRE(s.run.process->running());  // still mid-run
+  return s;
+}
+
+// Nothing of the run is left: no results (not even .partial staging), no scenario file, no process.
+void check_nothing_left(const TempDir& dir, const Started& s) {
+  CHECK_FALSE(fs::exists(s.run.out_dir));
+  const fs::path results = s.run.out_dir.parent_path();
+  if (fs::exists(results)) CHECK(dir_entries(results).empty());
+  CHECK(dir_entries(dir / "tmp").empty());
+  for (pid_t c : s.children) {
+    INFO("child " << c << " " << cmdline_of(c));
+    CHECK_FALSE(exists(c));
+  }
+  for (pid_t c : s.children)  // clean up after a failed check: orphans are ours now
+    if (exists(c)) {
+      ::kill(c, SIGKILL);
+      ::waitpid(c, nullptr, 0);
+    }
+}
+
+void check_signal(int sig, int domain, bool to_group) {
+  TempDir dir("teardown");
+  Started s = start_mid_run(dir, domain, to_group);
+  const auto t0 = Clock::now();
+  if (to_group)
+    ::kill(-s.run.process->pid(), sig);  // a terminal's Ctrl-C: every process of the group gets it
+  else
+    s.run.process->signal(sig);
+  const int rc = s.run.process->finish(30s);
+  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+  INFO(read_file(s.run.stderr_file));
+  CHECK(rc == kInterrupted);
+  CHECK(read_file(s.run.stderr_file).find("interrupted; no results written") != std::string::npos);
+  CHECK(took < 10.0);  // the children's grace is 3 s before SIGKILL
+  check_nothing_left(dir, s);
+}
+
+}  // namespace
+
+TEST_CASE("SIGINT to swarm run mid-run: exit 130, nothing left", "[dds][process]") { check_signal(SIGINT, 114, false); }
+
+TEST_CASE("SIGTERM to swarm run mid-run: exit 130, nothing left", "[dds][process]") { check_signal(SIGTERM, 115, false); }
+
+TEST_CASE("Ctrl-C to the whole process group mid-run: exit 130, nothing left", "[dds][process]") {
+  check_signal(SIGINT, 116, true);
+}
+
+TEST_CASE("kill -9 of one swarm-agent mid-run: the orchestrator names it and fails, nothing left", "[dds][process]") {
+  TempDir dir("agent-killed");
+  Started s = start_mid_run(dir, 117, false);
+  pid_t victim = -1;
+  for (pid_t c : s.children)
+    if (cmdline_of(c).find("swarm-agent --id 2 ") != std::string::npos) victim = c;
+  REQUIRE(victim > 0);
+  ::kill(victim, SIGKILL);
+  const int rc = s.run.process->finish(30s);
+  const std::string err = read_file(s.run.stderr_file);
+  INFO(err);
+  CHECK(rc != 0);
+  CHECK(rc != kInterrupted);
+  CHECK(err.find("swarm-agent 2 (pid " + std::to_string(victim) + ") killed by signal") != std::string::npos);
+  check_nothing_left(dir, s);
+}
