@@ -7,6 +7,7 @@ function(swarmsim_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE swarmsim_catch_main Catch2::Catch2 ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # shared test helpers
   target_compile_definitions(${name} PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SWARMSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})

@@ -88,15 +88,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     }
     const double t = sim::tick_time(s, k);
     // 2. Publish its error state (3.81).
-    const ErrorState e = ctl.error_state(*x, t);
-    bus::ErrorStateMsg em;
-    em.id = id;
-    em.seq = k;
-    em.t_send = t;
-    em.p_e = arr(e.p_e_F);
-    em.v_e = arr(e.v_e_F);
-    em.stamp_wall_ns = bus::wall_clock_ns();
-    err_w->write(em);
+    err_w->write(error_msg(id, k, t, ctl.error_state(*x, t)));
     // 3. Every flying neighbour's error state of tick k (reliable, in order).
     auto& mine = pending[k];
     auto waiting = [&] {
@@ -127,14 +119,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     pending.erase(k);
     // 4. The controller, unchanged, and its command.
     const agent::ControlOutput c = ctl.update(*x, inbox.read(t), t);
-    bus::CommandMsg cm;
-    cm.id = id;
-    cm.tick = k;
-    cm.f = c.command.f_N;
-    cm.tau = arr(c.command.tau_B);
-    cm.status = static_cast<std::int32_t>(c.status);
-    cm.stamp_wall_ns = bus::wall_clock_ns();
-    cmd_w->write(cm);
+    cmd_w->write(command_msg(id, k, c));
   }
   if (links) *links = inbox.stats_json();
   status.msg().tick = K;

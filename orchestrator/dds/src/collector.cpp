@@ -127,14 +127,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   std::vector<bus::DroneStateMsg> st;
   std::vector<bus::ErrorStateMsg> er;
   std::vector<bus::CommandMsg> cm;
-  sim::TickFrame frame;
-  for (std::size_t i = 0; i < N; ++i) {
-    sim::DroneTick d;
-    d.id = s.drones[i].id;
-    d.is_virtual = s.drones[i].kind == DroneKind::virtual_drone;
-    d.e.id = d.id;
-    frame.drones.push_back(d);
-  }
+  sim::TickFrame frame = sim::empty_frame(s);
   std::int64_t next = 0;
   auto last_progress = Clock::now();
   auto put = [&](auto vec_of, std::int32_t id, std::int64_t k, const auto& m) {

@@ -1,6 +1,8 @@
 #pragma once
 // Bus messages <-> the plain types the libraries use (doubles copied, never recomputed).
+#include "swarmsim/agent/controller.hpp"
 #include "swarmsim/bus/messages.hpp"
+#include "swarmsim/bus/wall_clock.hpp"
 #include "swarmsim/core/types.hpp"
 
 namespace swarmsim::dds {
@@ -39,5 +41,27 @@ inline ErrorState to_error(const bus::ErrorStateMsg& m) {
 }
 
 inline Command to_command(const bus::CommandMsg& m) { return Command{m.f, vec(m.tau)}; }
+
+// What an agent publishes at tick k (time t), stamped with the wall clock now.
+inline bus::ErrorStateMsg error_msg(DroneId id, std::int64_t k, double t, const ErrorState& e) {
+  bus::ErrorStateMsg m;
+  m.id = id;
+  m.seq = k;
+  m.t_send = t;
+  m.p_e = arr(e.p_e_F);
+  m.v_e = arr(e.v_e_F);
+  m.stamp_wall_ns = bus::wall_clock_ns();
+  return m;
+}
+inline bus::CommandMsg command_msg(DroneId id, std::int64_t k, const agent::ControlOutput& c) {
+  bus::CommandMsg m;
+  m.id = id;
+  m.tick = k;
+  m.f = c.command.f_N;
+  m.tau = arr(c.command.tau_B);
+  m.status = static_cast<std::int32_t>(c.status);
+  m.stamp_wall_ns = bus::wall_clock_ns();
+  return m;
+}
 
 }  // namespace swarmsim::dds

@@ -142,15 +142,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     ++ticks;
     const DroneState x = to_state(*newest);
     const double t = sim::tick_time(s, k);
-    const ErrorState e = ctl.error_state(x, t);
-    bus::ErrorStateMsg em;
-    em.id = id;
-    em.seq = k;
-    em.t_send = t;
-    em.p_e = arr(e.p_e_F);
-    em.v_e = arr(e.v_e_F);
-    em.stamp_wall_ns = bus::wall_clock_ns();
-    err_w.write(em);
+    err_w.write(error_msg(id, k, t, ctl.error_state(x, t)));
     errs.clear();
     err_r.take(errs);
     const std::int64_t now_wall = bus::wall_clock_ns();
@@ -165,13 +157,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     const double now_sim = std::max(now_prev, 1e-9 * static_cast<double>(now_wall - start.t0_wall_ns));
     now_prev = now_sim;
     const agent::ControlOutput c = ctl.update(x, inbox.read(now_sim), t);
-    bus::CommandMsg cm;
-    cm.id = id;
-    cm.tick = k;
-    cm.f = c.command.f_N;
-    cm.tau = arr(c.command.tau_B);
-    cm.status = static_cast<std::int32_t>(c.status);
-    cm.stamp_wall_ns = bus::wall_clock_ns();
+    const bus::CommandMsg cm = command_msg(id, k, c);
     cmd_w.write(cm);
     if (cm.stamp_wall_ns > start.t0_wall_ns + (k + 1) * tick_ns) ++late;  // after the plant integrated
   }
@@ -284,14 +270,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   sim::MetricsAccumulator metrics(s);
   sim::RunOutput out;
   if (o.record_trajectories) out.trajectories_csv = sim::trajectory_csv_header();
-  sim::TickFrame frame;
-  for (std::size_t i = 0; i < N; ++i) {
-    sim::DroneTick d;
-    d.id = s.drones[i].id;
-    d.is_virtual = s.drones[i].kind == DroneKind::virtual_drone;
-    d.e.id = d.id;
-    frame.drones.push_back(d);
-  }
+  sim::TickFrame frame = sim::empty_frame(s);
   std::int64_t frames_missing = 0;
   for (std::int64_t k = 0; k < K; ++k) {
     const double t = sim::tick_time(s, k);

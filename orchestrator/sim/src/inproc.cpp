@@ -47,19 +47,14 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
 
   std::vector<agent::Controller> controllers;
   std::vector<Inbox> inboxes;
-  TickFrame frame;
+  TickFrame frame = empty_frame(s);
   controllers.reserve(n);
   inboxes.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const DroneSpec& d = s.drones[i];
     controllers.emplace_back(controller_config(s, d));
     inboxes.emplace_back(s, i);
-    DroneTick dt;
-    dt.id = d.id;
-    dt.is_virtual = d.kind == DroneKind::virtual_drone;
-    dt.x = dt.is_virtual ? virtual_drone_state(s, d, 0.0) : d.initial;
-    dt.e.id = d.id;
-    frame.drones.push_back(dt);
+    frame.drones[i].x = frame.drones[i].is_virtual ? virtual_drone_state(s, d, 0.0) : d.initial;
   }
   // The links ran while the drones sat on the ground: preroll with every sender's t = 0 sample.
   for (std::size_t j = 0; j < n; ++j) {

@@ -6,6 +6,7 @@
 
 #include "swarmsim/core/so3.hpp"
 #include "swarmsim/plant/dynamics.hpp"
+#include "swarmsim/sim/frame.hpp"
 
 namespace swarmsim::sim {
 
@@ -62,6 +63,18 @@ DroneState plant_tick(const Scenario& s, std::size_t i, const DroneState& x, con
 
 ErrorState resting_error_state(const Scenario& s, std::size_t j) {
   return agent::Controller(controller_config(s, s.drones[j])).error_state(s.drones[j].initial, 0.0);
+}
+
+TickFrame empty_frame(const Scenario& s) {
+  TickFrame f;
+  for (const DroneSpec& d : s.drones) {
+    DroneTick t;
+    t.id = d.id;
+    t.is_virtual = d.kind == DroneKind::virtual_drone;
+    t.e.id = d.id;
+    f.drones.push_back(t);
+  }
+  return f;
 }
 
 std::size_t drone_index(const Scenario& s, DroneId id) {

@@ -29,6 +29,10 @@ Command limited(const Scenario& s, const Command& u);
 // used to pre-roll the links.
 ErrorState resting_error_state(const Scenario& s, std::size_t j);
 
+// A frame with every drone's id and kind filled in (scenario order), states at their defaults.
+struct TickFrame;
+TickFrame empty_frame(const Scenario& s);
+
 // Index of drone `id` in s.drones (throws std::out_of_range naming the id).
 std::size_t drone_index(const Scenario& s, DroneId id);
 
