@@ -8,3 +8,12 @@ target_compile_definitions(swarmsim_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT
 add_executable(swarmsim_bench_sweep bench_sweep.cpp)
 target_link_libraries(swarmsim_bench_sweep PRIVATE swarmsim_sweep benchmark::benchmark)
 target_compile_definitions(swarmsim_bench_sweep PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The dds backend's lockstep throughput / start-up table (docs/DDS.md): `make bench_dds_lockstep`.
+find_program(SWARMSIM_BENCH_PYTHON3 python3)
+if(SWARMSIM_BENCH_PYTHON3)
+  add_custom_target(bench_dds_lockstep
+                    COMMAND ${SWARMSIM_BENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/dds/lockstep.py --build ${PROJECT_BINARY_DIR}
+                    USES_TERMINAL)
+  add_dependencies(bench_dds_lockstep swarm swarm_plant swarm_agent)
+endif()
