@@ -9,7 +9,7 @@
 
 using namespace swarmsim::dds::test;
 
-TEST_CASE("the orchestrator stalled for 200 ms mid-run still collects every tick", "[dds][process][!mayfail]") {
+TEST_CASE("the orchestrator stalled for 200 ms mid-run still collects every tick", "[dds][process]") {
   TempDir dir("stall");
   const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 20.0);
   REQUIRE(run_swarm(dir, "inproc", file, {"--quiet"}) == 0);

@@ -2,7 +2,7 @@
 // process group, and kill -9 of one swarm-agent. Never a results directory (not even a hidden
 // staging one), never a leftover scenario file, never a swarm-plant / swarm-agent outliving the run.
 // This process is a child subreaper: a child the orchestrator failed to reap would be re-parented
-// here and stay visible in /proc. Domains 114..117.
+// here and stay visible in /proc. Domains 114..117 and 124.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -103,4 +103,27 @@ TEST_CASE("kill -9 of one swarm-agent mid-run: the orchestrator names it and fai
   CHECK(rc != kInterrupted);
   CHECK(err.find("swarm-agent 2 (pid " + std::to_string(victim) + ") killed by signal") != std::string::npos);
   check_nothing_left(dir, s);
+}
+
+TEST_CASE("kill -9 of swarm run mid-run: every node ends by itself (--die-with-parent)", "[dds][process]") {
+  TempDir dir("orchestrator-killed");
+  Started s = start_mid_run(dir, 124, false);
+  s.run.process->signal(SIGKILL);
+  CHECK(s.run.process->finish(10s) == 128 + SIGKILL);
+  // The nodes are re-parented to this subreaper; each must get SIGTERM from the kernel and exit.
+  const auto deadline = Clock::now() + 10s;
+  std::vector<pid_t> left = s.children;
+  while (!left.empty() && Clock::now() < deadline) {
+    std::erase_if(left, [](pid_t c) { return ::waitpid(c, nullptr, WNOHANG) == c; });
+    std::this_thread::sleep_for(10ms);
+  }
+  std::string names;
+  for (pid_t c : left) names += cmdline_of(c) + "\n";
+  INFO("still running:\n" << names);
+  CHECK(left.empty());
+  for (pid_t c : left) {
+    ::kill(c, SIGKILL);
+    ::waitpid(c, nullptr, 0);
+  }
+  CHECK_FALSE(fs::exists(s.run.out_dir));
 }
