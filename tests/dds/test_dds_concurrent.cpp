@@ -51,11 +51,10 @@ TEST_CASE("two runs on two domains", "[dds][process]") {
   run_pair(dir, {scenario_copy(dir, "crossing-k5-0.5", 3.0), scenario_copy(dir, "swap8-kavoid", 2.0), "mixed", 112, 113});
 }
 
-// Known limit (reported): the loopback participant index space of a domain is shared by every run
-// on it, but each run only uses and announces indices 0..bus_capacity(its scenario)-1. When the
-// 8-drone run (capacity 16, 10 participants) starts first it takes indices 0..9, and the 2-drone
-// run (capacity 10) then finds no free index: "no free participant index in 0..9".
-TEST_CASE("a small run joins a domain a larger run already uses", "[dds][process][!mayfail]") {
+// The loopback participant index space of a domain is shared by every run on it: the 8-drone run
+// (10 participants) starts first and takes indices 0..9; the 2-drone run must still find a free
+// index and be announced to (bus_capacity has a floor that covers both).
+TEST_CASE("a small run joins a domain a larger run already uses", "[dds][process]") {
   TempDir dir("same-domain-sizes");
   run_pair(dir, {scenario_copy(dir, "swap8-kavoid", 3.0), scenario_copy(dir, "crossing-k5-0.5", 2.0), "cyclone", 109, 109,
                  std::chrono::milliseconds(700)});

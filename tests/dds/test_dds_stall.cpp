@@ -1,8 +1,8 @@
 // A stalled orchestrator: `swarm run --backend dds` stopped (SIGSTOP) for 200 ms mid-run, then
 // continued, as a loaded machine's scheduler may do. The run should still complete and equal inproc.
-// Known bug (reported, hence [!mayfail]): the collector is outside the lockstep barrier, the plant
-// and agents run on, and the collector's KEEP_LAST 64 readers lose every sample older than 64 ticks
-// (about 20-40 ms at these rates): the run fails after 20 s with "no progress at tick K". Domain 123.
+// The collector's readers keep a bounded history (KEEP_LAST 64), so the plant must not run ahead of
+// what the orchestrator has recorded: it waits for the orchestrator's Clock acknowledgements
+// (kLockstepWindow). Without that this run lost samples and failed with "no progress". Domain 123.
 #include <catch2/catch.hpp>
 
 #include "dds_test_support.hpp"

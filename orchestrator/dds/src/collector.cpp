@@ -46,6 +46,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   auto state_r = p.reader<bus::DroneStateMsg>();
   auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.node.time_mode));
   auto cmd_r = p.reader<bus::CommandMsg>();
+  auto clock_w = p.writer<bus::ClockMsg>();  // acknowledges recorded ticks to the plant (lockstep)
 
   // 1. Synchronised start: every node ready (its own endpoints matched) and ours matched.
   std::set<std::string> expected{key(bus::ProcessKind::plant, 0)};
@@ -72,7 +73,8 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   for (;;) {
     check_alive();
     take_statuses();
-    bool ours = state_r->matched() >= 1 && err_r->matched() >= n && cmd_r->matched() >= n && ctl_w->matched() >= 1;
+    bool ours = state_r->matched() >= 1 && err_r->matched() >= n && cmd_r->matched() >= n && ctl_w->matched() >= 1 &&
+                clock_w->matched() >= 1;
     if (ours && ready.size() == expected.size()) break;
     if (Clock::now() >= discovery_deadline) {
       std::string missing;
@@ -182,6 +184,10 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     }
     if (progressed) {
       last_progress = Clock::now();
+      bus::ClockMsg ack;
+      ack.tick = next - 1;
+      ack.t = sim::tick_time(s, next - 1);
+      clock_w->write(ack);
     } else {
       if (Clock::now() - last_progress > 2 * o.node.tick_timeout) {
         std::string missing;

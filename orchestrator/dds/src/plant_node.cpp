@@ -1,4 +1,5 @@
 // swarm-plant's loop: integrates every flying drone and owns sim time.
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -50,8 +51,11 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   auto state_w = p.writer<bus::DroneStateMsg>();
   auto cmd_r = p.reader<bus::CommandMsg>();
   auto ctl_r = p.reader<bus::RunControlMsg>();
+  auto clock_r = p.reader<bus::ClockMsg>();  // lockstep flow control: the ticks the orchestrator has recorded
   std::string why;
-  if (!wait_all_matched({{state_w.get(), n + 1, "DroneState writer"}, {cmd_r.get(), n, "Command reader"}},
+  if (!wait_all_matched({{state_w.get(), n + 1, "DroneState writer"},
+                         {cmd_r.get(), n, "Command reader"},
+                         {clock_r.get(), 1, "Clock reader"}},
                         o.discovery_timeout, stop, why)) {
     status.publish(bus::ProcessState::failed, "discovery: " + why);
     status.flush();
@@ -83,9 +87,25 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   std::vector<bool> have(s.drones.size()), lost(s.drones.size(), false);
   std::vector<Command> cmd(s.drones.size());
   int rc = kNodeOk;
+  std::int64_t recorded = -1;  // newest tick the orchestrator has recorded
+  std::vector<bus::ClockMsg> clocks;
 
   for (std::int64_t k = 0; k < K; ++k) {
     const double t = sim::tick_time(s, k);
+    // Never run more than kLockstepWindow ticks ahead of the orchestrator: its readers keep a
+    // bounded history (KEEP_LAST), so a stalled orchestrator would otherwise lose samples.
+    const auto clock_deadline = Clock::now() + o.tick_timeout;
+    while (k - recorded > kLockstepWindow && !stop.load() && Clock::now() < clock_deadline) {
+      clocks.clear();
+      clock_r->take(clocks);
+      for (const auto& c : clocks) recorded = std::max(recorded, c.tick);
+      if (k - recorded > kLockstepWindow) clock_r->wait(kPollSlice);
+    }
+    if (k - recorded > kLockstepWindow && !stop.load()) {
+      rc = kNodePeerLost;
+      status.publish(bus::ProcessState::failed, "the orchestrator stopped recording at tick " + std::to_string(recorded));
+      break;
+    }
     for (std::size_t i : flying) {
       const bool ground = plant::resting_on_ground(x[i], last[i], s.drones[i].body);
       state_w->write(to_msg(s.drones[i].id, k, t, x[i], ground));

@@ -7,6 +7,7 @@
 // tick k, feeds them through its seeded link models (sim time), and answers with its command; the
 // plant integrates only when it has all commands. Transport is reliable and in order, so the run is
 // deterministic and equals run_inproc of the same scenario, to the bit.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -29,6 +30,11 @@ struct NodeOptions {
   std::chrono::nanoseconds tick_timeout = 10s;      // lockstep: longest wait for one tick's data
   double command_hold_s = 0.1;                      // plant: hold a missing command this long, then motors off
 };
+
+// Lockstep flow control: the plant runs at most this many ticks ahead of the orchestrator's
+// record (the orchestrator acknowledges with Clock{tick}); well below the readers' history depth
+// (bus::QosProfile::lockstep().depth), so a stalled orchestrator loses nothing.
+inline constexpr std::int64_t kLockstepWindow = 16;
 
 // Exit codes of the nodes (also the processes').
 inline constexpr int kNodeOk = 0;
@@ -67,9 +73,10 @@ int flying_count(const Scenario& s);
 // with 1 s of history.
 bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode);
 
-// BusConfig::max_participants of every participant of a run: the N + 2 processes and a margin, so
-// Cyclone's automatic participant index (0..max-1 on loopback) finds a free slot even while a
-// previous run's sockets are still closing, and a late or restarted agent can join.
-inline int bus_capacity(const Scenario& s) { return static_cast<int>(s.drones.size()) + 2 + 6; }
+// BusConfig::max_participants of every participant of a run: at least the N + 2 processes with a
+// margin (a late or restarted agent), and never below 48, because on loopback the participant
+// index space 0..max-1 of a domain is shared by every run on it: runs of different sizes on one
+// domain must all fit in, and announce to, the same range.
+inline int bus_capacity(const Scenario& s) { return std::max(static_cast<int>(s.drones.size()) + 8, 48); }
 
 }  // namespace swarmsim::dds
