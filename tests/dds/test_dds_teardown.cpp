@@ -111,7 +111,9 @@ TEST_CASE("kill -9 of swarm run mid-run: every node ends by itself (--die-with-p
   s.run.process->signal(SIGKILL);
   CHECK(s.run.process->finish(10s) == 128 + SIGKILL);
   // The nodes are re-parented to this subreaper; each must get SIGTERM from the kernel and exit.
-  const auto deadline = Clock::now() + 10s;
+  // Bound: an agent's shutdown flushes wait for acks from the dead orchestrator (Status, Command,
+  // ErrorState: 3 x 2 s), and Cyclone lingers up to 1 s deleting each of those writers: 9 s, + margin.
+  const auto deadline = Clock::now() + 15s;
   std::vector<pid_t> left = s.children;
   while (!left.empty() && Clock::now() < deadline) {
     std::erase_if(left, [](pid_t c) { return ::waitpid(c, nullptr, WNOHANG) == c; });
