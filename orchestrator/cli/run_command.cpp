@@ -29,6 +29,7 @@ struct RunArgs {
   std::string time_mode = "lockstep";
   int domain = -1;
   bool attach = false;
+  std::string network = "loopback";
   double discovery_timeout_s = 60.0;
 };
 
@@ -62,6 +63,7 @@ int run(const RunArgs& a) {
       opt.time_mode = a.time_mode == "realtime" ? bus::TimeMode::realtime : bus::TimeMode::lockstep;
       opt.domain_id = a.domain;
       opt.attach = a.attach;
+      opt.network = a.network;
       opt.record_trajectories = !a.no_trajectories;
       opt.discovery_timeout_s = a.discovery_timeout_s;
       opt.log = [&a](const std::string& line) {
@@ -101,6 +103,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   cmd->add_option("--domain", a->domain, "dds: DDS domain id (default 200 + pid % 30; tests use 100..199)")->check(CLI::Range(1, 230));
   cmd->add_flag("--attach", a->attach, "dds: do not spawn agents; wait for agents started by hand");
+  cmd->add_option("--network", a->network, "dds: loopback (this host only) | system (every interface: agents on other hosts)")
+      ->check(CLI::IsMember({"loopback", "system"}));
   cmd->add_option("--discovery-timeout", a->discovery_timeout_s, "dds: seconds to wait for every process")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<run-id>");

@@ -154,6 +154,7 @@ std::vector<std::string> node_args(const std::string& exe_path, const LaunchOpti
           "--run-id", o.run_id,
           "--time", bus::to_string(o.time_mode),
           "--discovery-timeout", std::to_string(o.discovery_timeout_s),
+          "--network", o.network,
           "--die-with-parent"};
 }
 
@@ -207,6 +208,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   cfg.partition = partition_of(o.run_id);
   cfg.max_participants = bus_capacity(s);
   cfg.qos = bus::QosProfile::lockstep();
+  cfg.network = o.network == "system" ? bus::Network::system : bus::Network::loopback;
   auto participant = bus::make_participant(cfg);
   CollectorOptions co;
   co.node.run_id = o.run_id;

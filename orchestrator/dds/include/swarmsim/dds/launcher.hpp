@@ -18,6 +18,7 @@ struct LaunchOptions {
   bus::TimeMode time_mode = bus::TimeMode::lockstep;
   int domain_id = -1;                    // -1: 200 + pid % 30 (tests use 100..199)
   bool attach = false;                   // agents are started by hand: spawn only the plant
+  std::string network = "loopback";      // loopback (this host) | system (every interface, other hosts)
   bool record_trajectories = true;
   double discovery_timeout_s = 60.0;
   std::string plant_exe, agent_exe;      // default: the build's, or $SWARMSIM_BIN_DIR/swarm-{plant,agent}
