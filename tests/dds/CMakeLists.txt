@@ -13,14 +13,9 @@ set_tests_properties(test_dds_equal PROPERTIES TIMEOUT 400)
 set_tests_properties(test_dds_concurrent test_dds_teardown test_dds_attach test_dds_stall PROPERTIES TIMEOUT 240)
 
 # Separate hosts as two network namespaces joined by a veth pair (root only, else skipped with 77).
-# The collector helper runs the orchestrator's side with --network system, which `swarm run` lacks.
-add_executable(swarmsim_test_collector collector_main.cpp)
-set_target_properties(swarmsim_test_collector PROPERTIES OUTPUT_NAME swarmsim-test-collector)
-target_link_libraries(swarmsim_test_collector PRIVATE swarmsim_dds_cli swarmsim_sim)
 add_executable(test_dds_netns test_dds_netns.cpp)
 target_link_libraries(test_dds_netns PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
-target_compile_definitions(test_dds_netns PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${SWARMSIM_DDS_EXES}
-                                                  SWARMSIM_COLLECTOR_EXE="$<TARGET_FILE:swarmsim_test_collector>")
-add_dependencies(test_dds_netns swarm swarm_plant swarm_agent swarmsim_test_collector)
+target_compile_definitions(test_dds_netns PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${SWARMSIM_DDS_EXES})
+add_dependencies(test_dds_netns swarm swarm_plant swarm_agent)
 add_test(NAME test_dds_netns COMMAND test_dds_netns)
 set_tests_properties(test_dds_netns PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -259,6 +259,17 @@ inline int run_swarm(const TempDir& dir, const std::string& tag, const fs::path&
   return rc;
 }
 
+// The words of the agent command `swarm run --attach` printed after "waiting for agent ID: ".
+inline std::vector<std::string> printed_command(const std::string& err, int id) {
+  const std::string tag = "waiting for agent " + std::to_string(id) + ": ";
+  const auto at = err.find(tag);
+  if (at == std::string::npos) return {};
+  std::istringstream line(err.substr(at + tag.size(), err.find('\n', at) - at - tag.size()));
+  std::vector<std::string> words;
+  for (std::string w; line >> w;) words.push_back(w);
+  return words;
+}
+
 inline std::vector<std::string> dds_args(const std::string& vendor, int domain) {
   return {"--backend", "dds", "--vendor", vendor, "--domain", std::to_string(domain), "--discovery-timeout", "30"};
 }

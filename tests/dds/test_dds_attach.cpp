@@ -9,17 +9,6 @@ using namespace swarmsim::dds::test;
 
 namespace {
 
-// The words of the command printed after "waiting for agent ID: " (paths here have no spaces).
-std::vector<std::string> printed_command(const std::string& err, int id) {
-  const std::string tag = "waiting for agent " + std::to_string(id) + ": ";
-  const auto at = err.find(tag);
-  if (at == std::string::npos) return {};
-  std::istringstream line(err.substr(at + tag.size(), err.find('\n', at) - at - tag.size()));
-  std::vector<std::string> words;
-  for (std::string w; line >> w;) words.push_back(w);
-  return words;
-}
-
 void check_attach(const std::string& vendor, int domain) {
   TempDir dir("attach-" + vendor);
   const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 3.0);

@@ -1,14 +1,15 @@
 // Separate hosts, simulated: two Linux network namespaces joined by a veth pair (10.231.0.1/30 and
-// 10.231.0.2/30 inside the namespaces only; nothing leaves the machine). swarm-plant and the
-// collector run in namespace A, the swarm-agents in namespace B, all with --network system (every
-// interface, the vendors' multicast discovery); the run equals inproc byte for byte, and the
-// agents' traffic demonstrably crossed the veth. Needs root and iproute2: otherwise SKIPPED (77).
+// 10.231.0.2/30 inside the namespaces only; nothing leaves the machine). `swarm run --network
+// system --attach` (the orchestrator and the swarm-plant it spawns) runs in namespace A, the
+// swarm-agents it prints in namespace B (every interface, the vendors' multicast discovery); the
+// run equals inproc byte for byte, and the agents' traffic demonstrably crossed the veth. Needs root and iproute2: otherwise SKIPPED (77).
 // Domains 120..122.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <regex>
 
@@ -19,7 +20,6 @@ using namespace swarmsim::dds::test;
 namespace {
 
 constexpr int kSkip = 77;  // SKIP_RETURN_CODE of this test in CTest
-const std::string kCollector = SWARMSIM_COLLECTOR_EXE;
 
 std::string find_ip() {
   for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
@@ -118,37 +118,32 @@ void check_across_namespaces(const std::string& vendor, int domain) {
   const double duration_s = 3.0;
   const fs::path file = scenario_copy(dir, "crossing-k5-0.5", duration_s);
   REQUIRE(run_swarm(dir, "inproc", file, {"--quiet"}) == 0);
-  const std::string run_id = "netns-" + vendor + "-" + std::to_string(::getpid());
-  auto node = [&](const std::string& exe, const std::string& v) {
-    return std::vector<std::string>{exe, "--scenario", file.string(), "--vendor", v, "--domain", std::to_string(domain),
-                                    "--partition", "swarmsim." + run_id, "--run-id", run_id, "--network", "system",
-                                    "--discovery-timeout", "30", "--die-with-parent"};
-  };
-  // As the launcher: mixed = plant cyclone, agents alternate fast / cyclone, collector fast.
-  const std::string plant_v = vendor == "mixed" ? "cyclone" : vendor;
-  const std::string coll_v = vendor == "mixed" ? "fast" : vendor;
-  auto agent_v = [&](int k) { return vendor == "mixed" ? (k % 2 == 0 ? "fast" : "cyclone") : vendor; };
   const std::uint64_t rx0 = g_net->rx_packets_a();
-  auto coll_args = node(kCollector, coll_v);
-  coll_args.insert(coll_args.end(), {"--out", (dir / "results/dds").string()});
-  Process collector(g_net->in_a(coll_args), {dir / "collector.out", dir / "collector.err", {}, false});
-  Process plant(g_net->in_a(node(kPlant, plant_v)), {dir / "plant.out", dir / "plant.err", {}, false});
+  // The orchestrator (and the plant it spawns) in namespace A, on every interface.
+  std::vector<std::string> argv{kSwarm, "run", file.string(), "--out", (dir / "results/dds").string(), "--network", "system",
+                                "--attach"};
+  for (const auto& a : dds_args(vendor, domain)) argv.push_back(a);
+  fs::create_directories(dir / "tmp");
+  Process run(g_net->in_a(argv), {dir / "run.out", dir / "run.err", {"TMPDIR=" + (dir / "tmp").string()}, false});
+  REQUIRE(wait_for_text(dir / "run.err", "waiting for agent 2: ", run, 20s));
+  const std::string printed = read_file(dir / "run.err");
+  INFO(printed);
+  // The agents in namespace B, started with the printed commands word for word.
   std::vector<std::unique_ptr<Process>> agents;
   for (int id : {1, 2}) {
-    auto argv = node(kAgent, agent_v(id - 1));
-    argv.insert(argv.begin() + 1, {"--id", std::to_string(id)});
+    const auto cmd = printed_command(printed, id);
+    REQUIRE(cmd.size() > 2);
+    CHECK(std::find(cmd.begin(), cmd.end(), "system") != cmd.end());  // --network system
     agents.push_back(std::make_unique<Process>(
-        g_net->in_b(argv), Process::Options{"", dir / ("agent" + std::to_string(id) + ".err"), {}, false}));
+        g_net->in_b(cmd), Process::Options{"", dir / ("agent" + std::to_string(id) + ".err"), {}, false}));
   }
-  const int rc = collector.finish(kRunTimeout);
-  const int rc_plant = plant.finish(20s);
+  const int rc = run.finish(kRunTimeout);
   const int rc1 = agents[0]->finish(20s), rc2 = agents[1]->finish(20s);
   const std::uint64_t rx = g_net->rx_packets_a() - rx0;
-  INFO("vendor " << vendor << "\ncollector " << rc << ": " << read_file(dir / "collector.err") << "\nplant " << rc_plant
-                 << ": " << read_file(dir / "plant.err") << "\nagent 1 " << rc1 << ": " << read_file(dir / "agent1.err")
-                 << "\nagent 2 " << rc2 << ": " << read_file(dir / "agent2.err") << "\nveth A rx packets " << rx);
+  INFO("vendor " << vendor << "\nswarm run " << rc << ": " << read_file(dir / "run.err") << "\nagent 1 " << rc1 << ": "
+                 << read_file(dir / "agent1.err") << "\nagent 2 " << rc2 << ": " << read_file(dir / "agent2.err")
+                 << "\nveth A rx packets " << rx);
   REQUIRE(rc == 0);
-  CHECK(rc_plant == 0);
   CHECK(rc1 == 0);
   CHECK(rc2 == 0);
   CHECK(read_file(dir / "results/dds/trajectories.csv") == read_file(dir / "results/inproc/trajectories.csv"));
@@ -160,15 +155,15 @@ void check_across_namespaces(const std::string& vendor, int domain) {
 
 }  // namespace
 
-TEST_CASE("plant and collector in one namespace, agents in another: cyclone", "[dds][netns]") {
+TEST_CASE("swarm run --network system --attach in one namespace, its agents in another: cyclone", "[dds][netns]") {
   check_across_namespaces("cyclone", 120);
 }
 
-TEST_CASE("plant and collector in one namespace, agents in another: fast", "[dds][netns]") {
+TEST_CASE("swarm run --network system --attach in one namespace, its agents in another: fast", "[dds][netns]") {
   check_across_namespaces("fast", 121);
 }
 
-TEST_CASE("plant and collector in one namespace, agents in another: mixed", "[dds][netns]") {
+TEST_CASE("swarm run --network system --attach in one namespace, its agents in another: mixed", "[dds][netns]") {
   check_across_namespaces("mixed", 122);
 }
 
