@@ -28,7 +28,7 @@ void check_equal(const Case& c) {
   const std::string ref_links = read_file(dir / "results/inproc/links.json");
   // One row per drone per tick plus the header: the reference itself is a whole run.
   const auto rows = std::count(ref_traj.begin(), ref_traj.end(), '\n');
-  const auto n = nlohmann::json::parse(read_file(dir / "results/inproc/metrics.json"));
+  const auto ref_metrics = nlohmann::json::parse(read_file(dir / "results/inproc/metrics.json"));
   INFO("reference rows " << rows);
   REQUIRE(rows > static_cast<long>(c.duration_s * 200));
   const char* vendors[] = {"fast", "cyclone", "mixed"};
@@ -44,7 +44,7 @@ void check_equal(const Case& c) {
     CHECK(m["backend"] == "dds");
     CHECK(m["vendor"] == vendors[v]);
     CHECK(m["domain_id"] == c.first_domain + v);
-    CHECK(m["min_distance"].dump() == n["min_distance"].dump());
+    CHECK(m["min_distance"].dump() == ref_metrics["min_distance"].dump());
     for (const auto& p : m["processes"]) CHECK(p["ok"] == true);
   }
 }
