@@ -67,7 +67,7 @@ int run(const RunArgs& a) {
       opt.record_trajectories = !a.no_trajectories;
       opt.discovery_timeout_s = a.discovery_timeout_s;
       opt.log = [&a](const std::string& line) {
-        if (!a.quiet) std::cerr << "swarm run: " << line << "\n";
+        if (!a.quiet || a.attach) std::cerr << "swarm run: " << line << "\n";  // --attach: the agent commands
       };
       out = dds::run_dds(s, opt, g_stop);
     } else {

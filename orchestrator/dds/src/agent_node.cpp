@@ -125,9 +125,11 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   status.msg().tick = K;
   status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed,
                  rc == kNodeOk ? "" : "ended with exit code " + std::to_string(rc));
-  status.flush();
-  cmd_w->wait_acknowledged(std::chrono::seconds(2));
-  err_w->wait_acknowledged(std::chrono::seconds(2));
+  if (rc != kNodeStopped) {  // stopped: the orchestrator asked for it and is not waiting for data
+    status.flush();
+    cmd_w->wait_acknowledged(std::chrono::seconds(2));
+    err_w->wait_acknowledged(std::chrono::seconds(2));
+  }
   return rc;
 }
 

@@ -154,8 +154,10 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   status.msg().tick = K;
   status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed,
                  rc == kNodeOk ? "" : "ended with exit code " + std::to_string(rc));
-  status.flush();
-  state_w->wait_acknowledged(std::chrono::seconds(2));
+  if (rc != kNodeStopped) {  // stopped: the orchestrator asked for it and is not waiting for data
+    status.flush();
+    state_w->wait_acknowledged(std::chrono::seconds(2));
+  }
   return rc;
 }
 
