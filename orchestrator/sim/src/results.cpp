@@ -33,6 +33,20 @@ std::string format_summary(const nlohmann::json& m) {
                 static_cast<unsigned long long>(m.value("seed", 0ULL)), m.value("duration_s", 0.0),
                 m.value("wall_time_s", 0.0), m["realtime_factor"].is_null() ? 0.0 : m["realtime_factor"].get<double>());
   s += b;
+  if (m.contains("vendor")) {
+    std::snprintf(b, sizeof b, "dds: vendor %s, %s, discovery %.3f s\n", m.value("vendor", "?").c_str(),
+                  m.value("time_mode", "lockstep").c_str(), m.value("discovery_s", 0.0));
+    s += b;
+  }
+  if (m.contains("realtime")) {
+    const auto& rt = m["realtime"];
+    const double miss = rt.value("command_deadline_miss_fraction", 0.0);
+    std::snprintf(b, sizeof b, "real time: %.2f %% command deadline misses%s; one-hop latency median %.0f us, p99 %.0f us\n",
+                  100.0 * miss, rt.value("holds_rate", false) ? "" : " -- the rate was NOT held (>= 1 %)",
+                  rt["one_hop_latency_us"]["error_state"].value("median", 0.0),
+                  rt["one_hop_latency_us"]["error_state"].value("p99", 0.0));
+    s += b;
+  }
   if (m["min_distance"].is_null()) {
     s += "min distance: (single drone)\n";
   } else {
