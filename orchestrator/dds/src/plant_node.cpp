@@ -25,9 +25,6 @@ bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode) {
   return bus::QosProfile::tcp_like();
 }
 
-namespace {
-
-}  // namespace
 
 std::optional<bus::RunControlMsg> wait_run_command(bus::Reader<bus::RunControlMsg>& r, const NodeOptions& o,
                                                    bus::RunCommand command, std::chrono::nanoseconds timeout,

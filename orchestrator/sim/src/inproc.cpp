@@ -111,7 +111,6 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
       }
       di.u = limited(s, c.command);
       di.status = c.status;
-      di.d_min_seen = c.d_min;
     }
     metrics.add(frame);
     if (opt.record_trajectories) append_trajectory_rows(frame, out.trajectories_csv);

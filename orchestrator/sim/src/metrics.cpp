@@ -31,15 +31,14 @@ void MetricsAccumulator::add(const TickFrame& f) {
       int& open = open_collision_[i * n + j];
       if (d < contact_distance_) {
         if (open < 0) {
-          collisions_.push_back({a.id, b.id, f.t, f.t, d, true});
+          collisions_.push_back({a.id, b.id, f.t, f.t, d});
           open = static_cast<int>(collisions_.size()) - 1;
         } else if (d < collisions_[open].distance) {
           collisions_[open].distance = d;
           collisions_[open].t_min = f.t;
         }
-      } else if (open >= 0) {
-        collisions_[open].open = false;
-        open = -1;
+      } else {
+        open = -1;  // the episode ended
       }
     }
   }
@@ -63,7 +62,6 @@ void MetricsAccumulator::add(const TickFrame& f) {
     ++p.status_ticks[static_cast<int>(d.status)];
     ++p.samples;
   }
-  last_t_ = f.t;
   ++ticks_;
 }
 

@@ -16,7 +16,6 @@ struct DroneTick {
   Command u;             // command computed at t, applied over [t, t + tick)
   ErrorState e;          // (3.81) at t, as published
   agent::Status status = agent::Status::ok;
-  double d_min_seen = 0; // smallest d_ij the controller saw through its neighbours' data [m]
 };
 
 struct TickFrame {

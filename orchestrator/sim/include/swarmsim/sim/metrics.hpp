@@ -18,15 +18,11 @@ class MetricsAccumulator {
   // Complete metrics; wall_time_s is the run's wall-clock duration.
   nlohmann::json finish(double wall_time_s) const;
 
+ private:
   struct Collision {
     DroneId a, b;
     double t_start, t_min, distance;  // episode start, time and value of its smallest d_ij
-    bool open;
   };
-  const std::vector<Collision>& collisions() const { return collisions_; }
-  double min_distance() const { return overall_.d; }
-
- private:
   struct PairMin {
     double d = std::numeric_limits<double>::infinity();
     double t = 0.0;
@@ -48,7 +44,6 @@ class MetricsAccumulator {
   std::vector<Collision> collisions_;
   std::vector<int> open_collision_;  // per pair: index into collisions_ or -1
   std::vector<PerDrone> per_drone_;
-  double last_t_ = 0.0;
   std::int64_t ticks_ = 0;
 };
 
