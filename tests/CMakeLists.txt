@@ -16,7 +16,7 @@ function(swarmsim_add_test name)
   endif()
 endfunction()
 
-foreach(component core plant agent netem scenario sim bus dds sweep scripts processes)
+foreach(component core plant agent netem scenario sim bus dds sweep scripts processes faults security)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
