@@ -18,7 +18,7 @@ class ParticipantImpl : public Participant {
     return static_cast<Derived*>(this)->template new_reader<MSG>(resolve_qos<MSG>(q, config())); \
   }
   SWARMSIM_BUS_FACTORIES(ErrorStateMsg)
-  SWARMSIM_BUS_FACTORIES(DroneStateMsg)
+  SWARMSIM_BUS_FACTORIES(SwarmStateMsg)
   SWARMSIM_BUS_FACTORIES(CommandMsg)
   SWARMSIM_BUS_FACTORIES(ClockMsg)
   SWARMSIM_BUS_FACTORIES(RunControlMsg)

@@ -43,9 +43,11 @@ void validate(const BusConfig& c) {
   validate(c.qos);
 }
 
-bool strings_fit(const RunControlMsg& m) { return m.run_id.size() <= kMaxStringLength; }
+bool fits_bounds(const RunControlMsg& m) { return m.run_id.size() <= kMaxStringLength; }
 
-bool strings_fit(const StatusMsg& m) {
+bool fits_bounds(const SwarmStateMsg& m) { return m.drones.size() <= kMaxSwarmDrones; }
+
+bool fits_bounds(const StatusMsg& m) {
   return m.run_id.size() <= kMaxStringLength && m.participant_guid.size() <= kMaxStringLength &&
          m.message.size() <= kMaxStringLength;
 }

@@ -19,11 +19,11 @@ struct Topic<ErrorStateMsg> {
   static std::int64_t key(const ErrorStateMsg& m) { return m.id; }
 };
 template <>
-struct Topic<DroneStateMsg> {
-  static constexpr const char* name = "swarmsim_drone_state";
+struct Topic<SwarmStateMsg> {
+  static constexpr const char* name = "swarmsim_swarm_state";
   static constexpr TopicClass topic_class = TopicClass::data;
-  static constexpr bool keyed = true;
-  static std::int64_t key(const DroneStateMsg& m) { return m.id; }
+  static constexpr bool keyed = false;
+  static std::int64_t key(const SwarmStateMsg&) { return 0; }
 };
 template <>
 struct Topic<CommandMsg> {
@@ -77,11 +77,13 @@ EndpointQos resolve_qos(const QosProfile& profile, const BusConfig& config) {
 void validate(const QosProfile& profile);
 void validate(const BusConfig& config);
 
-// False if a string field is longer than kMaxStringLength (Writer::write then refuses the sample).
+// False if a string is longer than kMaxStringLength or a sequence longer than its IDL bound
+// (Writer::write then refuses the sample).
 template <class T>
-bool strings_fit(const T&) { return true; }
-bool strings_fit(const RunControlMsg& m);
-bool strings_fit(const StatusMsg& m);
+bool fits_bounds(const T&) { return true; }
+bool fits_bounds(const RunControlMsg& m);
+bool fits_bounds(const StatusMsg& m);
+bool fits_bounds(const SwarmStateMsg& m);
 
 // Wire enums arrive as integers from any vendor: accept only the values the plain enum defines.
 template <class E>

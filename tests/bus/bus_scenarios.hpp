@@ -38,13 +38,13 @@ inline void round_trip_all_topics(Vendor wv, Vendor rv, int domain, const std::s
   auto pw = make_participant(config_for(wv, domain, name));
   auto pr = make_participant(config_for(rv, domain, name));
   auto w1 = pw->writer<ErrorStateMsg>();
-  auto w2 = pw->writer<DroneStateMsg>();
+  auto w2 = pw->writer<SwarmStateMsg>();
   auto w3 = pw->writer<CommandMsg>();
   auto w4 = pw->writer<ClockMsg>();
   auto w5 = pw->writer<RunControlMsg>();
   auto w6 = pw->writer<StatusMsg>();
   auto r1 = pr->reader<ErrorStateMsg>();
-  auto r2 = pr->reader<DroneStateMsg>();
+  auto r2 = pr->reader<SwarmStateMsg>();
   auto r3 = pr->reader<CommandMsg>();
   auto r4 = pr->reader<ClockMsg>();
   auto r5 = pr->reader<RunControlMsg>();
@@ -53,7 +53,9 @@ inline void round_trip_all_topics(Vendor wv, Vendor rv, int domain, const std::s
                                          r1.get(), r2.get(), r3.get(), r4.get(), r5.get(), r6.get()};
   if (!wait_matched(all, 1, kDiscoveryTimeout)) FAIL("not all matched: " << matched_counts(all));
   check_round_trip(*w1, *r1, {sample_error_state(0), sample_error_state(1), sample_error_state(2)});
-  check_round_trip(*w2, *r2, {sample_drone_state(0), sample_drone_state(1), sample_drone_state(2)});
+  check_round_trip(*w2, *r2, {sample_swarm_state(0, 0), sample_swarm_state(1, 1), sample_swarm_state(2, kMaxSwarmDrones)});
+  INFO("a swarm state beyond the IDL's sequence bound is refused, not truncated");
+  CHECK_FALSE(w2->write(sample_swarm_state(3, kMaxSwarmDrones + 1)));
   check_round_trip(*w3, *r3, {sample_command(0), sample_command(1), sample_command(2)});
   check_round_trip(*w4, *r4, {sample_clock(0), sample_clock(1), sample_clock(2)});
   check_round_trip(*w5, *r5, {sample_run_control(0), sample_run_control(1), sample_run_control(2)});
@@ -61,7 +63,7 @@ inline void round_trip_all_topics(Vendor wv, Vendor rv, int domain, const std::s
 }
 
 // 24 agents' ErrorState writers (24 instances) into one reader: all 24 ids arrive (Fast DDS pitfall 1:
-// default limits keep 10 instances). Also one writer with 24 instances (the plant's DroneState).
+// default limits keep 10 instances). Also the plant's SwarmState of 24 drones arrives whole.
 inline void keyed_instances(Vendor wv, Vendor rv, int domain, const std::string& name) {
   constexpr int kN = 24;
   auto pw = make_participant(config_for(wv, domain, name, kN + 2));
@@ -72,30 +74,34 @@ inline void keyed_instances(Vendor wv, Vendor rv, int domain, const std::string&
     writers.push_back(pw->writer<ErrorStateMsg>());
     endpoints.push_back(writers.back().get());
   }
-  auto plant = pw->writer<DroneStateMsg>();
+  auto plant = pw->writer<SwarmStateMsg>();
   auto reader = pr->reader<ErrorStateMsg>();
-  auto state_reader = pr->reader<DroneStateMsg>();
+  auto state_reader = pr->reader<SwarmStateMsg>();
   endpoints.push_back(plant.get());
   endpoints.push_back(state_reader.get());
   if (!wait_matched(endpoints, 1, kDiscoveryTimeout)) FAIL("not all matched: " << matched_counts(endpoints));
   if (!wait_matched({reader.get()}, kN, kDiscoveryTimeout)) FAIL("reader matched " << reader->matched() << " writers");
 
   std::set<std::int32_t> ids;
+  const SwarmStateMsg swarm = sample_swarm_state(0, kN);
   for (int i = 0; i < kN; ++i) {
     ErrorStateMsg m = sample_error_state(0);
     m.id = i;
     REQUIRE(writers[static_cast<std::size_t>(i)]->write(m));
-    DroneStateMsg s = sample_drone_state(0);
-    s.id = i;
-    REQUIRE(plant->write(s));
     ids.insert(i);
   }
+  REQUIRE(plant->write(swarm));
   std::vector<ErrorStateMsg> errors;
   CHECK(wait_for_ids(*reader, ids, errors, kDeliveryTimeout).empty());
   CHECK(errors.size() == static_cast<std::size_t>(kN));
-  std::vector<DroneStateMsg> states;
-  CHECK(wait_for_ids(*state_reader, ids, states, kDeliveryTimeout).empty());
-  CHECK(states.size() == static_cast<std::size_t>(kN));
+  std::vector<SwarmStateMsg> states;
+  const auto deadline = std::chrono::steady_clock::now() + kDeliveryTimeout;
+  while (states.empty() && std::chrono::steady_clock::now() < deadline) {
+    state_reader->wait(std::chrono::milliseconds(50));
+    state_reader->take(states);
+  }
+  REQUIRE(states.size() == 1);
+  CHECK(same_bits(states[0], swarm));
 }
 
 // Lockstep QoS (RELIABLE, KEEP_LAST 64): 1000 samples written at 2 kHz arrive all, in order, and are acked.

@@ -67,9 +67,14 @@ inline ErrorStateMsg sample_error_state(int i) {
           .p_e = awkward_array<3>(i + 1), .v_e = awkward_array<3>(i + 4)};
 }
 inline DroneStateMsg sample_drone_state(int i) {
-  return {.id = 3 + i, .tick = 123456789012 + i, .t = awkward(i + 2), .rho = awkward_array<3>(i + 3),
-          .v = awkward_array<3>(i + 6), .q = awkward_array<4>(i + 9), .w = awkward_array<3>(i + 13),
-          .on_ground = (i % 2) == 0};
+  return {.id = 3 + i, .rho = awkward_array<3>(i + 3), .v = awkward_array<3>(i + 6), .q = awkward_array<4>(i + 9),
+          .w = awkward_array<3>(i + 13), .on_ground = (i % 2) == 0};
+}
+// A swarm state of `drones` drones (0 up to kMaxSwarmDrones, the IDL's sequence bound).
+inline SwarmStateMsg sample_swarm_state(int i, std::size_t drones) {
+  SwarmStateMsg m{.tick = 123456789012 + i, .t = awkward(i + 2), .drones = {}};
+  for (std::size_t d = 0; d < drones; ++d) m.drones.push_back(sample_drone_state(i + static_cast<int>(d)));
+  return m;
 }
 inline CommandMsg sample_command(int i) {
   return {.id = 11 + i, .tick = 42 + i, .f = awkward(i + 5), .tau = awkward_array<3>(i + 7), .status = -3 - i,
@@ -94,8 +99,14 @@ inline bool same_bits(const ErrorStateMsg& a, const ErrorStateMsg& b) {
          same_bits(a.p_e, b.p_e) && same_bits(a.v_e, b.v_e);
 }
 inline bool same_bits(const DroneStateMsg& a, const DroneStateMsg& b) {
-  return a.id == b.id && a.tick == b.tick && same_bits(a.t, b.t) && same_bits(a.rho, b.rho) && same_bits(a.v, b.v) &&
-         same_bits(a.q, b.q) && same_bits(a.w, b.w) && a.on_ground == b.on_ground;
+  return a.id == b.id && same_bits(a.rho, b.rho) && same_bits(a.v, b.v) && same_bits(a.q, b.q) &&
+         same_bits(a.w, b.w) && a.on_ground == b.on_ground;
+}
+inline bool same_bits(const SwarmStateMsg& a, const SwarmStateMsg& b) {
+  if (a.tick != b.tick || !same_bits(a.t, b.t) || a.drones.size() != b.drones.size()) return false;
+  for (std::size_t d = 0; d < a.drones.size(); ++d)
+    if (!same_bits(a.drones[d], b.drones[d])) return false;
+  return true;
 }
 inline bool same_bits(const CommandMsg& a, const CommandMsg& b) {
   return a.id == b.id && a.tick == b.tick && same_bits(a.f, b.f) && same_bits(a.tau, b.tau) && a.status == b.status &&

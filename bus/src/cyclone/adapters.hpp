@@ -3,6 +3,7 @@
 // outlive the dds_write call. from_wire returns false for an enum value the plain type does not define.
 #include <algorithm>
 #include <iterator>
+#include <vector>
 
 #include "../topics.hpp"
 #include "swarm_idl_cyclone/swarm.h"
@@ -12,7 +13,7 @@ namespace swarmsim::bus::detail::cyclone {
 template <class T>
 struct Wire;
 template <> struct Wire<ErrorStateMsg> { using type = swarm_ErrorState; static const dds_topic_descriptor_t* desc() { return &swarm_ErrorState_desc; } };
-template <> struct Wire<DroneStateMsg> { using type = swarm_DroneState; static const dds_topic_descriptor_t* desc() { return &swarm_DroneState_desc; } };
+template <> struct Wire<SwarmStateMsg> { using type = swarm_SwarmState; static const dds_topic_descriptor_t* desc() { return &swarm_SwarmState_desc; } };
 template <> struct Wire<CommandMsg> { using type = swarm_Command; static const dds_topic_descriptor_t* desc() { return &swarm_Command_desc; } };
 template <> struct Wire<ClockMsg> { using type = swarm_Clock; static const dds_topic_descriptor_t* desc() { return &swarm_Clock_desc; } };
 template <> struct Wire<RunControlMsg> { using type = swarm_RunControl; static const dds_topic_descriptor_t* desc() { return &swarm_RunControl_desc; } };
@@ -45,23 +46,36 @@ inline bool from_wire(const swarm_ErrorState& w, ErrorStateMsg& m) {
 
 inline void to_wire(const DroneStateMsg& m, swarm_DroneState& w) {
   w.id = m.id;
-  w.tick = m.tick;
-  w.t = m.t;
   copy_in(m.rho, w.rho);
   copy_in(m.v, w.v);
   copy_in(m.q, w.q);
   copy_in(m.w, w.w);
   w.on_ground = m.on_ground;
 }
-inline bool from_wire(const swarm_DroneState& w, DroneStateMsg& m) {
+inline void from_wire(const swarm_DroneState& w, DroneStateMsg& m) {
   m.id = w.id;
-  m.tick = w.tick;
-  m.t = w.t;
   copy_out(w.rho, m.rho);
   copy_out(w.v, m.v);
   copy_out(w.q, m.q);
   copy_out(w.w, m.w);
   m.on_ground = w.on_ground;
+}
+
+// The sequence's buffer is the writer's scratch, which must outlive the dds_write call.
+inline void to_wire(const SwarmStateMsg& m, swarm_SwarmState& w, std::vector<swarm_DroneState>& scratch) {
+  w.tick = m.tick;
+  w.t = m.t;
+  scratch.resize(m.drones.size());
+  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], scratch[i]);
+  w.drones._maximum = w.drones._length = static_cast<std::uint32_t>(scratch.size());
+  w.drones._buffer = scratch.data();
+  w.drones._release = false;
+}
+inline bool from_wire(const swarm_SwarmState& w, SwarmStateMsg& m) {
+  m.tick = w.tick;
+  m.t = w.t;
+  m.drones.resize(w.drones._length);
+  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones._buffer[i], m.drones[i]);
   return true;
 }
 
@@ -142,6 +156,14 @@ inline bool from_wire(const swarm_Status& w, StatusMsg& m) {
          enum_from_wire(w.vendor, Vendor::memory, m.vendor) &&
          enum_from_wire(w.state, ProcessState::failed, m.state);
 }
+
+// What a writer keeps between writes for the wire form of T (only sequences need one).
+struct NoScratch {};
+template <class T>
+struct Scratch { using type = NoScratch; };
+template <> struct Scratch<SwarmStateMsg> { using type = std::vector<swarm_DroneState>; };
+template <class T, class W>
+void to_wire(const T& m, W& w, NoScratch&) { to_wire(m, w); }
 
 // The plain enums are declared with the IDL's enumerator values (in order, from 0).
 static_assert(swarm_RUN_STOP == static_cast<int>(RunCommand::stop));

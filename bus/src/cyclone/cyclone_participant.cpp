@@ -126,9 +126,9 @@ class CycloneWriter final : public Writer<T> {
                      std::string("dds_create_writer(") + Topic<T>::name + ")");
   }
   bool write(const T& s) override {
-    if (!strings_fit(s)) return false;
+    if (!fits_bounds(s)) return false;
     typename Wire<T>::type w{};
-    to_wire(s, w);
+    to_wire(s, w, scratch_);
     return dds_write(writer_.get(), &w) >= 0;
   }
   bool wait_acknowledged(std::chrono::nanoseconds timeout) override {
@@ -143,6 +143,7 @@ class CycloneWriter final : public Writer<T> {
   std::shared_ptr<Core> core_;
   bool reliable_;
   Entity writer_;
+  typename Scratch<T>::type scratch_;  // write() is called from one thread per writer
 };
 
 template <class T>

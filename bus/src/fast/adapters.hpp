@@ -9,7 +9,7 @@ namespace swarmsim::bus::detail::fast {
 template <class T>
 struct Wire;
 template <> struct Wire<ErrorStateMsg> { using type = swarm::ErrorState; using pubsub = swarm::ErrorStatePubSubType; };
-template <> struct Wire<DroneStateMsg> { using type = swarm::DroneState; using pubsub = swarm::DroneStatePubSubType; };
+template <> struct Wire<SwarmStateMsg> { using type = swarm::SwarmState; using pubsub = swarm::SwarmStatePubSubType; };
 template <> struct Wire<CommandMsg> { using type = swarm::Command; using pubsub = swarm::CommandPubSubType; };
 template <> struct Wire<ClockMsg> { using type = swarm::Clock; using pubsub = swarm::ClockPubSubType; };
 template <> struct Wire<RunControlMsg> { using type = swarm::RunControl; using pubsub = swarm::RunControlPubSubType; };
@@ -35,23 +35,32 @@ inline bool from_wire(const swarm::ErrorState& w, ErrorStateMsg& m) {
 
 inline void to_wire(const DroneStateMsg& m, swarm::DroneState& w) {
   w.id(m.id);
-  w.tick(m.tick);
-  w.t(m.t);
   w.rho(m.rho);
   w.v(m.v);
   w.q(m.q);
   w.w(m.w);
   w.on_ground(m.on_ground);
 }
-inline bool from_wire(const swarm::DroneState& w, DroneStateMsg& m) {
+inline void from_wire(const swarm::DroneState& w, DroneStateMsg& m) {
   m.id = w.id();
-  m.tick = w.tick();
-  m.t = w.t();
   m.rho = w.rho();
   m.v = w.v();
   m.q = w.q();
   m.w = w.w();
   m.on_ground = w.on_ground();
+}
+
+inline void to_wire(const SwarmStateMsg& m, swarm::SwarmState& w) {
+  w.tick(m.tick);
+  w.t(m.t);
+  w.drones().resize(m.drones.size());
+  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], w.drones()[i]);
+}
+inline bool from_wire(const swarm::SwarmState& w, SwarmStateMsg& m) {
+  m.tick = w.tick();
+  m.t = w.t();
+  m.drones.resize(w.drones().size());
+  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones()[i], m.drones[i]);
   return true;
 }
 

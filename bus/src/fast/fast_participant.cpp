@@ -160,7 +160,7 @@ class Core {
     }
     try {
       register_type<ErrorStateMsg>();
-      register_type<DroneStateMsg>();
+      register_type<SwarmStateMsg>();
       register_type<CommandMsg>();
       register_type<ClockMsg>();
       register_type<RunControlMsg>();
@@ -249,7 +249,7 @@ class FastWriter final : public Writer<T> {
     warn_if(core_->publisher()->delete_datawriter(writer_) != ReturnCode_t::RETCODE_OK, "delete_datawriter");
   }
   bool write(const T& s) override {
-    if (!strings_fit(s)) return false;
+    if (!fits_bounds(s)) return false;
     to_wire(s, wire_);
     return writer_->write(&wire_);
   }

@@ -135,7 +135,7 @@ class MemWriter final : public Writer<T> {
     std::erase(ch_->writers, &entry_);
   }
   bool write(const T& s) override {
-    if (!strings_fit(s)) return false;
+    if (!fits_bounds(s)) return false;
     std::lock_guard lock(ch_->mu);
     if (entry_.qos.transient_local) {
       auto& h = entry_.history[Topic<T>::key(s)];

@@ -20,13 +20,13 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   const int n = flying_count(s);
   StatusPublisher status(p, bus::ProcessKind::agent, id, o.run_id);
   status.publish(bus::ProcessState::starting);
-  auto state_r = p.reader<bus::DroneStateMsg>();
+  auto state_r = p.reader<bus::SwarmStateMsg>();
   auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.time_mode));
   auto err_w = p.writer<bus::ErrorStateMsg>(error_state_qos(s, o.time_mode));
   auto cmd_w = p.writer<bus::CommandMsg>();
   auto ctl_r = p.reader<bus::RunControlMsg>();
   std::string why;
-  if (!wait_all_matched({{state_r.get(), 1, "DroneState reader"},
+  if (!wait_all_matched({{state_r.get(), 1, "SwarmState reader"},
                          {err_r.get(), n, "ErrorState reader"},
                          {err_w.get(), n + 1, "ErrorState writer"},
                          {cmd_w.get(), 2, "Command writer"}},
@@ -59,7 +59,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   }
   std::map<std::int64_t, std::map<DroneId, ErrorState>> pending;  // error states by tick, then sender
   std::set<DroneId> lost;  // neighbours that missed a tick: not waited for again until they are back
-  std::vector<bus::DroneStateMsg> states;
+  std::vector<bus::SwarmStateMsg> states;
   std::vector<bus::ErrorStateMsg> errs;
   const std::int64_t K = sim::tick_count(s);
   int rc = kNodeOk;
@@ -74,7 +74,8 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
       states.clear();
       state_r->take(states);
       for (const auto& m : states)
-        if (m.id == id && m.tick == k) x = to_state(m);
+        if (m.tick == k)
+          if (const bus::DroneStateMsg* d = find_drone(m, id)) x = to_state(*d);
     }
     if (stop.load()) rc = kNodeStopped;
     if (!x) {

@@ -43,7 +43,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   };
   auto status_r = p.reader<bus::StatusMsg>();
   auto ctl_w = p.writer<bus::RunControlMsg>();
-  auto state_r = p.reader<bus::DroneStateMsg>();
+  auto state_r = p.reader<bus::SwarmStateMsg>();
   auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.node.time_mode));
   auto cmd_r = p.reader<bus::CommandMsg>();
   auto clock_w = p.writer<bus::ClockMsg>();  // acknowledges recorded ticks to the plant (lockstep)
@@ -126,7 +126,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     q.missing = 3 * static_cast<std::size_t>(n);
     return q;
   };
-  std::vector<bus::DroneStateMsg> st;
+  std::vector<bus::SwarmStateMsg> st;
   std::vector<bus::ErrorStateMsg> er;
   std::vector<bus::CommandMsg> cm;
   sim::TickFrame frame = sim::empty_frame(s);
@@ -149,7 +149,8 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     state_r->take(st);
     err_r->take(er);
     cmd_r->take(cm);
-    for (const auto& m : st) put([](Partial& q) -> auto& { return q.state; }, m.id, m.tick, m);
+    for (const auto& m : st)
+      for (const auto& d : m.drones) put([](Partial& q) -> auto& { return q.state; }, d.id, m.tick, d);
     for (const auto& m : er) put([](Partial& q) -> auto& { return q.error; }, m.id, m.seq, m);
     for (const auto& m : cm) put([](Partial& q) -> auto& { return q.command; }, m.id, m.tick, m);
     take_statuses();

@@ -10,11 +10,9 @@ namespace swarmsim::dds {
 inline Vec3 vec(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 inline std::array<double, 3> arr(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-inline bus::DroneStateMsg to_msg(DroneId id, std::int64_t tick, double t, const DroneState& x, bool on_ground) {
+inline bus::DroneStateMsg to_msg(DroneId id, const DroneState& x, bool on_ground) {
   bus::DroneStateMsg m;
   m.id = id;
-  m.tick = tick;
-  m.t = t;
   m.rho = arr(x.rho_W);
   m.v = arr(x.v_W);
   m.q = {x.q_WB.w(), x.q_WB.x(), x.q_WB.y(), x.q_WB.z()};
@@ -30,6 +28,13 @@ inline DroneState to_state(const bus::DroneStateMsg& m) {
   x.q_WB = Quat(m.q[0], m.q[1], m.q[2], m.q[3]);
   x.w_B = vec(m.w);
   return x;
+}
+
+// Drone id's entry of a swarm state, or null.
+inline const bus::DroneStateMsg* find_drone(const bus::SwarmStateMsg& m, DroneId id) {
+  for (const auto& d : m.drones)
+    if (d.id == id) return &d;
+  return nullptr;
 }
 
 inline ErrorState to_error(const bus::ErrorStateMsg& m) {

@@ -45,12 +45,12 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   const int n = flying_count(s);
   StatusPublisher status(p, bus::ProcessKind::plant, 0, o.run_id);
   status.publish(bus::ProcessState::starting);
-  auto state_w = p.writer<bus::DroneStateMsg>();
+  auto state_w = p.writer<bus::SwarmStateMsg>();
   auto cmd_r = p.reader<bus::CommandMsg>();
   auto ctl_r = p.reader<bus::RunControlMsg>();
   auto clock_r = p.reader<bus::ClockMsg>();  // lockstep flow control: the ticks the orchestrator has recorded
   std::string why;
-  if (!wait_all_matched({{state_w.get(), n + 1, "DroneState writer"},
+  if (!wait_all_matched({{state_w.get(), n + 1, "SwarmState writer"},
                          {cmd_r.get(), n, "Command reader"},
                          {clock_r.get(), 1, "Clock reader"}},
                         o.discovery_timeout, stop, why)) {
@@ -86,6 +86,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   int rc = kNodeOk;
   std::int64_t recorded = -1;  // newest tick the orchestrator has recorded
   std::vector<bus::ClockMsg> clocks;
+  bus::SwarmStateMsg frame;
 
   for (std::int64_t k = 0; k < K; ++k) {
     const double t = sim::tick_time(s, k);
@@ -103,10 +104,12 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
       status.publish(bus::ProcessState::failed, "the orchestrator stopped recording at tick " + std::to_string(recorded));
       break;
     }
-    for (std::size_t i : flying) {
-      const bool ground = plant::resting_on_ground(x[i], last[i], s.drones[i].body);
-      state_w->write(to_msg(s.drones[i].id, k, t, x[i], ground));
-    }
+    frame.tick = k;
+    frame.t = t;
+    frame.drones.clear();
+    for (std::size_t i : flying)
+      frame.drones.push_back(to_msg(s.drones[i].id, x[i], plant::resting_on_ground(x[i], last[i], s.drones[i].body)));
+    state_w->write(frame);
     // Lockstep: integrate only with every agent's command of tick k (or the timeout policy).
     // An agent already lost is not waited for again (it rejoins if its commands come back).
     std::fill(have.begin(), have.end(), false);

@@ -40,7 +40,7 @@ Percentiles percentiles(std::vector<double>& v) {
 }
 
 int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunControlMsg& start,
-                        bus::Writer<bus::DroneStateMsg>& state_w, bus::Reader<bus::CommandMsg>& cmd_r,
+                        bus::Writer<bus::SwarmStateMsg>& state_w, bus::Reader<bus::CommandMsg>& cmd_r,
                         StatusPublisher& status, const std::atomic<bool>& stop) {
   const std::int64_t K = sim::tick_count(s);
   const std::int64_t tick_ns = static_cast<std::int64_t>(std::llround(1e9 * sim::tick_s(s)));
@@ -59,6 +59,7 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
   std::vector<double> missing_since(s.drones.size(), -1.0);
   std::uint64_t command_misses = 0, late_wakeups = 0;
   std::vector<bus::CommandMsg> got;
+  bus::SwarmStateMsg frame;
   for (std::int64_t k = 0; k < K; ++k) {
     if (!sleep_until_wall(start.t0_wall_ns + k * tick_ns, stop)) return kNodeStopped;
     if (bus::wall_clock_ns() - (start.t0_wall_ns + k * tick_ns) > tick_ns) ++late_wakeups;
@@ -85,8 +86,12 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
         x[i] = sim::plant_tick(s, i, x[i], applied[i]);
       }
     }
+    frame.tick = k;
+    frame.t = t;
+    frame.drones.clear();
     for (std::size_t i : flying)
-      state_w.write(to_msg(s.drones[i].id, k, t, x[i], plant::resting_on_ground(x[i], applied[i], s.drones[i].body)));
+      frame.drones.push_back(to_msg(s.drones[i].id, x[i], plant::resting_on_ground(x[i], applied[i], s.drones[i].body)));
+    state_w.write(frame);
   }
   status.msg().tick = K;
   status.msg().deadline_misses = command_misses;
@@ -99,7 +104,7 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
 
 int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std::size_t>& senders,
                         const bus::RunControlMsg& start, agent::Controller& ctl, sim::Inbox& inbox,
-                        bus::Reader<bus::DroneStateMsg>& state_r, bus::Reader<bus::ErrorStateMsg>& err_r,
+                        bus::Reader<bus::SwarmStateMsg>& state_r, bus::Reader<bus::ErrorStateMsg>& err_r,
                         bus::Writer<bus::ErrorStateMsg>& err_w, bus::Writer<bus::CommandMsg>& cmd_w,
                         bus::Reader<bus::RunControlMsg>& ctl_r, const NodeOptions& o, StatusPublisher& status,
                         const std::atomic<bool>& stop) {
@@ -109,7 +114,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
   const std::int64_t end_wall = start.t0_wall_ns + K * tick_ns + 2'000'000'000;  // plant done + 2 s
   std::map<DroneId, std::int64_t> last_seq;
   for (std::size_t j : senders) last_seq[s.drones[j].id] = -1;
-  std::vector<bus::DroneStateMsg> states;
+  std::vector<bus::SwarmStateMsg> states;
   std::vector<bus::ErrorStateMsg> errs;
   std::vector<bus::RunControlMsg> ctl_msgs;
   std::vector<double> age_us;  // age of each neighbour sample when this agent first used it
@@ -129,10 +134,11 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     if (stopped || bus::wall_clock_ns() > end_wall) break;
     states.clear();
     state_r.take(states);
-    const bus::DroneStateMsg* newest = nullptr;
+    const bus::SwarmStateMsg* newest = nullptr;
     for (const auto& m : states)
-      if (m.id == id && m.tick > last_k && (!newest || m.tick > newest->tick)) newest = &m;
-    if (!newest) {
+      if (m.tick > last_k && (!newest || m.tick > newest->tick)) newest = &m;
+    const bus::DroneStateMsg* mine = newest ? find_drone(*newest, id) : nullptr;
+    if (!mine) {
       state_r.wait(std::chrono::milliseconds(20));
       continue;
     }
@@ -140,7 +146,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     if (last_k >= 0) skipped += k - last_k - 1;  // states this agent had no time for
     last_k = k;
     ++ticks;
-    const DroneState x = to_state(*newest);
+    const DroneState x = to_state(*mine);
     const double t = sim::tick_time(s, k);
     err_w.write(error_msg(id, k, t, ctl.error_state(x, t)));
     errs.clear();
@@ -211,7 +217,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::size_t done = 0;
   const std::size_t expected_done = 1 + static_cast<std::size_t>(flying_count(s));
   const std::int64_t give_up = in.start.t0_wall_ns + K * tick_ns + 10'000'000'000;
-  std::vector<bus::DroneStateMsg> st;
+  std::vector<bus::SwarmStateMsg> st;
   std::vector<bus::ErrorStateMsg> er;
   std::vector<bus::CommandMsg> cm;
   std::vector<bus::StatusMsg> ss;
@@ -229,8 +235,11 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
     in.status_r.take(ss);
     const std::int64_t now = bus::wall_clock_ns();
     for (const auto& m : st) {
-      auto it = index.find(m.id);
-      if (it != index.end() && m.tick >= 0 && m.tick < K) states[static_cast<std::size_t>(m.tick)][it->second] = m;
+      if (m.tick < 0 || m.tick >= K) continue;
+      for (const auto& d : m.drones) {
+        auto it = index.find(d.id);
+        if (it != index.end()) states[static_cast<std::size_t>(m.tick)][it->second] = d;
+      }
     }
     for (const auto& m : er) {
       auto it = index.find(m.id);

@@ -20,19 +20,19 @@
 namespace swarmsim::dds {
 
 int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunControlMsg& start,
-                        bus::Writer<bus::DroneStateMsg>& state_w, bus::Reader<bus::CommandMsg>& cmd_r,
+                        bus::Writer<bus::SwarmStateMsg>& state_w, bus::Reader<bus::CommandMsg>& cmd_r,
                         StatusPublisher& status, const std::atomic<bool>& stop);
 
 int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std::size_t>& senders,
                         const bus::RunControlMsg& start, agent::Controller& ctl, sim::Inbox& inbox,
-                        bus::Reader<bus::DroneStateMsg>& state_r, bus::Reader<bus::ErrorStateMsg>& err_r,
+                        bus::Reader<bus::SwarmStateMsg>& state_r, bus::Reader<bus::ErrorStateMsg>& err_r,
                         bus::Writer<bus::ErrorStateMsg>& err_w, bus::Writer<bus::CommandMsg>& cmd_w,
                         bus::Reader<bus::RunControlMsg>& ctl_r, const NodeOptions& o, StatusPublisher& status,
                         const std::atomic<bool>& stop);
 
 // The orchestrator's endpoints and what it knows at t0, handed to the real-time gatherer.
 struct RealtimeInputs {
-  bus::Reader<bus::DroneStateMsg>& state_r;
+  bus::Reader<bus::SwarmStateMsg>& state_r;
   bus::Reader<bus::ErrorStateMsg>& err_r;
   bus::Reader<bus::CommandMsg>& cmd_r;
   bus::Reader<bus::StatusMsg>& status_r;

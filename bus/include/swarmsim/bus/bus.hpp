@@ -14,7 +14,7 @@ namespace swarmsim::bus {
 
 enum class Reliability { reliable, best_effort };
 
-// QoS of the data topics (ErrorState, DroneState, Command, Clock). History is always KEEP_LAST with an
+// QoS of the data topics (ErrorState, SwarmState, Command, Clock). History is always KEEP_LAST with an
 // explicit per-instance depth (never KEEP_ALL: Fast DDS pitfall 2). RunControl and Status always use
 // RELIABLE + TRANSIENT_LOCAL + KEEP_LAST kControlDepth, whatever the profile.
 struct QosProfile {
@@ -60,7 +60,8 @@ class Endpoint {
 template <class T>
 class Writer : public Endpoint {
  public:
-  // False (and nothing sent) if the vendor refused the sample or a string exceeds kMaxStringLength.
+  // False (and nothing sent) if the vendor refused the sample, a string exceeds kMaxStringLength or a
+  // SwarmStateMsg holds more than kMaxSwarmDrones drones.
   virtual bool write(const T& sample) = 0;
   // Blocks until every matched reader has acknowledged every sample written so far, or the timeout passes;
   // true if all were acknowledged (best-effort writers: at once). Call it before deleting a writer whose
@@ -79,7 +80,7 @@ class Reader : public Endpoint {
 
 template <class T>
 concept BusMessage =
-    std::is_same_v<T, ErrorStateMsg> || std::is_same_v<T, DroneStateMsg> || std::is_same_v<T, CommandMsg> ||
+    std::is_same_v<T, ErrorStateMsg> || std::is_same_v<T, SwarmStateMsg> || std::is_same_v<T, CommandMsg> ||
     std::is_same_v<T, ClockMsg> || std::is_same_v<T, RunControlMsg> || std::is_same_v<T, StatusMsg>;
 
 template <class T>
@@ -108,13 +109,13 @@ class Participant {
   explicit Participant(BusConfig config) : config_(std::move(config)) {}
 
   virtual std::unique_ptr<Writer<ErrorStateMsg>> make_writer(Tag<ErrorStateMsg>, const QosProfile&) = 0;
-  virtual std::unique_ptr<Writer<DroneStateMsg>> make_writer(Tag<DroneStateMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Writer<SwarmStateMsg>> make_writer(Tag<SwarmStateMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<CommandMsg>> make_writer(Tag<CommandMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<ClockMsg>> make_writer(Tag<ClockMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<RunControlMsg>> make_writer(Tag<RunControlMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<StatusMsg>> make_writer(Tag<StatusMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<ErrorStateMsg>> make_reader(Tag<ErrorStateMsg>, const QosProfile&) = 0;
-  virtual std::unique_ptr<Reader<DroneStateMsg>> make_reader(Tag<DroneStateMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<SwarmStateMsg>> make_reader(Tag<SwarmStateMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<CommandMsg>> make_reader(Tag<CommandMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<ClockMsg>> make_reader(Tag<ClockMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<RunControlMsg>> make_reader(Tag<RunControlMsg>, const QosProfile&) = 0;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace swarmsim::bus {
 
@@ -29,17 +30,26 @@ struct ErrorStateMsg {
   bool operator==(const ErrorStateMsg&) const = default;
 };
 
-// Plant -> agents, once per control tick per drone (3.76). Key: id.
+// One drone's rigid-body state (3.76): an element of SwarmStateMsg.
 struct DroneStateMsg {
   std::int32_t id = 0;
-  std::int64_t tick = 0;
-  double t = 0.0;                       // sim time [s]
   std::array<double, 3> rho{};          // position in W (NED) [m]
   std::array<double, 3> v{};            // velocity in W [m/s]
   std::array<double, 4> q{1.0, 0.0, 0.0, 0.0};  // (w, x, y, z), rotation B -> W
   std::array<double, 3> w{};            // angular velocity in B [rad/s]
   bool on_ground = false;
   bool operator==(const DroneStateMsg&) const = default;
+};
+
+// Writer::write refuses a SwarmStateMsg with more drones than this (the IDL's sequence bound).
+inline constexpr std::size_t kMaxSwarmDrones = 128;
+
+// Plant -> agents, once per control tick: every flying drone's state. Keyless.
+struct SwarmStateMsg {
+  std::int64_t tick = 0;                // control tick
+  double t = 0.0;                       // sim time [s]
+  std::vector<DroneStateMsg> drones;    // scenario order
+  bool operator==(const SwarmStateMsg&) const = default;
 };
 
 // Agent -> plant, once per control tick (3.76). Key: id.
