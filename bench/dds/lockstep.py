@@ -115,9 +115,9 @@ def run(swarm, tmp, bindir, scenario, vendor, domain, tag):
 
 
 def samples_per_tick(n):
-    # DroneState: N written, read by N agents + the collector; ErrorState: N written, read by the N
+    # SwarmState: 1 written, read by N agents + the collector; ErrorState: N written, read by the N
     # agents (own sample included) + the collector; Command: N written, read by plant + collector.
-    return 2 * n * (n + 1) + 2 * n
+    return (n + 1) + n * (n + 1) + 2 * n
 
 
 def main():
