@@ -21,12 +21,37 @@ EndpointQos resolve_qos(TopicClass topic_class, bool keyed, const QosProfile& pr
   q.max_instances = keyed ? config.max_participants : 1;
   q.max_samples_per_instance = q.depth;
   q.max_samples = q.depth * q.max_instances;
+  if (topic_class == TopicClass::data) {
+    q.deadline_ns = profile.deadline.count();
+    q.lease_ns = profile.lease.count();
+  }
   return q;
+}
+
+void DeadlineLog::seen(const Handle& h, std::int64_t key) {
+  std::lock_guard lock(mu_);
+  keys_[h] = key;
+}
+
+void DeadlineLog::missed(const Handle& h) {
+  std::lock_guard lock(mu_);
+  missed_.push_back(h);
+}
+
+std::vector<std::int64_t> DeadlineLog::take() {
+  std::lock_guard lock(mu_);
+  std::vector<std::int64_t> out;
+  for (const Handle& h : missed_)
+    if (auto it = keys_.find(h); it != keys_.end()) out.push_back(it->second);
+  missed_.clear();
+  return out;
 }
 
 void validate(const QosProfile& profile) {
   if (profile.depth < 1 || profile.depth > 100000)
     throw std::invalid_argument("QosProfile.depth: must be in 1..100000, got " + std::to_string(profile.depth));
+  if (profile.deadline.count() < 0 || profile.lease.count() < 0)
+    throw std::invalid_argument("QosProfile.deadline/lease: must be >= 0 (0 = off)");
 }
 
 void validate(const BusConfig& c) {

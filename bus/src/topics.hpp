@@ -1,6 +1,10 @@
 #pragma once
 // Topic names, keys and QoS: the one place that decides them for every backend.
+#include <array>
 #include <cstdint>
+#include <map>
+#include <mutex>
+#include <vector>
 
 #include "swarmsim/bus/bus.hpp"
 
@@ -64,6 +68,24 @@ struct EndpointQos {
   int max_instances = 1;
   int max_samples_per_instance = 1;  // = depth
   int max_samples = 1;               // = depth * max_instances
+  std::int64_t deadline_ns = 0;      // 0: infinite
+  std::int64_t lease_ns = 0;         // 0: infinite
+};
+
+// Which keys fell silent (deadline listener, or a not-alive instance seen by take), resolved to keys on
+// the reader's own thread: instance handles
+// (the vendor's, as 16 bytes) are learnt from taken samples, so no vendor key lookup is needed.
+class DeadlineLog {
+ public:
+  using Handle = std::array<std::uint8_t, 16>;
+  void seen(const Handle& h, std::int64_t key);  // reader thread, per taken sample
+  void missed(const Handle& h);                  // any thread
+  std::vector<std::int64_t> take();              // reader thread
+
+ private:
+  std::mutex mu_;
+  std::vector<Handle> missed_;
+  std::map<Handle, std::int64_t> keys_;
 };
 
 EndpointQos resolve_qos(TopicClass topic_class, bool keyed, const QosProfile& profile, const BusConfig& config);

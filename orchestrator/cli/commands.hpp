@@ -7,10 +7,11 @@ namespace swarmsim::cli {
 
 // Exit codes shared by the subcommands. A callback fails by throwing CLI::RuntimeError(code),
 // which CLI::App::exit() turns into the process exit code without printing anything more.
-inline constexpr int kExitRunFailed = 1;        // the run itself failed (I/O, a process died)
+inline constexpr int kExitRunFailed = 1;        // the run failed (I/O, the plant died: what was recorded is written, marked failed)
 inline constexpr int kExitInvalidScenario = 2;  // a scenario file failed to load or validate
 inline constexpr int kExitUsage = 3;            // bad arguments the parser could not catch (e.g. --out exists)
 inline constexpr int kExitCollision = 4;        // --fail-on-collision and a pair came closer than 2 r
+inline constexpr int kExitAgentLost = 5;        // dds: an agent was lost mid-run; the others flew on, results written
 inline constexpr int kExitInterrupted = 130;    // SIGINT/SIGTERM: nothing was written
 
 // `swarm check FILE...`: load and validate scenario files without running them.

@@ -77,16 +77,36 @@ int run(const RunArgs& a) {
       out = sim::run_inproc(s, opt);
     }
     out.metrics["results_dir"] = dir.string();
+    out.metrics["run_status"] = "complete";
+    for (const auto& ev : out.metrics.value("events", nlohmann::json::array()))
+      if (ev.value("event", "") == "agent_lost") out.metrics["run_status"] = "agent_lost";
     sim::write_results(dir, s, out);
   } catch (const sim::Interrupted&) {
     std::cerr << "swarm run: interrupted; no results written\n";
     return kExitInterrupted;
+  } catch (sim::RunFailed& e) {  // keep what was measured, whole, and say it failed
+    e.partial.metrics["run_status"] = "failed";
+    e.partial.metrics["failure"] = e.what();
+    e.partial.metrics["results_dir"] = dir.string();
+    try {
+      sim::write_results(dir, s, e.partial);
+      std::cerr << "swarm run: " << e.what() << "; the " << e.partial.metrics.value("ticks_recorded", 0)
+                << " ticks recorded are in " << dir.string() << " (run_status: failed)\n";
+    } catch (const std::exception& w) {
+      std::cerr << "swarm run: " << e.what() << "; and writing what was recorded failed: " << w.what() << "\n";
+    }
+    return kExitRunFailed;
   } catch (const std::exception& e) {
     std::cerr << "swarm run: " << e.what() << "\n";
     return kExitRunFailed;
   }
   if (!a.quiet) std::cout << sim::format_summary(out.metrics) << "results: " << dir.string() << "\n";
   if (a.fail_on_collision && !out.metrics["collisions"].empty()) return kExitCollision;
+  if (out.metrics["run_status"] == "agent_lost") {
+    for (const auto& ev : out.metrics["events"])
+      if (ev.value("event", "") == "agent_lost") std::cerr << "swarm run: " << ev.value("message", "") << "\n";
+    return kExitAgentLost;
+  }
   return 0;
 }
 }  // namespace

@@ -82,6 +82,9 @@ void check_globals(const Scenario& s, const Checker& c) {
   c.positive("collision_radius", s.collision_radius_m, " m");
   if (s.seed > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
     c.fail("seed", "must be at most 2^63 - 1");
+  if (!(s.faults.lease_s > 0 && s.faults.lease_s <= 60))
+    c.fail("faults.lease", "must be in (0, 60] s, got " + format_number(s.faults.lease_s));
+  c.non_negative("faults.command_hold", s.faults.command_hold_s, " s");
   if (s.limits.enabled) {
     c.non_negative("actuator_limits.f_min", s.limits.f_min_N, " N");
     c.finite("actuator_limits.f_max", s.limits.f_max_N);

@@ -88,6 +88,7 @@ class Parser {
                         : Feedforward::agent;
     note(root, "feedforward");
     if (root.has("actuator_limits")) s.limits = read_limits(section(root, "actuator_limits"));
+    if (root.has("faults")) s.faults = read_faults(section(root, "faults"));
     if (root.has("formation")) s.formation = read_formation(section(root, "formation"));
     if (root.has("defaults")) read_defaults(section(root, "defaults"));
     read_drones(root, s);
@@ -151,6 +152,14 @@ class Parser {
     l.tau_max_Nm = number(m, "tau_max", std::nullopt);
     m.finish();
     return l;
+  }
+
+  FaultPolicy read_faults(YamlMap m) {
+    FaultPolicy f;
+    f.lease_s = number(m, "lease", f.lease_s);
+    f.command_hold_s = number(m, "command_hold", f.command_hold_s);
+    m.finish();
+    return f;
   }
 
   FormationFrame read_formation(YamlMap m) {
@@ -386,6 +395,8 @@ std::string scenario_to_yaml(const Scenario& s) {
        << "}  # [N], [N], [N m]\n";
   else
     os << "# actuator_limits: none (the unsaturated law)\n";
+  os << "faults: {lease: " << format_number(s.faults.lease_s) << ", command_hold: "
+     << format_number(s.faults.command_hold_s) << "}  # [s] wall, [s] sim\n";
   os << "formation:\n";
   os << "  rho_f: " << vec(s.formation.rho_f_W) << "  # [m] W\n";
   os << "  attitude_rpy: " << angles(rpy_from_quat(s.formation.q_f0)) << "  # [rad]\n";

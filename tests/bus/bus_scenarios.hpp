@@ -221,4 +221,46 @@ inline void guids_distinct(Vendor v, int domain, const std::string& name) {
   CHECK(p1->vendor() == v);
 }
 
+// DEADLINE (200 ms) on a keyed topic: two instances written every 10 ms, then only id 1: the reader names
+// id 2 as silent within a few periods, and never id 1 (a liveliness lease of 1 s is also offered).
+inline void deadline_names_the_silent_key(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  auto pw = make_participant(config_for(wv, domain, name));
+  auto pr = make_participant(config_for(rv, domain, name));
+  QosProfile q = QosProfile::lockstep();
+  q.deadline = std::chrono::milliseconds(200);
+  q.lease = std::chrono::seconds(1);
+  auto w = pw->writer<CommandMsg>(q);
+  auto r = pr->reader<CommandMsg>(q);
+  REQUIRE(wait_matched({w.get(), r.get()}, 1, kDiscoveryTimeout));
+  std::vector<CommandMsg> got;
+  std::vector<std::int64_t> silent;
+  auto write = [&](int id, int k) {
+    CommandMsg m = sample_command(k);
+    m.id = id;
+    REQUIRE(w->write(m));
+  };
+  for (int k = 0; k < 30; ++k) {  // 300 ms of both
+    write(1, k);
+    write(2, k);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    r->take(got);
+    for (auto key : r->take_silenced()) silent.push_back(key);
+  }
+  CHECK(silent.empty());
+  const auto t_stop = std::chrono::steady_clock::now();
+  double named_after = -1;
+  for (int k = 30; k < 130 && named_after < 0; ++k) {  // up to 1 s of id 1 only
+    write(1, k);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    r->take(got);
+    for (auto key : r->take_silenced()) {
+      CHECK(key == 2);
+      if (key == 2) named_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stop).count();
+    }
+  }
+  WARN(name << ": id 2 named silent " << named_after << " s after its last sample (deadline 0.2 s)");
+  CHECK(named_after >= 0.19);
+  CHECK(named_after <= 0.6);
+}
+
 }  // namespace swarmsim::bus::test

@@ -47,3 +47,7 @@ TEST_CASE("cyclone: participant GUIDs are 32 hex digits and distinct", "[bus][cy
   if (skip_unless_built({kV})) return;
   guids_distinct(kV, 167, "cyclone_guid");
 }
+
+TEST_CASE("cyclone: the deadline names the key that fell silent, and only it", "[bus][cyclone]") {
+  deadline_names_the_silent_key(kV, kV, 168, "cyclone_deadline");
+}

@@ -47,3 +47,7 @@ TEST_CASE("fast: participant GUIDs are 32 hex digits and distinct", "[bus][fast]
   if (skip_unless_built({kV})) return;
   guids_distinct(kV, 157, "fast_guid");
 }
+
+TEST_CASE("fast: the deadline names the key that fell silent, and only it", "[bus][fast]") {
+  deadline_names_the_silent_key(kV, kV, 158, "fast_deadline");
+}

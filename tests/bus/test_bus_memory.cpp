@@ -47,3 +47,7 @@ TEST_CASE("memory: participant GUIDs are 32 hex digits and distinct", "[bus][mem
   if (skip_unless_built({kV})) return;
   guids_distinct(kV, 147, "memory_guid");
 }
+
+TEST_CASE("memory: the deadline names the key that fell silent, and only it", "[bus][memory]") {
+  deadline_names_the_silent_key(kV, kV, 148, "memory_deadline");
+}

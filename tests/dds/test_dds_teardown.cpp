@@ -1,8 +1,8 @@
 // Teardown of `swarm run --backend dds` mid-run: SIGINT / SIGTERM to the orchestrator, Ctrl-C to its
-// process group, and kill -9 of one swarm-agent. Never a results directory (not even a hidden
+// process group, and kill -9 of the orchestrator (a dead agent or plant: test_dds_faults). Never a results directory (not even a hidden
 // staging one), never a leftover scenario file, never a swarm-plant / swarm-agent outliving the run.
 // This process is a child subreaper: a child the orchestrator failed to reap would be re-parented
-// here and stay visible in /proc. Domains 114..117 and 124.
+// here and stay visible in /proc. Domains 114..116 and 124.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -86,23 +86,6 @@ TEST_CASE("SIGTERM to swarm run mid-run: exit 130, nothing left", "[dds][process
 
 TEST_CASE("Ctrl-C to the whole process group mid-run: exit 130, nothing left", "[dds][process]") {
   check_signal(SIGINT, 116, true);
-}
-
-TEST_CASE("kill -9 of one swarm-agent mid-run: the orchestrator names it and fails, nothing left", "[dds][process]") {
-  TempDir dir("agent-killed");
-  Started s = start_mid_run(dir, 117, false);
-  pid_t victim = -1;
-  for (pid_t c : s.children)
-    if (cmdline_of(c).find("swarm-agent --id 2 ") != std::string::npos) victim = c;
-  REQUIRE(victim > 0);
-  ::kill(victim, SIGKILL);
-  const int rc = s.run.process->finish(30s);
-  const std::string err = read_file(s.run.stderr_file);
-  INFO(err);
-  CHECK(rc != 0);
-  CHECK(rc != kInterrupted);
-  CHECK(err.find("swarm-agent 2 (pid " + std::to_string(victim) + ") killed by signal") != std::string::npos);
-  check_nothing_left(dir, s);
 }
 
 TEST_CASE("kill -9 of swarm run mid-run: every node ends by itself (--die-with-parent)", "[dds][process]") {

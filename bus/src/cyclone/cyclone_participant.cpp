@@ -1,6 +1,7 @@
 // Cyclone DDS 0.10 backend (C API behind RAII). Entities are deleted in reverse order of creation:
 // endpoints (each holding the core alive), then topics, subscriber, publisher, participant, domain.
 #include <algorithm>
+#include <cstring>
 #include <map>
 #include <mutex>
 
@@ -115,7 +116,15 @@ Qos endpoint_qos(const EndpointQos& e) {
   dds_qset_durability(q.get(), e.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, e.depth);
   dds_qset_resource_limits(q.get(), e.max_samples, e.max_instances, e.max_samples_per_instance);
+  if (e.deadline_ns > 0) dds_qset_deadline(q.get(), e.deadline_ns);
+  if (e.lease_ns > 0) dds_qset_liveliness(q.get(), DDS_LIVELINESS_AUTOMATIC, e.lease_ns);
   return q;
+}
+
+DeadlineLog::Handle handle_bytes(dds_instance_handle_t h) {
+  DeadlineLog::Handle b{};
+  std::memcpy(b.data(), &h, sizeof h);
+  return b;
 }
 
 template <class T>
@@ -151,8 +160,16 @@ class CycloneReader final : public Reader<T> {
  public:
   CycloneReader(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)) {
     const std::string topic = Topic<T>::name;
-    reader_ = Entity(dds_create_reader(core_->subscriber(), core_->topic<T>(), endpoint_qos(e).get(), nullptr),
+    dds_listener_t* listener = nullptr;
+    if (e.deadline_ns > 0) {
+      listener = dds_create_listener(&deadlines_);
+      dds_lset_requested_deadline_missed(listener, [](dds_entity_t, const dds_requested_deadline_missed_status_t st, void* log) {
+        static_cast<DeadlineLog*>(log)->missed(handle_bytes(st.last_instance_handle));
+      });
+    }
+    reader_ = Entity(dds_create_reader(core_->subscriber(), core_->topic<T>(), endpoint_qos(e).get(), listener),
                      "dds_create_reader(" + topic + ")");
+    if (listener) dds_delete_listener(listener);  // the reader keeps its own copy
     condition_ = Entity(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "dds_create_readcondition(" + topic + ")");
     waitset_ = Entity(dds_create_waitset(core_->participant()), "dds_create_waitset(" + topic + ")");
     check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "dds_waitset_attach(" + topic + ")");
@@ -172,8 +189,11 @@ class CycloneReader final : public Reader<T> {
       if (got <= 0) break;
       for (dds_return_t i = 0; i < got; ++i) {
         if (infos[i].valid_data && from_wire(*static_cast<const typename Wire<T>::type*>(samples[i]), plain)) {
+          if (Topic<T>::keyed) deadlines_.seen(handle_bytes(infos[i].instance_handle), Topic<T>::key(plain));
           out.push_back(plain);
           ++n;
+        } else if (!infos[i].valid_data && infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
+          deadlines_.missed(handle_bytes(infos[i].instance_handle));  // its writers lost liveliness
         }
       }
       dds_return_loan(reader_.get(), samples, got);
@@ -188,9 +208,15 @@ class CycloneReader final : public Reader<T> {
     dds_subscription_matched_status_t st;
     return dds_get_subscription_matched_status(reader_.get(), &st) >= 0 ? static_cast<int>(st.current_count) : 0;
   }
+  std::vector<std::int64_t> take_silenced() override { return deadlines_.take(); }
+  int writers_not_alive() const override {
+    dds_liveliness_changed_status_t st;
+    return dds_get_liveliness_changed_status(reader_.get(), &st) >= 0 ? static_cast<int>(st.not_alive_count) : 0;
+  }
 
  private:
   std::shared_ptr<Core> core_;
+  DeadlineLog deadlines_;  // before reader_: the listener may call it until reader_ is deleted
   Entity reader_;
   Entity condition_;
   Entity waitset_;

@@ -6,6 +6,7 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <map>
 #include <mutex>
@@ -145,7 +147,32 @@ void apply(const EndpointQos& e, const BusConfig& c, Q& q) {
   q.resource_limits().max_samples = e.max_samples;
   q.resource_limits().allocated_samples = std::min(e.max_samples, 100);
   if (c.fast_transport != FastTransport::udp_shm) q.data_sharing().off();  // same-host shortcut bypasses UDP
+  if (e.deadline_ns > 0) q.deadline().period = duration(std::chrono::nanoseconds(e.deadline_ns));
+  if (e.lease_ns > 0) {
+    q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = duration(std::chrono::nanoseconds(e.lease_ns));
+    q.liveliness().announcement_period = duration(std::chrono::nanoseconds(e.lease_ns / 4));  // < lease
+  }
 }
+
+DeadlineLog::Handle handle_bytes(const rtps::InstanceHandle_t& h) {
+  DeadlineLog::Handle b{};
+  const rtps::octet* v = h.value;
+  std::memcpy(b.data(), v, b.size());
+  return b;
+}
+
+// Forwards deadline misses to the reader's log (called on a Fast DDS thread).
+class DeadlineListener final : public dds::DataReaderListener {
+ public:
+  explicit DeadlineListener(DeadlineLog& log) : log_(log) {}
+  void on_requested_deadline_missed(dds::DataReader*, const eprosima::fastrtps::RequestedDeadlineMissedStatus& st) override {
+    log_.missed(handle_bytes(st.last_instance_handle));
+  }
+
+ private:
+  DeadlineLog& log_;
+};
 
 // Owns the participant and the entities shared by its endpoints.
 class Core {
@@ -274,7 +301,10 @@ class FastReader final : public Reader<T> {
   FastReader(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)) {
     dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
     apply(e, core_->config(), q);
-    reader_ = core_->subscriber()->create_datareader(core_->topic<T>(), q, nullptr, dds::StatusMask::none());
+    const bool deadline = e.deadline_ns > 0;
+    reader_ = core_->subscriber()->create_datareader(core_->topic<T>(), q, deadline ? &listener_ : nullptr,
+                                                     deadline ? dds::StatusMask::requested_deadline_missed()
+                                                              : dds::StatusMask::none());
     if (!reader_) fail(std::string("Subscriber::create_datareader(") + Topic<T>::name + ")", core_->config());
   }
   ~FastReader() override {
@@ -286,8 +316,11 @@ class FastReader final : public Reader<T> {
     T plain;
     while (reader_->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data && from_wire(wire_, plain)) {
+        if (Topic<T>::keyed) deadlines_.seen(handle_bytes(info.instance_handle), Topic<T>::key(plain));
         out.push_back(plain);
         ++n;
+      } else if (!info.valid_data && info.instance_state == dds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
+        deadlines_.missed(handle_bytes(info.instance_handle));  // its writers lost liveliness
       }
     }
     return n;
@@ -299,9 +332,16 @@ class FastReader final : public Reader<T> {
     dds::SubscriptionMatchedStatus st;
     return reader_->get_subscription_matched_status(st) == ReturnCode_t::RETCODE_OK ? st.current_count : 0;
   }
+  std::vector<std::int64_t> take_silenced() override { return deadlines_.take(); }
+  int writers_not_alive() const override {
+    dds::LivelinessChangedStatus st;
+    return reader_->get_liveliness_changed_status(st) == ReturnCode_t::RETCODE_OK ? st.not_alive_count : 0;
+  }
 
  private:
   std::shared_ptr<Core> core_;
+  DeadlineLog deadlines_;
+  DeadlineListener listener_{deadlines_};  // outlives reader_ (deleted in the destructor body)
   dds::DataReader* reader_ = nullptr;
   typename Wire<T>::type wire_;
 };

@@ -92,6 +92,7 @@ class MemReader final : public Reader<T> {
     }
     queue_.push_back(s);
     ++count_[key];
+    if (qos_.deadline_ns > 0) last_[key] = std::chrono::steady_clock::now();
     cv_.notify_all();
   }
   std::size_t take(std::vector<T>& out) override {
@@ -111,6 +112,20 @@ class MemReader final : public Reader<T> {
     return static_cast<int>(std::count_if(ch_->writers.begin(), ch_->writers.end(),
                                           [&](const auto* w) { return compatible(w->qos, qos_); }));
   }
+  // A key misses its deadline once per period without a sample (DDS semantics, checked when asked).
+  std::vector<std::int64_t> take_silenced() override {
+    std::lock_guard lock(mu_);
+    std::vector<std::int64_t> out;
+    const auto now = std::chrono::steady_clock::now();
+    const std::chrono::nanoseconds period(qos_.deadline_ns);
+    for (auto& [key, last] : last_)
+      while (now - last >= period) {
+        out.push_back(key);
+        last += period;
+      }
+    return out;
+  }
+  int writers_not_alive() const override { return 0; }  // writers in one process never lose liveliness
   const EndpointQos& qos() const { return qos_; }
 
  private:
@@ -120,6 +135,7 @@ class MemReader final : public Reader<T> {
   std::condition_variable cv_;
   std::deque<T> queue_;
   std::map<std::int64_t, int> count_;
+  std::map<std::int64_t, std::chrono::steady_clock::time_point> last_;  // deadline: newest sample per key
 };
 
 template <class T>

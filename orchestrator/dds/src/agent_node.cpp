@@ -1,4 +1,5 @@
 // swarm-agent's loop: one drone's controller (the agent library, unchanged) on the bus.
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -20,10 +21,10 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   const int n = flying_count(s);
   StatusPublisher status(p, bus::ProcessKind::agent, id, o.run_id);
   status.publish(bus::ProcessState::starting);
-  auto state_r = p.reader<bus::SwarmStateMsg>();
-  auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.time_mode));
-  auto err_w = p.writer<bus::ErrorStateMsg>(error_state_qos(s, o.time_mode));
-  auto cmd_w = p.writer<bus::CommandMsg>();
+  auto state_r = p.reader<bus::SwarmStateMsg>(with_faults(p.config().qos, s));
+  auto err_r = p.reader<bus::ErrorStateMsg>(neighbour_qos(s, o.time_mode));
+  auto err_w = p.writer<bus::ErrorStateMsg>(neighbour_qos(s, o.time_mode));
+  auto cmd_w = p.writer<bus::CommandMsg>(with_faults(p.config().qos, s));
   auto ctl_r = p.reader<bus::RunControlMsg>();
   std::string why;
   if (!wait_all_matched({{state_r.get(), 1, "SwarmState reader"},
@@ -59,28 +60,54 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   }
   std::map<std::int64_t, std::map<DroneId, ErrorState>> pending;  // error states by tick, then sender
   std::set<DroneId> lost;  // neighbours that missed a tick: not waited for again until they are back
+  auto lose_neighbour = [&](DroneId from, std::int64_t k, double t, const char* by, Clock::duration silent) {
+    lost.insert(from);
+    inbox.mark_lost(from);
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "neighbour_lost id=%d tick=%lld t=%.3f detected_by=%s silent_s=%.3f", from,
+                  static_cast<long long>(k), t, by, std::chrono::duration<double>(silent).count());
+    status.publish(bus::ProcessState::running, msg);
+  };
   std::vector<bus::SwarmStateMsg> states;
   std::vector<bus::ErrorStateMsg> errs;
   const std::int64_t K = sim::tick_count(s);
   int rc = kNodeOk;
   bool running = false;
 
+  const auto lease = std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
+  std::map<DroneId, Clock::time_point> last_heard;
+  auto last_state = Clock::now();
+  for (std::size_t j : senders) last_heard[s.drones[j].id] = Clock::now();
+
   for (std::int64_t k = 0; k < K && rc == kNodeOk; ++k) {
-    // 1. This drone's state of tick k from the plant.
+    // 1. This drone's state of tick k from the plant. The plant may pause (it waits for a lost agent
+    //    up to a lease), so only its liveliness says it is gone.
     std::optional<DroneState> x;
     const auto deadline = Clock::now() + (running ? o.tick_timeout : o.discovery_timeout);
-    while (!x && !stop.load() && Clock::now() < deadline) {
-      state_r->wait(kPollSlice);
+    // Liveliness can lapse for a moment on a loaded machine: the plant is lost once it stays lapsed half a lease.
+    std::optional<Clock::time_point> lapsed_since;
+    auto plant_gone = [&] {
+      if (state_r->writers_not_alive() == 0) lapsed_since.reset();
+      else if (!lapsed_since) lapsed_since = Clock::now();
+      return lapsed_since && Clock::now() - *lapsed_since >= lease / 2;
+    };
+    while (!x && !stop.load() && Clock::now() < deadline && !plant_gone()) {
+      state_r->wait(std::min<Clock::duration>(kPollSlice, lease / 8));
       states.clear();
       state_r->take(states);
       for (const auto& m : states)
         if (m.tick == k)
           if (const bus::DroneStateMsg* d = find_drone(m, id)) x = to_state(*d);
     }
+    if (x) last_state = Clock::now();
     if (stop.load()) rc = kNodeStopped;
     if (!x) {
       if (rc == kNodeOk) rc = kNodePeerLost;
-      status.publish(bus::ProcessState::failed, "no state of tick " + std::to_string(k) + " from the plant");
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "plant_lost tick=%lld detected_by=%s silent_s=%.3f lease_s=%g",
+                    static_cast<long long>(k), lapsed_since ? "liveliness" : "timeout",
+                    std::chrono::duration<double>(Clock::now() - last_state).count(), s.faults.lease_s);
+      status.publish(bus::ProcessState::failed, msg);
       break;
     }
     if (!running) {
@@ -90,19 +117,34 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     const double t = sim::tick_time(s, k);
     // 2. Publish its error state (3.81).
     err_w->write(error_msg(id, k, t, ctl.error_state(*x, t)));
-    // 3. Every flying neighbour's error state of tick k (reliable, in order).
+    // 3. Every flying neighbour's error state of tick k (reliable, in order). A neighbour whose error
+    //    state misses its deadline (half a lease: before the plant's, so one dead agent is the only one
+    //    the plant loses) is lost: held at its last sample and not waited for again unless it comes back.
     auto& mine = pending[k];
     auto waiting = [&] {
       for (std::size_t j : senders)
         if (!mine.count(s.drones[j].id) && !lost.count(s.drones[j].id)) return true;
       return false;
     };
-    const auto err_deadline = Clock::now() + o.tick_timeout;
+    const auto wait_start = Clock::now();
+    const auto err_deadline = wait_start + std::min<Clock::duration>(o.tick_timeout, lease);  // backstop: before the plant's
     for (;;) {
       errs.clear();
       err_r->take(errs);
+      const auto now = Clock::now();
       for (const auto& m : errs)
-        if (m.id != id && m.seq >= k) pending[m.seq].emplace(m.id, to_error(m));
+        if (m.id != id && m.seq >= k) {
+          pending[m.seq].emplace(m.id, to_error(m));
+          last_heard[m.id] = now;
+        }
+      for (std::int64_t key : err_r->take_silenced()) {
+        const auto from = static_cast<DroneId>(key);
+        auto h = last_heard.find(from);
+        if (h == last_heard.end() || mine.count(from) || lost.count(from) ||
+            now - std::max(h->second, wait_start) < lease / 4)
+          continue;  // a gap the plant's pause caused, not this neighbour
+        lose_neighbour(from, k, t, "deadline", now - h->second);
+      }
       if (!waiting() || stop.load() || Clock::now() >= err_deadline) break;
       err_r->wait(kPollSlice);
     }
@@ -111,10 +153,9 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
       auto it = mine.find(from);
       if (it != mine.end()) {
         inbox.deliver(from, it->second, k, t);
-        lost.erase(from);
-      } else if (!stop.load() && lost.insert(from).second) {
-        status.publish(bus::ProcessState::running,
-                       "neighbour_lost id=" + std::to_string(from) + " t=" + std::to_string(t));
+        if (lost.erase(from)) status.publish(bus::ProcessState::running, "neighbour_back id=" + std::to_string(from));
+      } else if (!stop.load() && !lost.count(from)) {
+        lose_neighbour(from, k, t, "timeout", Clock::now() - last_heard[from]);
       }
     }
     pending.erase(k);

@@ -22,7 +22,6 @@ struct Partial {
   std::vector<std::optional<bus::DroneStateMsg>> state;
   std::vector<std::optional<bus::ErrorStateMsg>> error;
   std::vector<std::optional<bus::CommandMsg>> command;
-  std::size_t missing = 0;
 };
 
 std::string key(bus::ProcessKind k, std::int32_t id) { return std::string(bus::to_string(k)) + " " + std::to_string(id); }
@@ -37,9 +36,12 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   auto log = [&](const std::string& line) {
     if (o.log) o.log(line);
   };
+  bool running = false;
+  std::string fatal;  // why the run cannot go on (a process died)
   auto check_alive = [&] {
     if (stop.load()) throw sim::Interrupted();
-    if (o.peers_alive && !o.peers_alive()) throw std::runtime_error("a process of the run died (see above)");
+    if (o.peers_alive && fatal.empty()) fatal = o.peers_alive(running);
+    if (!fatal.empty() && !running) throw std::runtime_error(fatal);
   };
   auto status_r = p.reader<bus::StatusMsg>();
   auto ctl_w = p.writer<bus::RunControlMsg>();
@@ -53,6 +55,8 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   for (const DroneSpec& d : s.drones)
     if (d.kind == DroneKind::flying) expected.insert(key(bus::ProcessKind::agent, d.id));
   std::set<std::string> ready;
+  std::map<DroneId, std::int64_t> lost_from;
+  std::set<std::string> failed;  // processes that reported failed  // the plant's agent_lost events: drone -> first tick without it
   std::vector<bus::StatusMsg> statuses;
   nlohmann::json events = nlohmann::json::array();
   auto take_statuses = [&] {
@@ -62,10 +66,25 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       if (m.run_id != o.node.run_id) continue;
       const std::string who = key(m.kind, m.id);
       if (m.state == bus::ProcessState::ready) ready.insert(who);
-      if (m.state == bus::ProcessState::failed)
-        throw std::runtime_error(who + " (pid " + std::to_string(m.pid) + ") failed: " + m.message);
-      if (!m.message.empty() && m.state == bus::ProcessState::running)
-        events.push_back({{"process", who}, {"message", m.message}});
+      if (m.state == bus::ProcessState::failed) {
+        const std::string why = who + " (pid " + std::to_string(m.pid) + ") failed: " + m.message;
+        if (!running) throw std::runtime_error(why);
+        if (fatal.empty()) fatal = why;  // running: keep what was recorded
+        nlohmann::json ev = parse_event(m.message);
+        ev["process"] = who;
+        ev["state"] = "failed";
+        ev["t_wall_ns"] = m.stamp_wall_ns;
+        events.push_back(ev);
+        failed.insert(who);
+      }
+      if (!m.message.empty() && m.state == bus::ProcessState::running) {
+        nlohmann::json ev = parse_event(m.message);
+        ev["process"] = who;
+        if (m.kind == bus::ProcessKind::plant && ev.value("event", "") == "agent_lost" && ev.contains("id") &&
+            ev.contains("tick"))
+          lost_from[static_cast<DroneId>(ev["id"].get<double>())] = static_cast<std::int64_t>(ev["tick"].get<double>());
+        events.push_back(ev);
+      }
     }
   };
   const auto discovery_deadline = Clock::now() + o.node.discovery_timeout;
@@ -97,9 +116,13 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   const double discovery_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   log("all " + std::to_string(expected.size()) + " processes ready after " + std::to_string(discovery_s) + " s");
   const auto run0 = Clock::now();
+  running = true;
   if (o.node.time_mode == bus::TimeMode::realtime) {
     RealtimeInputs in{*state_r, *err_r, *cmd_r, *status_r, *ctl_w, start, discovery_s, events};
-    return collect_realtime(s, o, in, check_alive, stop);
+    return collect_realtime(s, o, in, [&] {
+      check_alive();
+      if (!fatal.empty()) throw std::runtime_error(fatal);
+    }, stop);
   }
 
   // 2. Gather tick by tick.
@@ -123,23 +146,52 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     q.state.resize(N);
     q.error.resize(N);
     q.command.resize(N);
-    q.missing = 3 * static_cast<std::size_t>(n);
     return q;
+  };
+  // A tick is complete with every flying drone's state, and the error state and command of every agent
+  // not lost by then (a lost agent's drone is still integrated by the plant).
+  auto agent_in = [&](std::size_t i, std::int64_t k) {
+    auto it = lost_from.find(s.drones[i].id);
+    return it == lost_from.end() || k < it->second;
+  };
+  auto complete = [&](const Partial& q, std::int64_t k) {
+    for (std::size_t i = 0; i < N; ++i) {
+      if (s.drones[i].kind != DroneKind::flying) continue;
+      if (!q.state[i] || (agent_in(i, k) && (!q.error[i] || !q.command[i]))) return false;
+    }
+    return true;
   };
   std::vector<bus::SwarmStateMsg> st;
   std::vector<bus::ErrorStateMsg> er;
   std::vector<bus::CommandMsg> cm;
   sim::TickFrame frame = sim::empty_frame(s);
   std::int64_t next = 0;
+  // The results of the ticks recorded so far (all of them, or up to a fatal failure).
+  auto finish = [&] {
+    const double run_s = std::chrono::duration<double>(Clock::now() - run0).count();
+    out.metrics = metrics.finish(run_s);
+    out.metrics["backend"] = "dds";
+    out.metrics["time_mode"] = bus::to_string(o.node.time_mode);
+    out.metrics["vendor"] = bus::to_string(p.vendor());
+    out.metrics["discovery_s"] = discovery_s;
+    out.metrics["events"] = events;
+    out.metrics["ticks_recorded"] = next;
+    out.links = nlohmann::json::array();
+    for (std::size_t i = 0; i < N; ++i)
+      if (!frame.drones[i].is_virtual)
+        for (auto& l : inboxes[i].stats_json()) out.links.push_back(l);
+    bus::RunControlMsg done = start;
+    done.command = bus::RunCommand::stop;
+    ctl_w->write(done);
+    return out;
+  };
   auto last_progress = Clock::now();
   auto put = [&](auto vec_of, std::int32_t id, std::int64_t k, const auto& m) {
     auto it = index.find(id);
     if (it == index.end() || k < next || k >= K || s.drones[it->second].kind != DroneKind::flying) return;
     Partial& q = slot(k);
     auto& field = vec_of(q)[it->second];
-    if (field) return;  // duplicate
-    field = m;
-    --q.missing;
+    if (!field) field = m;  // else a duplicate
   };
   while (next < K) {
     check_alive();
@@ -155,7 +207,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     for (const auto& m : cm) put([](Partial& q) -> auto& { return q.command; }, m.id, m.tick, m);
     take_statuses();
     bool progressed = false;
-    for (auto it = partial.find(next); it != partial.end() && it->second.missing == 0; it = partial.find(next)) {
+    for (auto it = partial.find(next); it != partial.end() && complete(it->second, next); it = partial.find(next)) {
       const Partial& q = it->second;
       const double t = sim::tick_time(s, next);
       frame.k = next;
@@ -167,12 +219,16 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
           continue;
         }
         d.x = to_state(*q.state[i]);
-        d.e = to_error(*q.error[i]);
-        d.u = sim::limited(s, to_command(*q.command[i]));
-        d.status = static_cast<agent::Status>(q.command[i]->status);
+        if (q.error[i]) d.e = to_error(*q.error[i]);  // else (lost agent) its last one stays
+        if (q.command[i]) {
+          d.u = sim::limited(s, to_command(*q.command[i]));
+          d.status = static_cast<agent::Status>(q.command[i]->status);
+        } else if (t - sim::tick_time(s, lost_from.at(s.drones[i].id)) >= s.faults.command_hold_s) {
+          d.u = Command{};  // the plant's policy: held command_hold_s, then motors off
+        }
       }
       for (std::size_t j = 0; j < N; ++j)
-        if (!frame.drones[j].is_virtual)
+        if (!frame.drones[j].is_virtual && q.error[j])
           for (std::size_t i = 0; i < N; ++i)
             if (i != j && !frame.drones[i].is_virtual) inboxes[i].deliver(frame.drones[j].id, frame.drones[j].e, next, t);
       for (std::size_t i = 0; i < N; ++i)
@@ -182,6 +238,20 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       partial.erase(it);
       ++next;
       progressed = true;
+    }
+    if (!fatal.empty()) {  // every complete tick is in; let the agents report how they noticed (a lease)
+      const auto grace_end = Clock::now() + std::chrono::nanoseconds(static_cast<std::int64_t>(2e9 * s.faults.lease_s)) + 1s;
+      auto all_failed = [&] {
+        for (const DroneSpec& d : s.drones)
+          if (d.kind == DroneKind::flying && !lost_from.count(d.id) && !failed.count(key(bus::ProcessKind::agent, d.id)))
+            return false;
+        return true;
+      };
+      while (!all_failed() && Clock::now() < grace_end && !stop.load()) {
+        status_r->wait(kPollSlice);
+        take_statuses();
+      }
+      throw sim::RunFailed(fatal, finish());
     }
     if (progressed) {
       last_progress = Clock::now();
@@ -207,21 +277,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       err_r->wait(std::chrono::milliseconds(5));
     }
   }
-  const double run_s = std::chrono::duration<double>(Clock::now() - run0).count();
-  out.metrics = metrics.finish(run_s);
-  out.metrics["backend"] = "dds";
-  out.metrics["time_mode"] = bus::to_string(o.node.time_mode);
-  out.metrics["vendor"] = bus::to_string(p.vendor());
-  out.metrics["discovery_s"] = discovery_s;
-  out.metrics["events"] = events;
-  out.links = nlohmann::json::array();
-  for (std::size_t i = 0; i < N; ++i)
-    if (!frame.drones[i].is_virtual)
-      for (auto& l : inboxes[i].stats_json()) out.links.push_back(l);
-  bus::RunControlMsg done = start;
-  done.command = bus::RunCommand::stop;
-  ctl_w->write(done);
-  return out;
+  return finish();
 }
 
 }  // namespace swarmsim::dds

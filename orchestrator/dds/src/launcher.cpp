@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "swarmsim/bus/bus.hpp"
+#include "swarmsim/bus/wall_clock.hpp"
 #include "swarmsim/dds/nodes.hpp"
 #include "swarmsim/scenario/load.hpp"
 
@@ -35,6 +36,7 @@ struct Child {
   std::string name;
   bool reaped = false;
   int status = 0;
+  bool reported = false;  // its bad end was handed out by Children::ended_badly
 };
 
 std::string describe(const Child& c) {
@@ -61,15 +63,23 @@ class Children {
     }
     children_.push_back({pid, name});
   }
-  // Reaps what has ended; returns the first child that ended badly (non-zero or signal), if any.
-  const Child* poll() {
+  // Reaps what has ended.
+  void poll() {
     for (Child& c : children_) {
       if (c.reaped) continue;
       if (::waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.reaped = true;
     }
-    for (const Child& c : children_)
-      if (c.reaped && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) return &c;
-    return nullptr;
+  }
+  // Reaps, then hands out each child that ended badly (non-zero or a signal) once.
+  std::vector<const Child*> ended_badly() {
+    poll();
+    std::vector<const Child*> out;
+    for (Child& c : children_)
+      if (c.reaped && !c.reported && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) {
+        c.reported = true;
+        out.push_back(&c);
+      }
+    return out;
   }
   // Waits up to `grace` for every child to end by itself; true if all did.
   bool wait_all(std::chrono::nanoseconds grace) {
@@ -216,24 +226,37 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   co.node.discovery_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(o.discovery_timeout_s * 1e9));
   co.record_trajectories = o.record_trajectories;
   co.log = o.log;
+  // Before t = 0 any death is fatal; once running, only the plant's: a dead agent's drone falls under
+  // the plant's policy while the others fly on (docs/FAULTS.md), and the death is an event.
   std::string death;
-  co.peers_alive = [&] {
-    if (const Child* c = children.poll()) {
-      death = describe(*c);
-      log(death);
-      return false;
+  nlohmann::json deaths = nlohmann::json::array();
+  co.peers_alive = [&](bool running) -> std::string {
+    for (const Child* c : children.ended_badly()) {
+      log(describe(*c));
+      deaths.push_back({{"event", "process_died"}, {"process", c->name}, {"pid", c->pid}, {"message", describe(*c)},
+                        {"t_wall_ns", bus::wall_clock_ns()}});
+      const bool plant_done = WIFEXITED(c->status) && WEXITSTATUS(c->status) == kNodePeerLost;  // whole run, agents lost
+      if ((!running || (c->name == "swarm-plant" && !plant_done)) && death.empty()) death = describe(*c);
     }
-    return true;
+    return death;
   };
   sim::RunOutput out;
+  auto annotate = [&](sim::RunOutput& r) {
+    for (auto& d : deaths) r.metrics["events"].push_back(d);
+  };
   try {
     out = run_collector(s, *participant, co, stop);
+  } catch (sim::RunFailed& e) {
+    children.terminate(std::chrono::seconds(3));
+    annotate(e.partial);
+    throw;
   } catch (const std::runtime_error& e) {
     children.terminate(std::chrono::seconds(3));
     if (!death.empty() && std::string(e.what()).find(death) == std::string::npos)
       throw std::runtime_error(std::string(e.what()) + ": " + death);
     throw;
   }
+  annotate(out);
   // The nodes end by themselves after the last tick; give them a bounded grace.
   const bool clean = children.wait_all(std::chrono::seconds(10));
   if (!clean) children.terminate(std::chrono::seconds(3));

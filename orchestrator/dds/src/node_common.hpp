@@ -2,11 +2,15 @@
 // Pieces every node uses: bounded waits that watch the stop flag, and Status publishing.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/bus/discovery.hpp"
@@ -70,6 +74,32 @@ class StatusPublisher {
   std::unique_ptr<bus::Writer<bus::StatusMsg>> writer_;
   bus::StatusMsg msg_;
 };
+
+// A Status message as an event: "agent_lost id=2 t=1.5 policy=x" -> {"event": "agent_lost", "id": 2,
+// "t": 1.5, "policy": "x", "message": the text}; numbers become numbers.
+inline nlohmann::json parse_event(const std::string& text) {
+  nlohmann::json j = nlohmann::json::object();
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find(' ', pos), text.size());
+    const std::string word = text.substr(pos, end - pos);
+    const std::size_t eq = word.find('=');
+    if (eq == std::string::npos) {
+      if (pos == 0) j["event"] = word;
+    } else {
+      const std::string v = word.substr(eq + 1);
+      char* stop = nullptr;
+      const double d = std::strtod(v.c_str(), &stop);
+      if (!v.empty() && stop && *stop == '\0')
+        j[word.substr(0, eq)] = d;
+      else
+        j[word.substr(0, eq)] = v;
+    }
+    pos = end + 1;
+  }
+  j["message"] = text;
+  return j;
+}
 
 // The orchestrator's RunControl `command` for this run (transient-local: a late reader gets it).
 std::optional<bus::RunControlMsg> wait_run_command(bus::Reader<bus::RunControlMsg>& r, const NodeOptions& o,

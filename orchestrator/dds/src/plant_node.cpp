@@ -1,5 +1,6 @@
 // swarm-plant's loop: integrates every flying drone and owns sim time.
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <optional>
 
@@ -26,6 +27,17 @@ bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode) {
 }
 
 
+bus::QosProfile with_faults(bus::QosProfile base, const Scenario& s) {
+  base.deadline = base.lease = std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
+  return base;
+}
+
+bus::QosProfile neighbour_qos(const Scenario& s, bus::TimeMode mode) {
+  bus::QosProfile q = with_faults(error_state_qos(s, mode), s);
+  q.deadline /= 2;
+  return q;
+}
+
 std::optional<bus::RunControlMsg> wait_run_command(bus::Reader<bus::RunControlMsg>& r, const NodeOptions& o,
                                                    bus::RunCommand command, std::chrono::nanoseconds timeout,
                                                    const std::atomic<bool>& stop) {
@@ -45,8 +57,8 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   const int n = flying_count(s);
   StatusPublisher status(p, bus::ProcessKind::plant, 0, o.run_id);
   status.publish(bus::ProcessState::starting);
-  auto state_w = p.writer<bus::SwarmStateMsg>();
-  auto cmd_r = p.reader<bus::CommandMsg>();
+  auto state_w = p.writer<bus::SwarmStateMsg>(with_faults(p.config().qos, s));
+  auto cmd_r = p.reader<bus::CommandMsg>(with_faults(p.config().qos, s));
   auto ctl_r = p.reader<bus::RunControlMsg>();
   auto clock_r = p.reader<bus::ClockMsg>();  // lockstep flow control: the ticks the orchestrator has recorded
   std::string why;
@@ -84,6 +96,21 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   std::vector<bool> have(s.drones.size()), lost(s.drones.size(), false);
   std::vector<Command> cmd(s.drones.size());
   int rc = kNodeOk;
+  bool agent_missing = false;  // some tick went on without an agent's command
+  std::vector<Clock::time_point> last_heard(s.drones.size(), Clock::now());
+  const auto lease = std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
+  // Declares drone i's agent lost at tick k: an agent_lost event (the collector reads it from the message).
+  auto lose = [&](std::size_t i, std::int64_t k, double t, const char* by, Clock::time_point now) {
+    lost[i] = true;
+    char msg[240];
+    std::snprintf(msg, sizeof msg,
+                  "agent_lost id=%d tick=%lld t=%.3f policy=hold_then_motors_off hold_s=%g detected_by=%s "
+                  "silent_s=%.3f lease_s=%g writers_not_alive=%d",
+                  s.drones[i].id, static_cast<long long>(k), t, s.faults.command_hold_s, by,
+                  std::chrono::duration<double>(now - last_heard[i]).count(), s.faults.lease_s,
+                  cmd_r->writers_not_alive());
+    status.publish(bus::ProcessState::running, msg);
+  };
   std::int64_t recorded = -1;  // newest tick the orchestrator has recorded
   std::vector<bus::ClockMsg> clocks;
   bus::SwarmStateMsg frame;
@@ -110,23 +137,37 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
     for (std::size_t i : flying)
       frame.drones.push_back(to_msg(s.drones[i].id, x[i], plant::resting_on_ground(x[i], last[i], s.drones[i].body)));
     state_w->write(frame);
-    // Lockstep: integrate only with every agent's command of tick k (or the timeout policy).
-    // An agent already lost is not waited for again (it rejoins if its commands come back).
+    const auto published = Clock::now();
+    // Lockstep: integrate only with every agent's command of tick k. An agent whose command misses the
+    // DDS deadline (faults.lease_s) is lost: never waited for again; it rejoins if its commands come back.
     std::fill(have.begin(), have.end(), false);
     std::size_t count = 0, expected = 0;
     for (std::size_t i : flying) expected += !lost[i];
-    const auto deadline = Clock::now() + o.tick_timeout;
+    // Backstop, on this plant's clock: two leases (the DDS deadline acts after one; docs/FAULTS.md).
+    const auto deadline = Clock::now() + std::min<Clock::duration>(o.tick_timeout, 2 * lease);
     while (count < expected && Clock::now() < deadline && !stop.load()) {
       cmd_r->wait(kPollSlice);
       got.clear();
       cmd_r->take(got);
+      const auto now = Clock::now();
       for (const auto& m : got) {
         auto it = index.find(m.id);
         if (it == index.end() || m.tick != k || have[it->second]) continue;  // not ours / not this tick
         have[it->second] = true;
         cmd[it->second] = to_command(m);
+        last_heard[it->second] = now;
         if (!lost[it->second]) ++count;
         lost[it->second] = false;
+      }
+      // A miss counts if this agent has left this tick's state unanswered for at least half a lease: a
+      // miss can also report a gap this plant caused itself while it waited for an agent already lost.
+      for (std::int64_t key : cmd_r->take_silenced()) {
+        auto it = index.find(static_cast<DroneId>(key));
+        if (it == index.end() || have[it->second] || lost[it->second] ||
+            now - std::max(last_heard[it->second], published) < lease / 2)
+          continue;
+        lose(it->second, k, t, "deadline", now);
+        --expected;
       }
     }
     if (stop.load()) {
@@ -137,23 +178,19 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
       if (have[i]) {
         missing_since[i] = -1.0;
         last[i] = sim::limited(s, cmd[i]);
-      } else {  // policy: hold the last command for command_hold_s of sim time, then motors off
-        if (missing_since[i] < 0) {
-          missing_since[i] = t;
-          lost[i] = true;
-          status.publish(bus::ProcessState::running,
-                         "agent_lost id=" + std::to_string(s.drones[i].id) + " t=" + std::to_string(t) +
-                             " policy=hold_then_motors_off");
-        }
-        if (t - missing_since[i] >= o.command_hold_s) last[i] = Command{};
-        rc = kNodePeerLost;
+      } else {  // policy: hold the last command for faults.command_hold_s of sim time, then motors off
+        if (!lost[i]) lose(i, k, t, "timeout", Clock::now());
+        if (missing_since[i] < 0) missing_since[i] = t;
+        if (t - missing_since[i] >= s.faults.command_hold_s) last[i] = Command{};
+        agent_missing = true;
       }
       x[i] = sim::plant_tick(s, i, x[i], last[i]);
     }
   }
   status.msg().tick = K;
   status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed,
-                 rc == kNodeOk ? "" : "ended with exit code " + std::to_string(rc));
+                 rc == kNodeOk ? (agent_missing ? "agents lost" : "") : "ended with exit code " + std::to_string(rc));
+  if (rc == kNodeOk && agent_missing) rc = kNodePeerLost;  // a whole run, with a drone that fell
   if (rc != kNodeStopped) {  // stopped: the orchestrator asked for it and is not waiting for data
     status.flush();
     state_w->wait_acknowledged(std::chrono::seconds(2));

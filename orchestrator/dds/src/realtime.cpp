@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <optional>
 #include <stdexcept>
 
@@ -57,6 +58,9 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
   std::vector<std::int64_t> newest_tick(s.drones.size(), -1);
   std::vector<Command> newest(s.drones.size());
   std::vector<double> missing_since(s.drones.size(), -1.0);
+  std::vector<std::int64_t> last_heard(s.drones.size(), start.t0_wall_ns);
+  std::vector<bool> lost(s.drones.size(), false);
+  bool ever_lost = false;
   std::uint64_t command_misses = 0, late_wakeups = 0;
   std::vector<bus::CommandMsg> got;
   bus::SwarmStateMsg frame;
@@ -67,11 +71,30 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
     if (k > 0) {  // integrate [t_{k-1}, t_k] with the newest command received by now
       got.clear();
       cmd_r.take(got);
+      const std::int64_t now = bus::wall_clock_ns();
       for (const auto& m : got) {
         auto it = index.find(m.id);
         if (it == index.end() || m.tick <= newest_tick[it->second] || m.tick > k - 1) continue;
         newest_tick[it->second] = m.tick;
         newest[it->second] = to_command(m);
+        last_heard[it->second] = now;
+        if (lost[it->second]) {
+          lost[it->second] = false;
+          status.publish(bus::ProcessState::running, "agent_back id=" + std::to_string(m.id) + " tick=" + std::to_string(k));
+        }
+      }
+      // The DDS deadline (faults.lease_s) names an agent that stopped commanding: an agent_lost event.
+      for (std::int64_t key : cmd_r.take_silenced()) {
+        auto it = index.find(static_cast<DroneId>(key));
+        if (it == index.end() || lost[it->second]) continue;
+        lost[it->second] = ever_lost = true;
+        char msg[240];
+        std::snprintf(msg, sizeof msg,
+                      "agent_lost id=%d tick=%lld t=%.3f policy=hold_then_motors_off hold_s=%g detected_by=deadline "
+                      "silent_s=%.3f lease_s=%g writers_not_alive=%d",
+                      static_cast<int>(key), static_cast<long long>(k), t, s.faults.command_hold_s,
+                      1e-9 * static_cast<double>(now - last_heard[it->second]), s.faults.lease_s, cmd_r.writers_not_alive());
+        status.publish(bus::ProcessState::running, msg);
       }
       for (std::size_t i : flying) {
         if (newest_tick[i] == k - 1) {
@@ -81,7 +104,7 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
           ++command_misses;
           if (newest_tick[i] >= 0) applied[i] = sim::limited(s, newest[i]);  // the newest one held
           if (missing_since[i] < 0) missing_since[i] = t;
-          if (t - missing_since[i] >= o.command_hold_s) applied[i] = Command{};  // motors off
+          if (t - missing_since[i] >= s.faults.command_hold_s) applied[i] = Command{};  // motors off
         }
         x[i] = sim::plant_tick(s, i, x[i], applied[i]);
       }
@@ -99,7 +122,7 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
                                               " late_wakeups=" + std::to_string(late_wakeups));
   status.flush();
   state_w.wait_acknowledged(std::chrono::seconds(2));
-  return kNodeOk;
+  return ever_lost ? kNodePeerLost : kNodeOk;
 }
 
 int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std::size_t>& senders,
@@ -180,27 +203,6 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
   return rc;
 }
 
-namespace {
-// "a=1 b=2.5" -> {"a": 1, "b": 2.5}
-nlohmann::json parse_pairs(const std::string& text) {
-  nlohmann::json j = nlohmann::json::object();
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find(' ', pos), text.size());
-    const std::string kv = text.substr(pos, end - pos);
-    const std::size_t eq = kv.find('=');
-    if (eq != std::string::npos) {
-      try {
-        j[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
-      } catch (const std::exception&) {
-        j[kv.substr(0, eq)] = kv.substr(eq + 1);
-      }
-    }
-    pos = end + 1;
-  }
-  return j;
-}
-}  // namespace
 
 sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, RealtimeInputs& in,
                                 const std::function<void()>& check_alive, const std::atomic<bool>& stop) {
@@ -221,7 +223,8 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::vector<bus::ErrorStateMsg> er;
   std::vector<bus::CommandMsg> cm;
   std::vector<bus::StatusMsg> ss;
-  while (done < expected_done) {
+  std::set<std::int32_t> silent;  // agents the plant has lost: no `done` will come from them
+  while (done + silent.size() < expected_done) {
     check_alive();
     if (stop.load()) throw sim::Interrupted();
     if (bus::wall_clock_ns() > give_up) throw std::runtime_error("real-time run did not finish 10 s after its end");
@@ -255,11 +258,20 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
     }
     for (const auto& m : ss) {
       if (m.run_id != o.node.run_id) continue;
+      if (m.state == bus::ProcessState::running && m.kind == bus::ProcessKind::plant && !m.message.empty()) {
+        nlohmann::json ev = parse_event(m.message);
+        ev["process"] = "plant 0";
+        in.events.push_back(ev);
+        const std::string what = ev.value("event", "");
+        if (what == "agent_lost" && ev.contains("id")) silent.insert(static_cast<std::int32_t>(ev["id"].get<double>()));
+        if (what == "agent_back" && ev.contains("id")) silent.erase(static_cast<std::int32_t>(ev["id"].get<double>()));
+        continue;
+      }
       if (m.state == bus::ProcessState::failed)
         throw std::runtime_error(std::string(bus::to_string(m.kind)) + " " + std::to_string(m.id) + " failed: " + m.message);
       if (m.state != bus::ProcessState::done) continue;
       ++done;
-      nlohmann::json r = parse_pairs(m.message);
+      nlohmann::json r = parse_event(m.message);
       r["deadline_misses"] = m.deadline_misses;
       if (m.kind == bus::ProcessKind::plant) {
         plant_report = r;

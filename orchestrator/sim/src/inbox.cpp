@@ -40,13 +40,17 @@ void Inbox::deliver(DroneId from, const ErrorState& e, std::int64_t seq, double 
   if (in.link) in.link->send(netem::Sample{e, seq, t_send});
 }
 
+void Inbox::mark_lost(DroneId from) { incoming(from).lost = true; }
+
 const std::vector<agent::NeighbourView>& Inbox::read(double t) {
   for (std::size_t j = 0; j < incoming_.size(); ++j) {
     Incoming& in = incoming_[j];
     if (!in.link) continue;  // virtual: p_je = v_je = 0 forever
     readings_[j] = in.link->read(t);
-    views_[j].p_je_F = readings_[j].value.p_e_F;
-    views_[j].v_je_F = readings_[j].value.v_e_F;
+    if (readings_[j].fresh) in.last_read = readings_[j].value;
+    const ErrorState& e = in.lost ? in.last_read : readings_[j].value;
+    views_[j].p_je_F = e.p_e_F;
+    views_[j].v_je_F = e.v_e_F;
   }
   return views_;
 }

@@ -20,6 +20,10 @@ enum class Reliability { reliable, best_effort };
 struct QosProfile {
   Reliability reliability = Reliability::reliable;
   int depth = 64;  // samples kept per instance, >= 1
+  // Fault detection (0 = off): DEADLINE, the longest gap between two samples of one instance a writer
+  // offers and a reader requests; LIVELINESS AUTOMATIC with this lease (the writer's process is alive).
+  std::chrono::nanoseconds deadline{0};
+  std::chrono::nanoseconds lease{0};
   static QosProfile lockstep() { return {Reliability::reliable, 64}; }   // well above the 1-2 in flight
   static QosProfile tcp_like() { return {Reliability::reliable, 200}; }  // 1 s of 200 Hz samples
   static QosProfile udp_like() { return {Reliability::best_effort, 1}; }
@@ -76,6 +80,12 @@ class Reader : public Endpoint {
   virtual std::size_t take(std::vector<T>& out) = 0;
   // Blocks until a sample is available or the timeout passes; true if data is available.
   virtual bool wait(std::chrono::nanoseconds timeout) = 0;
+  // Keys (Topic key: the drone id) that fell silent since the last call, one entry per event: the
+  // requested deadline passed without a sample, or every writer of the key lost liveliness (whichever
+  // the vendor reports first). Only keys this reader has taken a sample of are named; keyed topics only.
+  virtual std::vector<std::int64_t> take_silenced() = 0;
+  // Matched writers whose liveliness lease expired (and did not come back).
+  virtual int writers_not_alive() const = 0;
 };
 
 template <class T>

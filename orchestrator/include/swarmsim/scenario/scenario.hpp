@@ -37,6 +37,12 @@ struct ActuatorLimits {
   double tau_max_Nm = 0.0;  // per axis
 };
 
+// What the dds backend does when a process stops answering (docs/FAULTS.md).
+struct FaultPolicy {
+  double lease_s = 0.5;         // DDS liveliness lease and deadline of the per-tick topics [s, wall]
+  double command_hold_s = 0.1;  // plant: hold a lost agent's last command this long, then motors off [s, sim]
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;          // where it was read from ("" if built in code)
@@ -47,6 +53,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   Feedforward feedforward = Feedforward::agent;
   ActuatorLimits limits;
+  FaultPolicy faults;
   FormationFrame formation;
   std::vector<DroneSpec> drones;
   netem::LinksSpec links;

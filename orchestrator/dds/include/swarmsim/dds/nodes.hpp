@@ -27,8 +27,8 @@ struct NodeOptions {
   std::string run_id;                               // RunControl/Status must carry it
   bus::TimeMode time_mode = bus::TimeMode::lockstep;
   std::chrono::nanoseconds discovery_timeout = 60s; // all readers/writers matched
-  std::chrono::nanoseconds tick_timeout = 10s;      // lockstep: longest wait for one tick's data
-  double command_hold_s = 0.1;                      // plant: hold a missing command this long, then motors off
+  std::chrono::nanoseconds tick_timeout = 10s;      // lockstep: longest wait for one tick's data (a
+                                                    // backstop: the deadline QoS, Scenario::faults, acts first)
 };
 
 // Lockstep flow control: the plant runs at most this many ticks ahead of the orchestrator's
@@ -52,12 +52,13 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
                    const std::atomic<bool>& stop, nlohmann::json* links = nullptr);
 
 // The orchestrator's side: waits until every node is ready, starts the run, gathers what the
-// metrics need from the bus and returns the same RunOutput as run_inproc. `peers_alive` is polled
-// while waiting (the launcher's child check); returning false aborts with std::runtime_error.
+// metrics need from the bus and returns the same RunOutput as run_inproc. `peers_alive(running)` is
+// polled (the launcher's child check): a non-empty answer is fatal — before t = 0 it aborts with
+// std::runtime_error; once running, the ticks recorded so far are thrown as sim::RunFailed.
 struct CollectorOptions {
   NodeOptions node;
   bool record_trajectories = true;
-  std::function<bool()> peers_alive;
+  std::function<std::string(bool running)> peers_alive;
   std::function<void(const std::string&)> log;  // progress lines (discovery time, ...)
 };
 sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const CollectorOptions& o,
@@ -72,6 +73,13 @@ int flying_count(const Scenario& s);
 // best-effort (UDP-like) link -> BEST_EFFORT KEEP_LAST 1, otherwise (TCP-like, ideal) RELIABLE
 // with 1 s of history.
 bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode);
+
+// `base` with the scenario's fault detection (DEADLINE = LIVELINESS lease = faults.lease_s): every
+// endpoint of the per-tick topics (SwarmState, ErrorState, Command) uses it, writers and readers alike.
+bus::QosProfile with_faults(bus::QosProfile base, const Scenario& s);
+// The ErrorState topic's: error_state_qos with faults, its deadline half a lease (agents lose a dead
+// neighbour before the plant loses anyone, so a dead agent stalls no one else into looking dead).
+bus::QosProfile neighbour_qos(const Scenario& s, bus::TimeMode mode);
 
 // BusConfig::max_participants of every participant of a run: at least the N + 2 processes with a
 // margin (a late or restarted agent), and never below 48, because on loopback the participant

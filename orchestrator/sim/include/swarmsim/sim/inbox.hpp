@@ -21,6 +21,9 @@ class Inbox {
   void preroll(DroneId from, const ErrorState& resting);
   // Sender `from`'s sample of tick `seq`, sent at t_send (call once per sender tick, in order).
   void deliver(DroneId from, const ErrorState& e, std::int64_t seq, double t_send);
+  // Sender `from`'s agent stopped answering (dds: deadline/liveliness): from now on it is read as its
+  // last sample read, whatever the link's on_missing says — the drone is still there (docs/FAULTS.md).
+  void mark_lost(DroneId from);
   // Neighbour views at the receiver's tick t, in scenario order without the receiver.
   const std::vector<agent::NeighbourView>& read(double t);
   // The readings behind the last read(), same order (age, freshness).
@@ -34,6 +37,8 @@ class Inbox {
     DroneId from;
     bool is_virtual;
     std::unique_ptr<netem::Link> link;  // null for a virtual sender
+    bool lost = false;
+    ErrorState last_read;               // value of the newest fresh reading
   };
   Incoming& incoming(DroneId from);
   DroneId receiver_;

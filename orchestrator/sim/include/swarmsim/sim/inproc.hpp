@@ -24,6 +24,13 @@ struct InprocOptions {
   std::function<void(const TickFrame&)> on_frame;  // optional observer (tests, progress)
 };
 
+// A run that could not go on (dds: the plant died): `partial` holds every tick recorded before, and
+// metrics that say so; the caller writes it whole, marked failed, and exits non-zero.
+struct RunFailed : std::runtime_error {
+  RunFailed(const std::string& why, RunOutput recorded) : std::runtime_error(why), partial(std::move(recorded)) {}
+  RunOutput partial;
+};
+
 struct Interrupted : std::runtime_error {
   Interrupted() : std::runtime_error("run interrupted") {}
 };

@@ -1,0 +1,186 @@
+// Faults during a dds run (docs/FAULTS.md): a dead or hung agent is found by the DDS deadline of its
+// Command topic; its drone falls under the plant's policy while the others fly on and keep it as a
+// neighbour; the run ends whole with exit 5. A dead plant: the agents notice by liveliness, the
+// orchestrator writes what it recorded, marked failed, exit 1. No process is left over.
+// Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Domains 184..187.
+#include <catch2/catch.hpp>
+
+#include <sys/prctl.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "dds_test_support.hpp"
+
+using namespace swarmsim::dds::test;
+
+namespace {
+
+constexpr int kAgentLost = 5;   // orchestrator/cli/commands.hpp
+constexpr int kRunFailed = 1;
+constexpr double kLease = 0.5;  // faults.lease of trio-hover.yaml [s]
+constexpr double kHold = 0.1;   // faults.command_hold [s]
+
+fs::path trio() { return fs::path(SWARMSIM_SOURCE_DIR) / "scenarios/faults/trio-hover.yaml"; }
+
+struct Started {
+  SwarmRun run;
+  std::vector<pid_t> children;
+};
+
+Started start_mid_run(const TempDir& dir, int domain) {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);  // orphans would be re-parented here, visible
+  Started s{start_swarm(dir, "run", trio(), dds_args("cyclone", domain), dir / "tmp"), {}};
+  INFO(read_file(s.run.stderr_file));
+  REQUIRE(wait_for_text(s.run.stderr_file, "processes ready after", *s.run.process, 30s));
+  s.children = children_of(s.run.process->pid());
+  REQUIRE(s.children.size() == 4);  // the plant and three agents
+  std::this_thread::sleep_for(400ms);  // well into the run (30 s of sim time), drones airborne or taking off
+  REQUIRE(s.run.process->running());
+  return s;
+}
+
+pid_t child_matching(const Started& s, const std::string& text) {
+  for (pid_t c : s.children)
+    if (cmdline_of(c).find(text) != std::string::npos) return c;
+  return -1;
+}
+
+void check_no_process_left(const Started& s) {
+  for (pid_t c : s.children) {
+    INFO("child " << c << " " << cmdline_of(c));
+    CHECK_FALSE(exists(c));
+    if (exists(c)) {
+      ::kill(c, SIGKILL);
+      ::waitpid(c, nullptr, 0);
+    }
+  }
+}
+
+std::vector<nlohmann::json> events_named(const nlohmann::json& metrics, const std::string& name) {
+  std::vector<nlohmann::json> out;
+  for (const auto& e : metrics.at("events"))
+    if (e.value("event", "") == name) out.push_back(e);
+  return out;
+}
+
+// Rows of trajectories.csv for one drone: (t, x, y, z) per tick.
+struct Row {
+  double t, x, y, z;
+};
+std::vector<Row> rows_of(const fs::path& csv, int id) {
+  std::istringstream in(read_file(csv));
+  std::string line;
+  std::getline(in, line);  // header (docs/RESULTS.md)
+  REQUIRE(line.rfind("t,id,x,y,z,", 0) == 0);
+  std::vector<Row> out;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string cell;
+    std::vector<std::string> c;
+    while (std::getline(f, cell, ',')) c.push_back(cell);
+    if (c.size() > 4 && std::stoi(c[1]) == id) out.push_back({std::stod(c[0]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4])});
+  }
+  return out;
+}
+
+// One agent lost by `inject` (SIGKILL: dead; SIGSTOP: hung, every thread stopped).
+void agent_lost(int sig, int domain) {
+  TempDir dir("agent-lost");
+  Started s = start_mid_run(dir, domain);
+  const pid_t victim = child_matching(s, "swarm-agent --id 2 ");
+  REQUIRE(victim > 0);
+  ::kill(victim, sig);
+  const int rc = s.run.process->finish(60s);
+  if (sig == SIGSTOP) ::kill(victim, SIGKILL);  // in case the orchestrator's SIGKILL has not reached it
+  const std::string err = read_file(s.run.stderr_file);
+  INFO(err);
+  REQUIRE(rc == kAgentLost);
+  const nlohmann::json m = nlohmann::json::parse(read_file(s.run.out_dir / "metrics.json"));
+  CHECK(m.at("run_status") == "agent_lost");
+
+  // The plant found it by the Command deadline, a lease after its last command, and says its policy.
+  const auto lost = events_named(m, "agent_lost");
+  REQUIRE(lost.size() == 1);
+  const auto& e = lost[0];
+  CHECK(e.at("id") == 2);
+  CHECK(e.at("policy") == "hold_then_motors_off");
+  const double silent = e.at("silent_s").get<double>();
+  const std::string by = e.at("detected_by").get<std::string>();
+  WARN("agent 2 (" << (sig == SIGKILL ? "kill -9" : "SIGSTOP") << ") detected by the plant (" << by << ") after "
+                   << silent << " s without a command; lease " << kLease << " s");
+  CHECK(silent >= 0.9 * kLease);  // neither the DDS deadline nor the backstop acts before one lease
+  if (by == "deadline") {
+    CHECK(silent <= kLease + 0.35);  // one period, plus scheduling on a loaded 2-core machine
+  } else {
+    CHECK(by == "timeout");  // the plant's own backstop: two leases
+    CHECK(silent <= 2 * kLease + 0.35);
+  }
+  // Its two neighbours lost it too, first (half a lease), so the plant lost no one else.
+  const auto nb = events_named(m, "neighbour_lost");
+  CHECK(nb.size() == 2);
+  for (const auto& n : nb) CHECK(n.at("id") == 2);
+
+  // The run went to its end: every tick recorded, for every drone.
+  const auto d1 = rows_of(s.run.out_dir / "trajectories.csv", 1), d2 = rows_of(s.run.out_dir / "trajectories.csv", 2),
+             d3 = rows_of(s.run.out_dir / "trajectories.csv", 3);
+  REQUIRE(d1.size() == 6000);  // 30 s at 200 Hz
+  REQUIRE(d2.size() == d1.size());
+  REQUIRE(d3.size() == d1.size());
+  // Drone 2 fell: motors off after the hold, on the ground (z = 0, NED) at the end.
+  const double t_lost = e.at("t").get<double>();
+  CHECK(d2.back().z == Approx(0.0).margin(1e-9));
+  // Drones 1 and 3 hover at their references (1.5 m up above their start points) to the end.
+  for (const auto* d : {&d1, &d3}) {
+    const Row& r = d->back();
+    const Row& r0 = d->front();
+    CHECK(std::hypot(r.x - r0.x, r.y - r0.y) < 0.05);
+    CHECK(r.z == Approx(-1.5).margin(0.05));
+  }
+  CHECK(t_lost < d1.back().t - kHold);
+  check_no_process_left(s);
+}
+
+}  // namespace
+
+TEST_CASE("kill -9 of one agent mid-run: deadline detection, its drone falls, the others fly on, exit 5",
+          "[dds][faults]") {
+  agent_lost(SIGKILL, 184);
+}
+
+TEST_CASE("a hung agent (SIGSTOP) mid-run: caught by the deadline, same policy, exit 5", "[dds][faults]") {
+  agent_lost(SIGSTOP, 185);
+}
+
+TEST_CASE("kill -9 of the plant mid-run: agents notice by liveliness, what was recorded is written, exit 1",
+          "[dds][faults]") {
+  TempDir dir("plant-lost");
+  Started s = start_mid_run(dir, 186);
+  const pid_t plant = child_matching(s, "swarm-plant ");
+  REQUIRE(plant > 0);
+  ::kill(plant, SIGKILL);
+  const int rc = s.run.process->finish(60s);
+  const std::string err = read_file(s.run.stderr_file);
+  INFO(err);
+  CHECK(rc == kRunFailed);
+  CHECK(err.find("swarm-plant (pid " + std::to_string(plant) + ") killed by signal") != std::string::npos);
+  // A whole results directory, marked failed, with every tick recorded before the plant died.
+  REQUIRE(fs::exists(s.run.out_dir / "metrics.json"));
+  REQUIRE(fs::exists(s.run.out_dir / "trajectories.csv"));
+  const nlohmann::json m = nlohmann::json::parse(read_file(s.run.out_dir / "metrics.json"));
+  CHECK(m.at("run_status") == "failed");
+  const auto ticks = m.at("ticks_recorded").get<long long>();
+  CHECK(ticks > 0);
+  CHECK(ticks < 6000);
+  CHECK(rows_of(s.run.out_dir / "trajectories.csv", 1).size() == static_cast<std::size_t>(ticks));
+  // Every agent noticed by the plant's liveliness and stopped commanding.
+  const auto lost = events_named(m, "plant_lost");
+  CHECK(lost.size() == 3);
+  for (const auto& e : lost) {
+    CHECK(e.at("detected_by") == "liveliness");
+    const double silent = e.at("silent_s").get<double>();
+    WARN(e.at("process").get<std::string>() << " noticed the plant's death after " << silent << " s; lease " << kLease << " s");
+    CHECK(silent <= 1.5 * kLease + 0.35);  // the lease, then half a lease to confirm it stays lapsed
+  }
+  check_no_process_left(s);
+}
