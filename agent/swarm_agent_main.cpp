@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   const auto& stop = swarmsim::dds::install_stop_signals(a.die_with_parent);
   try {
-    auto st = swarmsim::dds::make_node_setup(a);
+    auto st = swarmsim::dds::make_node_setup(a, "agent-" + std::to_string(id));
     nlohmann::json links;
     const int rc = swarmsim::dds::run_agent_node(st.scenario, id, *st.participant, st.options, stop, &links);
     if (!a.stats_dir.empty()) {

@@ -3,6 +3,7 @@ add_library(swarmsim_bus
   src/bus.cpp
   src/discovery.cpp
   src/topics.cpp
+  src/security.cpp
   src/memory/memory_participant.cpp)
 target_include_directories(swarmsim_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_bus PRIVATE Threads::Threads)
@@ -16,6 +17,16 @@ if(SWARMSIM_WITH_CYCLONEDDS)
   target_sources(swarmsim_bus PRIVATE src/cyclone/cyclone_participant.cpp)
   target_link_libraries(swarmsim_bus PRIVATE swarmsim_idl_cyclone)
   target_compile_definitions(swarmsim_bus PRIVATE SWARMSIM_BUS_HAVE_CYCLONEDDS)
+  # DDS-Security plugins: Debian ships them in a private directory, not on the loader's path.
+  find_path(SWARMSIM_CYCLONE_SECURITY_DIR libdds_security_auth.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+            NO_DEFAULT_PATH)
+  if(NOT SWARMSIM_CYCLONE_SECURITY_DIR)
+    message(STATUS "bus: Cyclone DDS security plugins not found: secured Cyclone participants will fail")
+    set(SWARMSIM_CYCLONE_SECURITY_DIR "")
+  endif()
+  set_source_files_properties(src/cyclone/cyclone_participant.cpp PROPERTIES
+                              COMPILE_DEFINITIONS SWARMSIM_CYCLONE_SECURITY_DIR="${SWARMSIM_CYCLONE_SECURITY_DIR}")
 endif()
 
 # swarmsim-bus-peer: the echo process of the multi-process bus tests and the one-way latency bench.

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   const auto& stop = swarmsim::dds::install_stop_signals(a.die_with_parent);
   try {
-    auto st = swarmsim::dds::make_node_setup(a);
+    auto st = swarmsim::dds::make_node_setup(a, "plant");
     return swarmsim::dds::run_plant_node(st.scenario, *st.participant, st.options, stop);
   } catch (const std::exception& e) {
     std::cerr << "swarm-plant: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "backends.hpp"
+#include "security.hpp"
 #include "topics.hpp"
 
 namespace swarmsim::bus {
@@ -82,6 +83,7 @@ QosProfile parse_qos_profile(const std::string& name) {
 
 std::unique_ptr<Participant> make_participant(const BusConfig& config) {
   detail::validate(config);
+  detail::validate_security(config);
   switch (config.vendor) {
     case Vendor::memory: return detail::make_memory_participant(config);
     case Vendor::fast:

@@ -31,6 +31,7 @@ struct RunArgs {
   bool attach = false;
   std::string network = "loopback";
   double discovery_timeout_s = 60.0;
+  std::string secure_dir;
 };
 
 int run(const RunArgs& a) {
@@ -66,11 +67,13 @@ int run(const RunArgs& a) {
       opt.network = a.network;
       opt.record_trajectories = !a.no_trajectories;
       opt.discovery_timeout_s = a.discovery_timeout_s;
+      opt.secure_dir = a.secure_dir;
       opt.log = [&a](const std::string& line) {
         if (!a.quiet || a.attach) std::cerr << "swarm run: " << line << "\n";  // --attach: the agent commands
       };
       out = dds::run_dds(s, opt, g_stop);
     } else {
+      if (!a.secure_dir.empty()) throw std::runtime_error("--secure: needs --backend dds (inproc has no DDS)");
       sim::InprocOptions opt;
       opt.record_trajectories = !a.no_trajectories;
       opt.stop = &g_stop;
@@ -107,6 +110,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"loopback", "system"}));
   cmd->add_option("--discovery-timeout", a->discovery_timeout_s, "dds: seconds to wait for every process")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--secure", a->secure_dir, "dds: DDS-Security with the files of scripts/make-security.sh DIR N")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<run-id>");
   cmd->add_option("--results-root", a->results_root, "Parent of results/<run-id> when --out is not given");
   cmd->add_option("--feedforward", a->feedforward, "Override the scenario's feedforward: agent | full | none (ablation)")

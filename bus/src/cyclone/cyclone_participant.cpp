@@ -6,6 +6,7 @@
 
 #include "../backends.hpp"
 #include "../participant_impl.hpp"
+#include "../security.hpp"
 #include "adapters.hpp"
 #include "entity.hpp"
 
@@ -39,9 +40,15 @@ class Domain {
       if (d->xml_ != xml)
         throw std::runtime_error("Cyclone DDS: domain " + std::to_string(c.domain_id) +
                                  " already exists in this process with another max_participants");
+      // Cyclone 0.10 checks every participant's endpoints of a domain against the first one's permissions.
+      if (d->security_ != c.security)
+        throw std::runtime_error("Cyclone DDS: domain " + std::to_string(c.domain_id) +
+                                 " already has a participant with another security identity in this process "
+                                 "(one identity per process and domain)");
       return d;
     }
     auto d = std::shared_ptr<Domain>(new Domain(c.domain_id, xml));
+    d->security_ = c.security;
     domains[c.domain_id] = d;
     return d;
   }
@@ -51,20 +58,57 @@ class Domain {
       : xml_(std::move(xml)), handle_(dds_create_domain(static_cast<dds_domainid_t>(id), xml_.c_str()),
                                       "dds_create_domain(" + std::to_string(id) + ")") {}
   std::string xml_;
+  SecurityConfig security_;
   Entity handle_;
 };
+
+// The builtin plugins, by full path: Debian installs them outside the loader's search path
+// (SWARMSIM_CYCLONE_SECURITY_DIR, found by bus/CMakeLists.txt).
+Qos security_qos(const SecurityConfig& s) {
+  const std::string lib = SWARMSIM_CYCLONE_SECURITY_DIR;
+  if (lib.empty())
+    throw std::runtime_error("Cyclone DDS: the security plugins (libdds_security_auth.so, ...) were not found at build time");
+  const SecurityFiles f = security_files(s);
+  Qos q = make_qos();
+  const std::pair<const char*, std::string> props[] = {
+      {"dds.sec.auth.library.path", lib + "/libdds_security_auth.so"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", lib + "/libdds_security_crypto.so"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", lib + "/libdds_security_ac.so"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.auth.identity_ca", f.identity_ca},
+      {"dds.sec.auth.identity_certificate", f.identity_certificate},
+      {"dds.sec.auth.private_key", f.private_key},
+      {"dds.sec.access.permissions_ca", f.permissions_ca},
+      {"dds.sec.access.governance", f.governance},
+      {"dds.sec.access.permissions", f.permissions}};
+  for (const auto& [name, value] : props) dds_qset_prop(q.get(), name, value.c_str());
+  return q;
+}
 
 class Core {
  public:
   explicit Core(const BusConfig& c) : config_(c) {
     if (c.network == Network::loopback) domain_ = Domain::acquire(c);
     const std::string where = " (domain " + std::to_string(c.domain_id) + ")";
-    participant_ = Entity(dds_create_participant(static_cast<dds_domainid_t>(c.domain_id), nullptr, nullptr),
+    const Qos pq = c.security.enabled() ? security_qos(c.security) : Qos();
+    participant_ = Entity(dds_create_participant(static_cast<dds_domainid_t>(c.domain_id), pq.get(), nullptr),
                           "dds_create_participant" + where);
-    Qos q = make_qos();
-    if (!c.partition.empty()) dds_qset_partition1(q.get(), c.partition.c_str());
-    publisher_ = Entity(dds_create_publisher(participant_.get(), q.get(), nullptr), "dds_create_publisher" + where);
-    subscriber_ = Entity(dds_create_subscriber(participant_.get(), q.get(), nullptr), "dds_create_subscriber" + where);
+    Qos pub = make_qos();
+    Qos sub = make_qos();
+    if (c.security.enabled()) {
+      dds_qset_partition1(pub.get(), secure_publish_partition(c).c_str());
+      dds_qset_partition1(sub.get(), secure_subscribe_partition(c).c_str());
+    } else if (!c.partition.empty()) {
+      dds_qset_partition1(pub.get(), c.partition.c_str());
+      dds_qset_partition1(sub.get(), c.partition.c_str());
+    }
+    publisher_ = Entity(dds_create_publisher(participant_.get(), pub.get(), nullptr), "dds_create_publisher" + where);
+    subscriber_ = Entity(dds_create_subscriber(participant_.get(), sub.get(), nullptr), "dds_create_subscriber" + where);
   }
   ~Core() {
     // Reverse order of creation.
@@ -88,6 +132,7 @@ class Core {
                .first;
     return it->second.get();
   }
+  const BusConfig& config() const { return config_; }
   dds_entity_t participant() const { return participant_.get(); }
   dds_entity_t publisher() const { return publisher_.get(); }
   dds_entity_t subscriber() const { return subscriber_.get(); }
@@ -162,6 +207,7 @@ class CycloneReader final : public Reader<T> {
     reader_ = Entity();
   }
   std::size_t take(std::vector<T>& out) override {
+    const bool secure = core_->config().security.enabled();
     std::size_t n = 0;
     void* samples[kTakeBatch] = {nullptr};  // null: Cyclone loans its buffers
     dds_sample_info_t infos[kTakeBatch];
@@ -170,7 +216,8 @@ class CycloneReader final : public Reader<T> {
       const dds_return_t got = dds_take(reader_.get(), samples, infos, kTakeBatch, kTakeBatch);
       if (got <= 0) break;
       for (dds_return_t i = 0; i < got; ++i) {
-        if (infos[i].valid_data && from_wire(*static_cast<const typename Wire<T>::type*>(samples[i]), plain)) {
+        if (infos[i].valid_data && from_wire(*static_cast<const typename Wire<T>::type*>(samples[i]), plain) &&
+            (!secure || from_own_writer(plain, writer_partition(infos[i].publication_handle), core_->config()))) {
           out.push_back(plain);
           ++n;
         }
@@ -189,7 +236,28 @@ class CycloneReader final : public Reader<T> {
   }
 
  private:
+  // Secured runs: the publisher partition of a matched writer (discovery is signed); "" if unknown.
+  const std::string& writer_partition(dds_instance_handle_t writer) {
+    auto it = writer_partitions_.find(writer);
+    if (it != writer_partitions_.end()) return it->second;
+    std::string partition;
+    if (dds_builtintopic_endpoint_t* e = dds_get_matched_publication_data(reader_.get(), writer)) {
+      uint32_t n = 0;
+      char** names = nullptr;
+      if (dds_qget_partition(e->qos, &n, &names)) {
+        if (n == 1) partition = names[0];  // ours have one
+        for (uint32_t k = 0; k < n; ++k) dds_free(names[k]);
+        dds_free(names);
+      }
+      dds_builtintopic_free_endpoint(e);
+    }
+    static const std::string unknown;
+    if (partition.empty()) return unknown;  // not cached: it may be matched later
+    return writer_partitions_.emplace(writer, partition).first->second;
+  }
+
   std::shared_ptr<Core> core_;
+  std::map<dds_instance_handle_t, std::string> writer_partitions_;
   Entity reader_;
   Entity condition_;
   Entity waitset_;

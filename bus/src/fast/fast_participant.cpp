@@ -2,6 +2,7 @@
 // of creation: endpoints (each holding the core alive), then topics, publisher, subscriber, participant.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -28,6 +29,7 @@
 
 #include "../backends.hpp"
 #include "../participant_impl.hpp"
+#include "../security.hpp"
 #include "adapters.hpp"
 
 namespace swarmsim::bus::detail {
@@ -105,10 +107,26 @@ rtps::Locator_t loopback_locator(std::int32_t kind, std::uint32_t port) {
   return l;
 }
 
+// The builtin plugins (Fast DDS is built with security on Debian), with the files of SecurityConfig.
+void add_security(const SecurityConfig& s, dds::DomainParticipantQos& q) {
+  const SecurityFiles f = security_files(s);
+  auto& p = q.properties().properties();
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", f.identity_ca);
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", f.identity_certificate);
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", f.private_key);
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", f.permissions_ca);
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", f.governance);
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", f.permissions);
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 dds::DomainParticipantQos participant_qos(const BusConfig& c, int participant_index) {
   dds::DomainParticipantQos q = dds::PARTICIPANT_QOS_DEFAULT;
   q.name("swarmsim");
   q.wire_protocol().participant_id = participant_index;
+  if (c.security.enabled()) add_security(c.security, q);
   auto& transport = q.transport();
   auto& builtin = q.wire_protocol().builtin;
   if (c.network == Network::system && c.fast_transport != FastTransport::udp) return q;  // vendor defaults
@@ -147,17 +165,41 @@ void apply(const EndpointQos& e, const BusConfig& c, Q& q) {
   if (c.fast_transport != FastTransport::udp_shm) q.data_sharing().off();  // same-host shortcut bypasses UDP
 }
 
+// Secured runs: the publisher partition of every discovered writer (discovery is signed), so a
+// reader can tell whose identity wrote a sample (security.hpp from_own_writer).
+class WriterPartitions final : public dds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    std::lock_guard lock(mu_);
+    if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+      partitions_.erase(info.info.guid());
+      return;
+    }
+    const auto names = info.info.m_qos.m_partition.names();
+    partitions_[info.info.guid()] = names.size() == 1 ? names.front() : std::string();  // ours have one
+  }
+  // "" if the writer is unknown (not discovered yet or gone).
+  std::string of(const rtps::GUID_t& writer) const {
+    std::lock_guard lock(mu_);
+    const auto it = partitions_.find(writer);
+    return it == partitions_.end() ? std::string() : it->second;
+  }
+
+ private:
+  mutable std::mutex mu_;
+  std::map<rtps::GUID_t, std::string> partitions_;
+};
+
 // Owns the participant and the entities shared by its endpoints.
 class Core {
  public:
   explicit Core(const BusConfig& c) : config_(c) {
     if (c.network == Network::loopback) index_ = ParticipantIds::acquire(c);
     auto* factory = dds::DomainParticipantFactory::get_instance();
-    participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_), nullptr, dds::StatusMask::none());
-    if (!participant_) {
-      if (index_ >= 0) ParticipantIds::release(index_);
-      fail("DomainParticipantFactory::create_participant", c);
-    }
+    participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_),
+                                               c.security.enabled() ? &writer_partitions_ : nullptr,
+                                               dds::StatusMask::none());
+    if (!participant_) fail("DomainParticipantFactory::create_participant", c);  // index kept: Fast DDS keeps it too
     try {
       register_type<ErrorStateMsg>();
       register_type<DroneStateMsg>();
@@ -167,7 +209,10 @@ class Core {
       register_type<StatusMsg>();
       dds::PublisherQos pq = dds::PUBLISHER_QOS_DEFAULT;
       dds::SubscriberQos sq = dds::SUBSCRIBER_QOS_DEFAULT;
-      if (!c.partition.empty()) {
+      if (c.security.enabled()) {
+        pq.partition().push_back(secure_publish_partition(c).c_str());
+        sq.partition().push_back(secure_subscribe_partition(c).c_str());
+      } else if (!c.partition.empty()) {
         pq.partition().push_back(c.partition.c_str());
         sq.partition().push_back(c.partition.c_str());
       }
@@ -193,6 +238,15 @@ class Core {
       if (!t) fail(std::string("DomainParticipant::create_topic(") + Topic<T>::name + ")", config_);
     }
     return t;
+  }
+  // Secured runs: may this sample, written by `writer`, be delivered (security.hpp)?
+  template <class T>
+  bool accepts(const T& sample, const rtps::InstanceHandle_t& writer) const {
+    if (!config_.security.enabled()) return true;
+    const rtps::GUID_t g = rtps::iHandle2GUID(writer);
+    const std::string partition = g.guidPrefix == participant_->guid().guidPrefix ? secure_publish_partition(config_)
+                                                                                  : writer_partitions_.of(g);
+    return from_own_writer(sample, partition, config_);
   }
   dds::Publisher* publisher() const { return publisher_; }
   dds::Subscriber* subscriber() const { return subscriber_; }
@@ -226,6 +280,7 @@ class Core {
   }
 
   BusConfig config_;
+  WriterPartitions writer_partitions_;  // before participant_: it outlives the participant
   int index_ = -1;  // participant id (= port index), -1: Fast DDS chooses
   std::mutex mu_;
   dds::DomainParticipant* participant_ = nullptr;
@@ -285,7 +340,7 @@ class FastReader final : public Reader<T> {
     dds::SampleInfo info;
     T plain;
     while (reader_->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && from_wire(wire_, plain)) {
+      if (info.valid_data && from_wire(wire_, plain) && core_->accepts(plain, info.publication_handle)) {
         out.push_back(plain);
         ++n;
       }

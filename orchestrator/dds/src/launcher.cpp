@@ -146,7 +146,7 @@ class StatsDir {
 
 std::vector<std::string> node_args(const std::string& exe_path, const LaunchOptions& o, const std::string& file,
                                    const std::string& vendor) {
-  return {exe_path,
+  std::vector<std::string> args{exe_path,
           "--scenario", file,
           "--vendor", vendor,
           "--domain", std::to_string(domain_of(o)),
@@ -154,8 +154,10 @@ std::vector<std::string> node_args(const std::string& exe_path, const LaunchOpti
           "--run-id", o.run_id,
           "--time", bus::to_string(o.time_mode),
           "--discovery-timeout", std::to_string(o.discovery_timeout_s),
-          "--network", o.network,
-          "--die-with-parent"};
+          "--network", o.network};
+  if (!o.secure_dir.empty()) args.insert(args.end(), {"--secure", fs::absolute(o.secure_dir).string()});
+  args.push_back("--die-with-parent");
+  return args;
 }
 
 }  // namespace
@@ -176,6 +178,10 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
     throw std::runtime_error("feedforward: full needs every drone's true state: only the inproc backend has it");
   if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
     throw std::runtime_error("--vendor: '" + o.vendor + "' is not one of fast, cyclone, mixed");
+  if (!o.secure_dir.empty() && o.vendor == "mixed")
+    throw std::runtime_error(
+        "--secure --vendor mixed: refused: Fast DDS 2.9 and Cyclone DDS 0.10 complete the DDS-Security handshake "
+        "only when the Cyclone side initiates, which no choice of ours guarantees for every pair (docs/SECURITY.md)");
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
   };
@@ -209,6 +215,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   cfg.max_participants = bus_capacity(s);
   cfg.qos = bus::QosProfile::lockstep();
   cfg.network = o.network == "system" ? bus::Network::system : bus::Network::loopback;
+  if (!o.secure_dir.empty()) cfg.security = {o.secure_dir, "orchestrator"};
   auto participant = bus::make_participant(cfg);
   CollectorOptions co;
   co.node.run_id = o.run_id;

@@ -27,10 +27,12 @@ void add_node_options(CLI::App& app, NodeArgs& a) {
   app.add_option("--discovery-timeout", a.discovery_timeout_s, "Seconds to wait for every peer")->check(CLI::PositiveNumber);
   app.add_option("--tick-timeout", a.tick_timeout_s, "Lockstep: seconds to wait for one tick's data")->check(CLI::PositiveNumber);
   app.add_option("--stats-dir", a.stats_dir, "Agent: write links-<id>.json into this directory at the end");
+  app.add_option("--secure", a.secure_dir, "DDS-Security with the files of scripts/make-security.sh in this directory")
+      ->check(CLI::ExistingDirectory);
   app.add_flag("--die-with-parent", a.die_with_parent, "Exit when the parent process dies (set by the orchestrator)");
 }
 
-NodeSetup make_node_setup(const NodeArgs& a) {
+NodeSetup make_node_setup(const NodeArgs& a, const std::string& identity) {
   NodeSetup st;
   st.scenario = load_scenario_file(a.scenario_file);
   bus::BusConfig cfg;
@@ -40,6 +42,7 @@ NodeSetup make_node_setup(const NodeArgs& a) {
   cfg.max_participants = bus_capacity(st.scenario);
   cfg.network = a.network == "system" ? bus::Network::system : bus::Network::loopback;
   cfg.qos = bus::QosProfile::lockstep();
+  if (!a.secure_dir.empty()) cfg.security = {a.secure_dir, identity};
   st.participant = bus::make_participant(cfg);
   st.options.run_id = a.run_id;
   st.options.time_mode = a.time_mode == "realtime" ? bus::TimeMode::realtime : bus::TimeMode::lockstep;

@@ -40,6 +40,18 @@ enum class Network { loopback, system };
 //            CPU per sample than UDP, DESIGN 5; Cyclone peers are still reached over UDP).
 enum class FastTransport { udp, udp_shm };
 
+// DDS-Security (docs/SECURITY.md): the builtin PKI-DH authentication, Permissions access control and
+// AES-GCM-GMAC crypto plugins, with the files of scripts/make-security.sh. Empty dir: unsecured.
+// A secured participant publishes in partition "<partition>/<identity>" and subscribes to
+// "<partition>/*", so its permissions name the one partition it may write in; its readers drop a
+// sample whose drone id is not that of its writer's identity (ErrorState, Command, Status).
+struct SecurityConfig {
+  std::string dir;       // holds ca.pem, governance.p7s, <identity>.pem/.key/.permissions.p7s
+  std::string identity;  // "plant" | "orchestrator" | "agent-<drone id>"
+  bool enabled() const { return !dir.empty(); }
+  bool operator==(const SecurityConfig&) const = default;
+};
+
 struct BusConfig {
   Vendor vendor = Vendor::memory;
   int domain_id = 1;            // 0..230 (RTPS port formula); never 0 in tests
@@ -48,6 +60,7 @@ struct BusConfig {
   QosProfile qos = QosProfile::lockstep();
   Network network = Network::loopback;
   FastTransport fast_transport = FastTransport::udp;
+  SecurityConfig security;      // Fast DDS and Cyclone only
 };
 
 // Anything that matches remote endpoints.

@@ -21,6 +21,7 @@ struct LaunchOptions {
   std::string network = "loopback";      // loopback (this host) | system (every interface, other hosts)
   bool record_trajectories = true;
   double discovery_timeout_s = 60.0;
+  std::string secure_dir;                // "": unsecured; else DDS-Security with these files (docs/SECURITY.md)
   std::string plant_exe, agent_exe;      // default: the build's, or $SWARMSIM_BIN_DIR/swarm-{plant,agent}
   std::function<void(const std::string&)> log;
 };

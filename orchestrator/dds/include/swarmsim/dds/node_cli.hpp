@@ -22,18 +22,20 @@ struct NodeArgs {
   std::string stats_dir;  // agent: write links-<id>.json (its incoming links' statistics) here at the end
   double discovery_timeout_s = 60.0;
   double tick_timeout_s = 10.0;
+  std::string secure_dir;  // "": unsecured; else DDS-Security (scripts/make-security.sh)
 };
 
 void add_node_options(CLI::App& app, NodeArgs& a);
 
 // Loads the scenario, builds the participant and the node options; throws with a message naming
-// the flag or file that is wrong.
+// the flag or file that is wrong. `identity` is the process's DDS-Security identity with --secure
+// ("plant", "agent-<id>").
 struct NodeSetup {
   Scenario scenario;
   std::unique_ptr<bus::Participant> participant;
   NodeOptions options;
 };
-NodeSetup make_node_setup(const NodeArgs& a);
+NodeSetup make_node_setup(const NodeArgs& a, const std::string& identity);
 
 // SIGINT/SIGTERM set the flag (and nothing else); with --die-with-parent the process gets SIGTERM
 // when its parent dies, so no node outlives its orchestrator.
