@@ -15,3 +15,13 @@ swarmsim_add_test(test_security_hostile SOURCES test_security_hostile.cpp LIBS s
 target_compile_definitions(test_security_hostile PRIVATE ${SWARMSIM_SECURITY_EXES})
 add_dependencies(test_security_hostile swarmsim_security_peer swarm swarm_plant swarm_agent)
 set_tests_properties(test_security_hostile PROPERTIES TIMEOUT 240)
+
+swarmsim_add_test(test_security_run SOURCES test_security_run.cpp LIBS swarmsim_bus nlohmann_json::nlohmann_json LABELS security)
+target_compile_definitions(test_security_run PRIVATE ${SWARMSIM_SECURITY_EXES})
+add_dependencies(test_security_run swarm swarm_plant swarm_agent)
+set_tests_properties(test_security_run PROPERTIES TIMEOUT 300)
+
+swarmsim_add_test(test_security_wire SOURCES test_security_wire.cpp LIBS swarmsim_bus nlohmann_json::nlohmann_json Threads::Threads LABELS security)
+target_compile_definitions(test_security_wire PRIVATE ${SWARMSIM_SECURITY_EXES})
+add_dependencies(test_security_wire swarmsim_security_peer)
+set_tests_properties(test_security_wire PROPERTIES TIMEOUT 200)

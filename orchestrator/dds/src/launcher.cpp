@@ -180,8 +180,8 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
     throw std::runtime_error("--vendor: '" + o.vendor + "' is not one of fast, cyclone, mixed");
   if (!o.secure_dir.empty() && o.vendor == "mixed")
     throw std::runtime_error(
-        "--secure --vendor mixed: refused: Fast DDS 2.9 and Cyclone DDS 0.10 complete the DDS-Security handshake "
-        "only when the Cyclone side initiates, which no choice of ours guarantees for every pair (docs/SECURITY.md)");
+        "--secure --vendor mixed: refused: Fast DDS 2.9 and Cyclone DDS 0.10 do not reliably complete the "
+        "DDS-Security handshake with each other (docs/SECURITY.md); use --vendor fast or --vendor cyclone");
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
   };
