@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "swarmsim/dds/node_cli.hpp"
+#include "swarmsim/scenario/yaml_reader.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-agent: one drone's controller of a swarmsim run, on DDS"};
@@ -12,7 +13,8 @@ int main(int argc, char** argv) {
   int id = -1;
   app.add_option("--id", id, "Drone id (from the scenario)")->required();
   swarmsim::dds::add_node_options(app, a);
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = swarmsim::dds::parse_node_command_line(app, argc, argv, "swarm-agent"); rc >= 0) return rc;
+  a.agent_id = id;
   const auto& stop = swarmsim::dds::install_stop_signals(a.die_with_parent);
   try {
     auto st = swarmsim::dds::make_node_setup(a);
@@ -29,6 +31,12 @@ int main(int argc, char** argv) {
       }
     }
     return rc;
+  } catch (const swarmsim::ScenarioError& e) {
+    std::cerr << "swarm-agent " << id << ": " << e.what() << "\n";
+    return swarmsim::dds::kNodeInvalidScenario;
+  } catch (const swarmsim::dds::NodeUsageError& e) {
+    std::cerr << "swarm-agent " << id << ": " << e.what() << "\n";
+    return swarmsim::dds::kNodeUsage;
   } catch (const std::exception& e) {
     std::cerr << "swarm-agent " << id << ": " << e.what() << "\n";
     return swarmsim::dds::kNodeFailed;

@@ -130,7 +130,7 @@ int margin_command(const MarginArgs& a) {
 void add_margin_command(CLI::App& app) {
   auto a = std::make_shared<MarginArgs>();
   CLI::App* cmd = app.add_subcommand("margin", "Bisect for the smallest value of a key at which the scenario collides");
-  cmd->add_option("file", a->file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", a->file, "Scenario file (YAML)")->required();
   cmd->add_option("--vary", a->key, "The sweep key to vary: delay, loss, or any key of `swarm sweep`")->required();
   cmd->add_option("--lo", a->lo, "Lower end of the search interval (default for delay 0, loss 0)");
   cmd->add_option("--hi", a->hi, "Upper end (default for delay 1 s, loss 0.95)");

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "out_dir.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/scenario/load.hpp"
@@ -49,8 +50,8 @@ int run(const RunArgs& a) {
   const std::string run_id = sim::make_run_id(s.name, a.backend);
   const std::filesystem::path dir =
       a.out.empty() ? std::filesystem::path(a.results_root) / run_id : std::filesystem::path(a.out);
-  if (std::filesystem::exists(dir)) {
-    std::cerr << "swarm run: --out: '" << dir.string() << "' already exists (results are never overwritten)\n";
+  if (const std::string why = out_dir_problem(dir); !why.empty()) {
+    std::cerr << "swarm run: --out: '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
   const std::atomic<bool>& g_stop = install_stop_signal();
@@ -94,7 +95,7 @@ int run(const RunArgs& a) {
 void add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run a scenario and write results/<run-id>/");
-  cmd->add_option("file", a->file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", a->file, "Scenario file (YAML)")->required();
   cmd->add_option("--backend", a->backend, "inproc (all in one process) or dds (processes over DDS)")
       ->check(CLI::IsMember({"inproc", "dds"}));
   cmd->add_option("--vendor", a->vendor, "dds: fast | cyclone | mixed (agents alternate vendors)")

@@ -1,8 +1,25 @@
 // The `swarm` command line: one subcommand per file (commands.hpp).
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
+
+namespace {
+
+// One line for a parse error: "swarm [SUBCOMMAND]: WHAT" (CLI11's own text adds a --help hint line).
+std::string usage_error_line(const CLI::App& app, const CLI::ParseError& e) {
+  std::string line = "swarm";
+  for (const CLI::App* sub : app.get_subcommands()) line += " " + sub->get_name();
+  line += std::string(": ") + e.what();
+  if (e.get_name() != "ExtrasError")  // e.g. "A subcommand is required" for `swarm fly`
+    for (const std::string& arg : app.remaining()) line += " (not understood: '" + arg + "')";
+  for (char& c : line)
+    if (c == '\n') c = ' ';
+  return line;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"swarmsim: formation tracking with collision avoidance (de Jonge 2020) over DDS"};
@@ -13,11 +30,18 @@ int main(int argc, char** argv) {
   swarmsim::cli::add_margin_command(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a subcommand failed and said why
+  } catch (const CLI::ParseError& e) {
+    std::cerr << usage_error_line(app, e) << "\n";
+    return swarmsim::cli::kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << e.what() << "\n";
-    return 1;
+    return swarmsim::cli::kExitRunFailed;
   }
   return 0;
 }

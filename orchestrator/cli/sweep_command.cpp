@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "out_dir.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/sim/results_dir.hpp"
 #include "stop_signal.hpp"
@@ -130,8 +131,8 @@ int sweep_command(const SweepArgs& a) {
   const std::filesystem::path dir =
       a.out.empty() ? std::filesystem::path(a.results_root) / sim::make_run_id(base.name + "-sweep", a.backend)
                     : std::filesystem::path(a.out);
-  if (std::filesystem::exists(dir)) {
-    std::cerr << "swarm sweep: --out: '" << dir.string() << "' already exists (results are never overwritten)\n";
+  if (const std::string why = out_dir_problem(dir); !why.empty()) {
+    std::cerr << "swarm sweep: --out: '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
   const int jobs = a.jobs > 0 ? a.jobs : usable_cores();
@@ -199,7 +200,7 @@ int sweep_command(const SweepArgs& a) {
 void add_sweep_command(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand("sweep", "Run a scenario over a grid of parameter values and seeds");
-  cmd->add_option("file", a->file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", a->file, "Scenario file (YAML)")->required();
   cmd->add_option("--grid", a->grid,
                   "KEY=v1,v2,... (repeatable; cartesian product). Keys: kp, kv, k_avoid, drones[ID].kp|kv|k_avoid, "
                   "duration, collision_radius, and the link keys of docs/NETEM.md (delay, loss, ...)")

@@ -79,6 +79,18 @@ void check_globals(const Scenario& s, const Checker& c) {
     c.fail("plant_rate", "must be an integer multiple of control_rate (" +
                              format_number(s.control_rate_hz) + " Hz), got " +
                              format_number(s.plant_rate_hz) + " Hz");
+  // The run's counts (sim/setup.hpp): K = round(duration x control_rate) ticks, at least one and
+  // exact as a double; plant_rate / control_rate RK4 substeps per tick, an int.
+  const double ticks = std::round(s.duration_s * s.control_rate_hz);
+  if (ticks < 1.0)
+    c.fail("duration", "must be at least one control tick (1 / control_rate = " +
+                           format_number(1.0 / s.control_rate_hz) + " s), got " + format_number(s.duration_s) + " s");
+  if (ticks > kMaxTicks)
+    c.fail("duration", "gives more than 2^53 control ticks (duration x control_rate = " +
+                           format_number(s.duration_s * s.control_rate_hz) + ")");
+  if (std::round(ratio) > kMaxSubsteps)
+    c.fail("plant_rate", "gives more than 2^31 - 1 RK4 substeps per control tick (plant_rate / control_rate = " +
+                             format_number(ratio) + ")");
   c.positive("collision_radius", s.collision_radius_m, " m");
   if (s.seed > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
     c.fail("seed", "must be at most 2^63 - 1");

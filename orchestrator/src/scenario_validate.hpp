@@ -24,5 +24,7 @@ std::string format_number(double v);
 // Bounds shared by the checks and the docs.
 inline constexpr double kMinSeparation_m = 1e-9;  // d_ij,r and d_ij(0) below this are coincident
 inline constexpr int kMaxDroneId = 9999;
+inline constexpr double kMaxTicks = 0x1p53;            // duration x control_rate
+inline constexpr double kMaxSubsteps = 2147483647.0;  // plant_rate / control_rate (an int)
 
 }  // namespace swarmsim::detail

@@ -38,8 +38,17 @@ Vec3 rpy_from_quat(const Quat& q) {
 int line_of(const YAML::Mark& m) { return m.line >= 0 ? m.line + 1 : 0; }
 int col_of(const YAML::Mark& m) { return m.column >= 0 ? m.column + 1 : 0; }
 
+// Nodes reject_duplicate_keys() visits at most, an alias counted at each use: far above any
+// scenario (a drone is ~40 nodes), far below an alias bomb's 9^k (which would never finish).
+constexpr std::size_t kMaxVisitedNodes = 1'000'000;
+
 // yaml-cpp keeps the first of two equal keys and silently drops the second; we reject it.
-void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path) {
+void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path,
+                           std::size_t& visited) {
+  if (++visited > kMaxVisitedNodes)
+    throw ScenarioError(file, line_of(n.Mark()), col_of(n.Mark()), path.empty() ? "<root>" : path,
+                        "more than " + std::to_string(kMaxVisitedNodes) +
+                            " YAML nodes with every alias expanded: not a scenario");
   if (n.IsMap()) {
     std::map<std::string, int> first_line;
     for (const auto& kv : n) {
@@ -49,11 +58,11 @@ void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const s
       if (!fresh)
         throw ScenarioError(file, line_of(kv.first.Mark()), col_of(kv.first.Mark()), kp,
                             "duplicate key (first at line " + std::to_string(it->second) + ")");
-      reject_duplicate_keys(kv.second, file, kp);
+      reject_duplicate_keys(kv.second, file, kp, visited);
     }
   } else if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i)
-      reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]");
+      reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]", visited);
   }
 }
 
@@ -346,7 +355,8 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& name_f
   }
   if (!doc || doc.IsNull())
     throw ScenarioError(name_for_errors, 1, 1, "", "empty scenario (expected a map with name, duration, drones)");
-  reject_duplicate_keys(doc, name_for_errors, "");
+  std::size_t visited = 0;
+  reject_duplicate_keys(doc, name_for_errors, "", visited);
   Parser parser(name_for_errors);
   Scenario s = parser.parse(doc);
   detail::check_scenario(s, [&parser](const std::string& key, const std::string& reason, const std::string& other) {

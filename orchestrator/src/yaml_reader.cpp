@@ -6,12 +6,29 @@
 namespace swarmsim {
 
 namespace {
+// File text quoted in a message stays on one line and readable: control bytes as \n, \t, \xHH,
+// and at most `max` bytes (a megabyte-long key or value is cut, with its length).
+std::string printable(const std::string& text, std::size_t max) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < max; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    } else out += text[i];
+  }
+  if (text.size() > max) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
 std::string format(const std::string& file, int line, int col, const std::string& key,
                    const std::string& reason) {
   std::ostringstream os;
-  os << (file.empty() ? "<scenario>" : file);
+  os << (file.empty() ? "<scenario>" : printable(file, 4096));
   if (line > 0) os << ':' << line << ':' << col;
-  os << ": " << (key.empty() ? "<root>" : key) << ": " << reason;
+  os << ": " << (key.empty() ? "<root>" : printable(key, 200)) << ": " << printable(reason, 600);
   return os.str();
 }
 int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }

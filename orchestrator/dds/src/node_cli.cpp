@@ -3,7 +3,10 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
+#include <filesystem>
+#include <iostream>
 #include <stdexcept>
 
 #include "swarmsim/scenario/load.hpp"
@@ -16,7 +19,7 @@ extern "C" void on_stop_signal(int) { g_stop.store(true); }
 }  // namespace
 
 void add_node_options(CLI::App& app, NodeArgs& a) {
-  app.add_option("--scenario", a.scenario_file, "Scenario file (as run)")->required()->check(CLI::ExistingFile);
+  app.add_option("--scenario", a.scenario_file, "Scenario file (as run)")->required();
   app.add_option("--vendor", a.vendor, "DDS vendor: fast | cyclone | memory")->check(CLI::IsMember({"fast", "cyclone", "memory"}));
   app.add_option("--domain", a.domain_id, "DDS domain id (1..230)")->required()->check(CLI::Range(1, 230));
   app.add_option("--partition", a.partition, "DDS partition of the run")->required();
@@ -30,9 +33,34 @@ void add_node_options(CLI::App& app, NodeArgs& a) {
   app.add_flag("--die-with-parent", a.die_with_parent, "Exit when the parent process dies (set by the orchestrator)");
 }
 
+int parse_node_command_line(CLI::App& app, int argc, char** argv, const std::string& program) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::cerr << program << ": " << what << "\n";
+    return kNodeUsage;
+  }
+  return -1;
+}
+
 NodeSetup make_node_setup(const NodeArgs& a) {
   NodeSetup st;
   st.scenario = load_scenario_file(a.scenario_file);
+  if (a.agent_id) {
+    const auto& ds = st.scenario.drones;
+    const auto d = std::find_if(ds.begin(), ds.end(), [&a](const DroneSpec& x) { return x.id == *a.agent_id; });
+    if (d == ds.end())
+      throw NodeUsageError("--id " + std::to_string(*a.agent_id) + ": no drone with that id in " + a.scenario_file);
+    if (d->kind != DroneKind::flying)
+      throw NodeUsageError("--id " + std::to_string(*a.agent_id) + ": drone is virtual in " + a.scenario_file +
+                           ": it has no agent");
+  }
+  if (!a.stats_dir.empty() && !std::filesystem::is_directory(a.stats_dir))
+    throw NodeUsageError("--stats-dir: '" + a.stats_dir + "' is not a directory");
   bus::BusConfig cfg;
   cfg.vendor = bus::parse_vendor(a.vendor);
   cfg.domain_id = a.domain_id;

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "swarmsim/bus/bus.hpp"
@@ -20,14 +22,30 @@ struct NodeArgs {
   std::string network = "loopback";
   bool die_with_parent = false;
   std::string stats_dir;  // agent: write links-<id>.json (its incoming links' statistics) here at the end
+  std::optional<DroneId> agent_id;  // agent: --id, must name a flying drone of the scenario
   double discovery_timeout_s = 60.0;
   double tick_timeout_s = 10.0;
 };
 
 void add_node_options(CLI::App& app, NodeArgs& a);
 
+// Exit codes of a bad command line, as `swarm`'s (orchestrator/cli/commands.hpp). 3 is also
+// kNodeDiscoveryTimeout: a node the launcher starts never gets a bad command line.
+inline constexpr int kNodeInvalidScenario = 2;
+inline constexpr int kNodeUsage = 3;
+
+// A flag's value that the parser could not check (e.g. an --id that is not in the scenario).
+struct NodeUsageError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Parses the command line; on an error prints one line "PROGRAM: WHAT" and returns kNodeUsage
+// (--help: the help on stdout, 0). Returns -1 when the node should go on.
+int parse_node_command_line(CLI::App& app, int argc, char** argv, const std::string& program);
+
 // Loads the scenario, builds the participant and the node options; throws with a message naming
-// the flag or file that is wrong.
+// the flag or file that is wrong: ScenarioError for the file, NodeUsageError for a flag's value
+// (checked before the participant is made).
 struct NodeSetup {
   Scenario scenario;
   std::unique_ptr<bus::Participant> participant;

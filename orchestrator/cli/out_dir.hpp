@@ -1,0 +1,29 @@
+#pragma once
+// The check of an output directory before anything runs: a bad --out fails in milliseconds with
+// the usage exit code, not after the whole run.
+#include <stdlib.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+namespace swarmsim::cli {
+
+// Why `dir` cannot become a new output directory ("" if it can): it must not exist, and its
+// nearest existing ancestor must be a directory this process can create a directory in (tried
+// with a probe directory, removed at once). Nothing is left behind either way.
+inline std::string out_dir_problem(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec)) return "already exists (results are never overwritten)";
+  fs::path p = fs::absolute(dir, ec).parent_path();
+  while (p.has_relative_path() && !fs::exists(p, ec)) p = p.parent_path();
+  if (!fs::is_directory(p, ec)) return "cannot be created: '" + p.string() + "' is not a directory";
+  std::string probe = (p / ".swarm-probe-XXXXXX").string();
+  if (!::mkdtemp(probe.data())) return "cannot be created in '" + p.string() + "': " + std::strerror(errno);
+  fs::remove(probe, ec);
+  return "";
+}
+
+}  // namespace swarmsim::cli

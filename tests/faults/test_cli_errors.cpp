@@ -1,0 +1,126 @@
+// Every command line's errors: unknown flags, missing or bad values, missing files, unwritable
+// output directories, a drone id not in the scenario. Each gives exactly one line on stderr that
+// names the culprit, nothing on stdout, no output directory, and the exit code of
+// orchestrator/cli/commands.hpp: 3 usage, 2 invalid scenario (a missing file included).
+// Nodes are given domain 57 and a 2 s discovery timeout; none of these cases reaches discovery.
+#include <catch2/catch.hpp>
+
+#include <iostream>
+
+#include "dds_test_support.hpp"
+
+using namespace swarmsim::dds::test;
+
+namespace {
+
+constexpr int kInvalidScenario = 2;  // orchestrator/cli/commands.hpp
+constexpr int kUsage = 3;
+
+struct Case {
+  std::string what;
+  std::vector<std::string> argv;  // argv[0] is the program
+  int code;
+  std::string names;  // text the error line must contain
+};
+
+std::vector<std::string> node_args(const std::string& scenario, const std::string& domain = "57") {
+  return {"--scenario", scenario, "--domain", domain, "--partition", "faults", "--run-id", "faults-cli",
+          "--discovery-timeout", "2"};
+}
+
+std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("command-line errors: one line naming the culprit, the documented exit code, nothing written",
+          "[faults][cli]") {
+  TempDir dir("cli");
+  const std::string F = thesis_scenario("crossing-k5-0.5");
+  const std::string V = thesis_scenario("virtual-k5-0");  // drone 2 is virtual
+  const std::string missing = (dir / "no-such.yaml").string();
+  const std::string bad = (dir / "bad.yaml").string();
+  const std::string crossing = read_file(F);
+  write_file(bad, replace_line(crossing, "duration:", "duration: -1"));
+  const std::string bad_at =  // "FILE:LINE:" of the duration line, counted in the text
+      bad + ":" + std::to_string(1 + std::count(crossing.begin(), crossing.begin() + crossing.find("\nduration:") + 1, '\n')) + ":";
+  const fs::path a_file = dir / "a-file";
+  write_file(a_file, "x");
+  const fs::path existing = dir / "existing";
+  fs::create_directories(existing);
+  const std::string out = (dir / "out").string();
+  const std::string under_file = (a_file / "out").string();       // ENOTDIR
+  const std::string under_proc = "/proc/swarmsim-faults-cli/out";  // not creatable, even for root
+
+  const std::vector<Case> cases{
+      {"no subcommand", {kSwarm}, kUsage, "subcommand"},
+      {"unknown subcommand", {kSwarm, "fly"}, kUsage, "fly"},
+      {"run: unknown flag", {kSwarm, "run", F, "--bogus", "--out", out}, kUsage, "--bogus"},
+      {"run: no FILE", {kSwarm, "run", "--out", out}, kUsage, "file"},
+      {"run: bad --backend", {kSwarm, "run", F, "--backend", "tcp", "--out", out}, kUsage, "--backend"},
+      {"run: --domain 0", {kSwarm, "run", F, "--backend", "dds", "--domain", "0", "--out", out}, kUsage, "--domain"},
+      {"run: --seed -1", {kSwarm, "run", F, "--seed", "-1", "--out", out}, kUsage, "--seed"},
+      {"run: missing file", {kSwarm, "run", missing, "--out", out}, kInvalidScenario, missing},
+      {"run: invalid file", {kSwarm, "run", bad, "--out", out}, kInvalidScenario, bad_at},
+      {"run: --out exists", {kSwarm, "run", F, "--out", existing.string()}, kUsage, existing.string()},
+      {"run: --out under a file", {kSwarm, "run", F, "--out", under_file}, kUsage, under_file},
+      {"run: --out not creatable", {kSwarm, "run", F, "--out", under_proc}, kUsage, under_proc},
+      {"check: unknown flag", {kSwarm, "check", "--bogus", F}, kUsage, "--bogus"},
+      {"check: no FILE", {kSwarm, "check"}, kUsage, "FILE"},
+      {"check: missing file", {kSwarm, "check", missing}, kInvalidScenario, missing},
+      {"sweep: unknown flag", {kSwarm, "sweep", F, "--bogus", "--out", out}, kUsage, "--bogus"},
+      {"sweep: missing file", {kSwarm, "sweep", missing, "--out", out}, kInvalidScenario, missing},
+      {"sweep: --out under a file", {kSwarm, "sweep", F, "--grid", "k_avoid=0.5", "--out", under_file}, kUsage,
+       under_file},
+      {"sweep: --out not creatable", {kSwarm, "sweep", F, "--grid", "k_avoid=0.5", "--out", under_proc}, kUsage,
+       under_proc},
+      {"sweep: id not in the scenario", {kSwarm, "sweep", F, "--grid", "drones[99].kp=1", "--out", out}, kUsage, "99"},
+      {"sweep: --seeds 0", {kSwarm, "sweep", F, "--seeds", "0", "--out", out}, kUsage, "--seeds"},
+      {"margin: unknown flag", {kSwarm, "margin", F, "--vary", "delay", "--bogus"}, kUsage, "--bogus"},
+      {"margin: no --vary", {kSwarm, "margin", F}, kUsage, "--vary"},
+      {"margin: missing file", {kSwarm, "margin", missing, "--vary", "delay"}, kInvalidScenario, missing},
+      {"margin: id not in the scenario", {kSwarm, "margin", F, "--vary", "drones[99].k_avoid", "--lo", "0", "--hi", "1"},
+       kUsage, "99"},
+      {"agent: id not in the scenario", cat({kAgent, "--id", "99"}, node_args(F)), kUsage, "99"},
+      {"agent: id of a virtual drone", cat({kAgent, "--id", "2"}, node_args(V)), kUsage, "virtual"},
+      {"agent: id not a number", cat({kAgent, "--id", "one"}, node_args(F)), kUsage, "--id"},
+      {"agent: no --id", cat({kAgent}, node_args(F)), kUsage, "--id"},
+      {"agent: unknown flag", cat({kAgent, "--id", "1", "--bogus"}, node_args(F)), kUsage, "--bogus"},
+      {"agent: missing file", cat({kAgent, "--id", "1"}, node_args(missing)), kInvalidScenario, missing},
+      {"agent: invalid file", cat({kAgent, "--id", "1"}, node_args(bad)), kInvalidScenario, bad_at},
+      {"agent: --stats-dir not a directory", cat({kAgent, "--id", "1", "--stats-dir", a_file.string()}, node_args(F)),
+       kUsage, a_file.string()},
+      {"plant: unknown flag", cat({kPlant, "--bogus"}, node_args(F)), kUsage, "--bogus"},
+      {"plant: --id is not its flag", cat({kPlant, "--id", "99"}, node_args(F)), kUsage, "--id"},
+      {"plant: missing file", cat({kPlant}, node_args(missing)), kInvalidScenario, missing},
+      {"plant: invalid file", cat({kPlant}, node_args(bad)), kInvalidScenario, bad_at},
+      {"plant: --domain 231", cat({kPlant}, node_args(F, "231")), kUsage, "--domain"},
+      {"plant: no --partition", {kPlant, "--scenario", F, "--domain", "57", "--run-id", "r"}, kUsage, "--partition"},
+  };
+
+  int passed = 0;
+  for (const Case& c : cases) {
+    const fs::path o = dir / "case.out", e = dir / "case.err";
+    Process p(c.argv, Process::Options{o, e, {}, false});
+    const int rc = p.finish(30s);
+    const std::string err = read_file(e), stdout_text = read_file(o);
+    INFO(c.what << "\nstderr: " << err << "stdout: " << stdout_text);
+    const bool ok = rc == c.code && stdout_text.empty() && std::count(err.begin(), err.end(), '\n') == 1 &&
+                    err.back() == '\n' && err.find(c.names) != std::string::npos && !fs::exists(out) &&
+                    !fs::exists(under_proc) && dir_entries(existing).empty();
+    CHECK(rc == c.code);
+    CHECK(stdout_text.empty());
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK(err.find(c.names) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+    CHECK(dir_entries(existing).empty());
+    passed += ok;
+  }
+  auto left = dir_entries(dir.path());
+  std::sort(left.begin(), left.end());
+  CHECK(left == std::vector<std::string>{"a-file", "bad.yaml", "case.err", "case.out", "existing"});
+  std::cout << "cli errors: " << passed << " of " << cases.size()
+            << " bad command lines gave one line naming the culprit, the documented exit code, nothing written\n";
+}

@@ -1,0 +1,200 @@
+// Scenario fuzzer: seeded mutations of every shipped scenario (duration cut to 0.05 s) through
+// `swarm check` and, for what it accepts, `swarm run --backend inproc`, each a child process with
+// a timeout. Accepted: exit 0, one "OK FILE: ..." line, and a run that exits 0 leaving a complete
+// results directory. Rejected: exit 2, nothing on stdout, exactly one line on stderr of the form
+// "FILE:LINE:COL: KEY: REASON". Anything else (a signal, another code, a timeout, an exception
+// text without file and key, an accepted file whose run fails, half-written results) is a failure.
+// SWARMSIM_FUZZ_CASES (default 150; CTest label faults-long runs 1000) and SWARMSIM_FUZZ_SEED.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "dds_test_support.hpp"
+#include "scenario_mutator.hpp"
+
+using namespace swarmsim::dds::test;
+using swarmsim::faults::Pcg32;
+
+namespace {
+
+constexpr auto kCheckTimeout = 20s;  // a check takes milliseconds; the bound is for a loaded CI machine
+constexpr auto kRunTimeout = 30s;    // a 0.05 s run takes < 0.2 s
+
+std::uint64_t env_number(const char* name, std::uint64_t def) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::stoull(v) : def;
+}
+
+std::vector<fs::path> base_files() {
+  std::vector<fs::path> out;
+  for (const char* sub : {"thesis", "stress"})
+    for (const auto& e : fs::directory_iterator(fs::path(SWARMSIM_SOURCE_DIR) / "scenarios" / sub))
+      if (e.path().extension() == ".yaml") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+struct Child {
+  int code = -1;  // exit code, 128 + signal, -1 on timeout
+  double wall_s = 0.0;
+  std::string out, err;
+};
+
+Child run_child(const TempDir& dir, const std::vector<std::string>& argv, std::chrono::nanoseconds timeout) {
+  const fs::path out = dir / "child.out", err = dir / "child.err";
+  const auto t0 = Clock::now();
+  Process p(argv, Process::Options{out, err, {}, false});
+  Child c;
+  c.code = p.finish(timeout);
+  c.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  c.out = read_file(out);
+  c.err = read_file(err);
+  return c;
+}
+
+std::size_t line_count(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
+
+// "" if `err` is one line "FILE:LINE:COL: KEY: REASON" with LINE, COL >= 1 and a key; else why not.
+std::string rejection_problem(const std::string& err, const std::string& file) {
+  if (line_count(err) != 1 || err.back() != '\n') return "not exactly one line on stderr";
+  const std::string head = file + ":";
+  if (err.compare(0, head.size(), head) != 0) return "does not start with the file path";
+  std::size_t at = head.size();
+  for (int field = 0; field < 2; ++field) {
+    const std::size_t digits = err.find_first_not_of("0123456789", at);
+    if (digits == at || digits == std::string::npos || err[digits] != ':') return "no LINE:COL after the file";
+    if (std::stol(err.substr(at, digits - at)) < 1) return "LINE or COL is 0";
+    at = digits + 1;
+  }
+  if (err.compare(at, 1, " ") != 0) return "no ' KEY: ' after LINE:COL";
+  const std::size_t key_end = err.find(": ", at + 1);
+  if (key_end == std::string::npos || key_end == at + 1) return "no key path";
+  if (key_end + 3 > err.size()) return "no reason after the key";
+  return "";
+}
+
+// "" if `dir` holds exactly the files docs/RESULTS.md lists for --no-trajectories, all readable.
+std::string results_problem(const fs::path& dir) {
+  if (!fs::is_directory(dir)) return "no results directory";
+  std::vector<std::string> names = dir_entries(dir);
+  std::sort(names.begin(), names.end());
+  if (names != std::vector<std::string>{"links.json", "metrics.json", "scenario.yaml"}) {
+    std::string list;
+    for (const auto& n : names) list += n + " ";
+    return "results directory holds: " + list;
+  }
+  try {
+    const auto m = nlohmann::json::parse(read_file(dir / "metrics.json"));
+    if (m.at("schema") != "swarmsim.metrics/1" || m.at("ticks").get<long long>() < 1) return "metrics.json: no ticks";
+    if (nlohmann::json::parse(read_file(dir / "links.json")).is_null()) return "links.json: null";
+  } catch (const std::exception& e) {
+    return std::string("results unreadable: ") + e.what();
+  }
+  if (read_file(dir / "scenario.yaml").find("name: ") == std::string::npos) return "scenario.yaml has no name";
+  return "";
+}
+
+struct Tally {
+  int accepted = 0, rejected = 0;
+  std::map<std::string, int> failures;  // class -> count
+  double check_max_s = 0.0, run_max_s = 0.0;
+  std::string check_max_case, run_max_case;
+  std::vector<std::string> examples;
+  int failed() const {
+    int n = 0;
+    for (const auto& [k, v] : failures) n += v;
+    return n;
+  }
+};
+
+// Classifies one case file; keeps a failing one in the build tree for reproduction.
+void run_case(const TempDir& dir, const fs::path& file, const std::string& label, Tally& t) {
+  const auto fail = [&](const std::string& cls, const std::string& detail) {
+    ++t.failures[cls];
+    const fs::path keep = fs::path(SWARMSIM_BINARY_DIR) / "tests" / "faults" / "fuzz-failures";
+    fs::create_directories(keep);
+    fs::copy_file(file, keep / file.filename(), fs::copy_options::overwrite_existing);
+    if (t.examples.size() < 12)
+      t.examples.push_back(cls + ": " + file.filename().string() + " [" + label + "] " + detail.substr(0, 400));
+  };
+  const Child c = run_child(dir, {kSwarm, "check", file.string()}, kCheckTimeout);
+  if (c.wall_s > t.check_max_s) t.check_max_s = c.wall_s, t.check_max_case = file.filename().string() + " [" + label + "]";
+  if (c.code == -1) return fail("check hang", "");
+  if (c.code >= 128) return fail("check crash", "signal " + std::to_string(c.code - 128) + ": " + c.err);
+  if (c.code == 2) {
+    if (!c.out.empty()) return fail("check rejection with stdout", c.out);
+    if (const std::string why = rejection_problem(c.err, file.string()); !why.empty())
+      return fail("check rejection unnamed", why + ": " + c.err);
+    ++t.rejected;
+    return;
+  }
+  if (c.code != 0) return fail("check exit " + std::to_string(c.code), c.err);
+  if (c.out.rfind("OK " + file.string() + ": ", 0) != 0 || line_count(c.out) != 1 || !c.err.empty())
+    return fail("check accepted without one OK line", c.out + c.err);
+
+  const fs::path results = dir / "results", out = results / file.stem();
+  const Child r = run_child(dir, {kSwarm, "run", "--backend", "inproc", file.string(), "--out", out.string(),
+                                  "--no-trajectories", "--quiet"}, kRunTimeout);
+  if (r.wall_s > t.run_max_s) t.run_max_s = r.wall_s, t.run_max_case = file.filename().string() + " [" + label + "]";
+  if (r.code == -1) fail("run hang", "");
+  else if (r.code >= 128) fail("run crash", "signal " + std::to_string(r.code - 128) + ": " + r.err);
+  else if (r.code != 0) fail("run exit " + std::to_string(r.code) + " after check accepted", r.err);
+  else if (!r.out.empty() || !r.err.empty()) fail("run --quiet printed", r.out + r.err);
+  else if (const std::string why = results_problem(out); !why.empty()) fail("run results incomplete", why);
+  else ++t.accepted;
+  if (r.code != 0 && fs::exists(out)) fail("run failed but left results", out.string());
+  std::error_code ec;
+  if (fs::exists(results) && dir_entries(results).size() > (fs::exists(out) ? 1u : 0u))
+    fail("run left a staging directory", "");
+  fs::remove_all(results, ec);
+}
+
+}  // namespace
+
+TEST_CASE("fuzzed scenarios: swarm check and swarm run never crash or hang, every rejection names file and key",
+          "[faults][fuzz]") {
+  const int cases = int(env_number("SWARMSIM_FUZZ_CASES", 150));
+  const std::uint64_t seed = env_number("SWARMSIM_FUZZ_SEED", 20250501);
+  const std::vector<fs::path> bases = base_files();
+  REQUIRE(bases.size() >= 11);
+  TempDir dir("fuzz cases");  // a space in every path: messages must quote it whole
+  std::vector<std::string> texts;
+  for (const fs::path& b : bases)
+    texts.push_back(replace_line(read_file(b), "duration:", "duration: 0.05  # [s] cut for the fuzzer"));
+
+  Tally base;
+  for (std::size_t i = 0; i < bases.size(); ++i) {
+    const fs::path f = dir / ("base-" + bases[i].filename().string());
+    write_file(f, texts[i]);
+    run_case(dir, f, "unmutated", base);
+  }
+  INFO("unmutated: " << (base.examples.empty() ? "" : base.examples.front()));
+  REQUIRE(base.accepted == int(bases.size()));  // every shipped scenario, cut short, checks and runs
+
+  Tally t;
+  Pcg32 rng(seed);
+  for (int k = 0; k < cases; ++k) {
+    const std::size_t b = rng.below(std::uint32_t(bases.size()));
+    std::string what;
+    const std::string text = swarmsim::faults::mutate(texts[b], rng, what);
+    const fs::path f = dir / ("case-" + std::to_string(k) + "-" + bases[b].filename().string());
+    write_file(f, text);
+    run_case(dir, f, what, t);
+    fs::remove(f);
+  }
+
+  std::cout << "scenario fuzz: " << cases << " cases (seed " << seed << ", " << bases.size()
+            << " shipped scenarios): " << t.accepted << " accepted and ran, " << t.rejected
+            << " rejected with file:line:col and key, " << t.failed() << " failures";
+  for (const auto& [cls, n] : t.failures) std::cout << "; " << cls << ": " << n;
+  std::cout << "\nscenario fuzz: slowest check " << t.check_max_s << " s (" << t.check_max_case << "), slowest run "
+            << t.run_max_s << " s (" << t.run_max_case << ")\n";
+  for (const auto& e : t.examples) std::cout << "  " << e << "\n";
+  CHECK(t.failed() == 0);
+  CHECK(t.accepted + t.rejected + t.failed() >= cases);  // a case can fail twice (run failed and left results)
+  CHECK(t.accepted > 0);  // the mutations reach `swarm run`, not only the parser
+  CHECK(t.rejected > 0);
+}
