@@ -163,11 +163,16 @@ TEST_CASE("SIGINT/SIGTERM to swarm run --backend dds at a random moment: results
       CHECK(why == "");
       ++(why.empty() ? complete : partial);
     } else {
-      // 130: stopped by the handler; 128 + sig: before swarm installed it (no node started yet).
-      CHECK((rc == kInterrupted || rc == 128 + sig));
-      if (rc == 128 + sig) ++before_handler;
+      // 130 and the message: stopped by the handler; 128 + sig (130 for SIGINT too) without it:
+      // killed before swarm installed the handler, when no node had been started yet.
+      const bool handled = rc == kInterrupted && err.find("interrupted; no results written") != std::string::npos;
+      CHECK((handled || rc == 128 + sig));
+      if (!handled) ++before_handler;
       ++absent;
     }
+    std::cout << "signal teardown: run " << k << " " << vendor << " " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+              << " at " << delay_s << " s: exit " << rc << ", " << (fs::exists(r.out_dir) ? "complete" : "absent")
+              << (ran_out ? ", ended before the signal" : ", shutdown " + std::to_string(took) + " s") << "\n";
     const fs::path results = r.out_dir.parent_path();
     if (fs::exists(results)) {
       const auto entries = dir_entries(results);

@@ -1,6 +1,6 @@
 # Scenario format: strict loading, validation errors, round trip, shipped files, `swarm check`.
 swarmsim_add_test(scenario_tests
-  SOURCES scenario_errors_test.cpp scenario_roundtrip_test.cpp scenario_shipped_test.cpp
+  SOURCES scenario_errors_test.cpp scenario_roundtrip_test.cpp scenario_shipped_test.cpp scenario_hostile_test.cpp
   LIBS swarmsim_scenario
   LABELS scenario)
 
