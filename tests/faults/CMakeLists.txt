@@ -1,7 +1,8 @@
 # Faults and hostile input (label faults): the scenario fuzzer, the command lines' errors, and
 # signals to a dds run. The long variants (label faults-long) run the full counts; scripts/test.sh
 # leaves them out: `ctest --test-dir build -L faults-long` runs them.
-# Process helpers come from tests/dds (dds_test_support.hpp). DDS domains 57..79 (test_signal_teardown).
+# Process helpers come from tests/dds (dds_test_support.hpp). DDS domains: 57 test_cli_errors (its nodes
+# fail before DDS), 58..79 test_signal_teardown.
 set(SWARMSIM_FAULT_EXES SWARMSIM_SWARM_EXE="$<TARGET_FILE:swarm>" SWARMSIM_PLANT_EXE="$<TARGET_FILE:swarm_plant>"
                         SWARMSIM_AGENT_EXE="$<TARGET_FILE:swarm_agent>")
 foreach(t scenario_fuzz cli_errors signal_teardown)
