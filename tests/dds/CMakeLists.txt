@@ -12,6 +12,10 @@ endforeach()
 set_tests_properties(test_dds_equal PROPERTIES TIMEOUT 400)
 set_tests_properties(test_dds_concurrent test_dds_teardown test_dds_attach test_dds_stall test_dds_faults PROPERTIES TIMEOUT 240)
 set_tests_properties(test_dds_faults PROPERTIES LABELS "dds;faults")
+add_executable(rogue_writer rogue_writer.cpp)  # a hostile participant (test_dds_faults)
+target_link_libraries(rogue_writer PRIVATE swarmsim_bus)
+add_dependencies(test_dds_faults rogue_writer)
+target_compile_definitions(test_dds_faults PRIVATE SWARMSIM_ROGUE_EXE="$<TARGET_FILE:rogue_writer>")
 
 # Separate hosts as two network namespaces joined by a veth pair (root only, else skipped with 77).
 add_executable(test_dds_netns test_dds_netns.cpp)

@@ -2,12 +2,13 @@
 // Command topic; its drone falls under the plant's policy while the others fly on and keep it as a
 // neighbour; the run ends whole with exit 5. A dead plant: the agents notice by liveliness, the
 // orchestrator writes what it recorded, marked failed, exit 1. No process is left over.
-// Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Domains 184..187.
+// Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Domains 187..189.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "dds_test_support.hpp"
@@ -145,17 +146,17 @@ void agent_lost(int sig, int domain) {
 
 TEST_CASE("kill -9 of one agent mid-run: deadline detection, its drone falls, the others fly on, exit 5",
           "[dds][faults]") {
-  agent_lost(SIGKILL, 184);
+  agent_lost(SIGKILL, 187);
 }
 
 TEST_CASE("a hung agent (SIGSTOP) mid-run: caught by the deadline, same policy, exit 5", "[dds][faults]") {
-  agent_lost(SIGSTOP, 185);
+  agent_lost(SIGSTOP, 188);
 }
 
 TEST_CASE("kill -9 of the plant mid-run: agents notice by liveliness, what was recorded is written, exit 1",
           "[dds][faults]") {
   TempDir dir("plant-lost");
-  Started s = start_mid_run(dir, 186);
+  Started s = start_mid_run(dir, 189);
   const pid_t plant = child_matching(s, "swarm-plant ");
   REQUIRE(plant > 0);
   ::kill(plant, SIGKILL);
@@ -183,4 +184,61 @@ TEST_CASE("kill -9 of the plant mid-run: agents notice by liveliness, what was r
     CHECK(silent <= 1.5 * kLease + 0.35);  // the lease, then half a lease to confirm it stays lapsed
   }
   check_no_process_left(s);
+}
+
+namespace {
+// The value after `flag` in a process's command line.
+std::string arg_of(pid_t pid, const std::string& flag) {
+  std::istringstream in(cmdline_of(pid));
+  for (std::string w; in >> w;)
+    if (w == flag && in >> w) return w;
+  return "";
+}
+}  // namespace
+
+TEST_CASE("rogue writers on every topic of a running swarm: all rejected at the edge, trajectories unchanged",
+          "[dds][faults]") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("rogue");
+  const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 40.0);
+  SwarmRun clean;
+  REQUIRE(run_swarm(dir, "inproc", file, {"--backend", "inproc", "--quiet"}, &clean) == 0);
+  SwarmRun run = start_swarm(dir, "dds", file, dds_args("cyclone", 127), dir / "tmp");
+  INFO(read_file(run.stderr_file));
+  REQUIRE(wait_for_text(run.stderr_file, "processes ready after", *run.process, 30s));
+  const auto children = children_of(run.process->pid());
+  REQUIRE(!children.empty());
+  const std::string partition = arg_of(children.front(), "--partition");
+  REQUIRE(partition.rfind("swarmsim.", 0) == 0);
+  std::this_thread::sleep_for(300ms);  // past tick 0: a replay of tick 0 is now stale
+  std::vector<std::unique_ptr<Process>> rogues;
+  for (const char* vendor : {"cyclone", "fast"})
+    rogues.push_back(std::make_unique<Process>(
+        std::vector<std::string>{SWARMSIM_ROGUE_EXE, vendor, "127", partition, partition.substr(9), "48"},
+        Process::Options{{}, dir / (std::string("rogue-") + vendor + ".err"), {}, false}));
+  const int rc = run.process->finish(120s);
+  INFO(read_file(run.stderr_file));
+  REQUIRE(rc == 0);
+  for (auto& r : rogues) CHECK(r->running());  // they wrote until the end
+  rogues.clear();  // SIGKILL
+  CHECK(read_file(run.out_dir / "trajectories.csv") == read_file(clean.out_dir / "trajectories.csv"));
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  const auto& rej = m.at("rejected_at_edge");
+  std::map<std::string, double> by_reason;
+  for (const auto& [who, counts] : rej.items())
+    for (const auto& [reason, n] : counts.items()) by_reason[reason] += n.get<double>();
+  std::string figure;
+  for (const auto& [reason, n] : by_reason) figure += " " + reason + "=" + std::to_string(static_cast<long long>(n));
+  WARN("samples rejected at the edge, all processes:" << figure << "; per process: " << rej.dump());
+  for (const char* reason : {"non_finite", "unknown_id", "absurd", "stale", "future", "unknown_process_status"}) {
+    INFO(reason);
+    CHECK(by_reason[reason] > 0);
+  }
+  for (const char* who : {"plant 0", "agent 1", "agent 2", "orchestrator"}) {  // every node's edge worked
+    INFO(who);
+    REQUIRE(rej.contains(who));
+    double n = 0;
+    for (const auto& [reason, c] : rej.at(who).items()) n += c.get<double>();
+    CHECK(n > 0);
+  }
 }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "convert.hpp"
+#include "edge.hpp"
 #include "node_common.hpp"
 #include "realtime.hpp"
 #include "swarmsim/dds/nodes.hpp"
@@ -59,6 +60,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     return rc;
   }
   std::map<std::int64_t, std::map<DroneId, ErrorState>> pending;  // error states by tick, then sender
+  Edge edge(s);
   std::set<DroneId> lost;  // neighbours that missed a tick: not waited for again until they are back
   auto lose_neighbour = [&](DroneId from, std::int64_t k, double t, const char* by, Clock::duration silent) {
     lost.insert(from);
@@ -96,7 +98,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
       states.clear();
       state_r->take(states);
       for (const auto& m : states)
-        if (m.tick == k)
+        if (edge.pass(m, k))
           if (const bus::DroneStateMsg* d = find_drone(m, id)) x = to_state(*d);
     }
     if (x) last_state = Clock::now();
@@ -133,7 +135,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
       err_r->take(errs);
       const auto now = Clock::now();
       for (const auto& m : errs)
-        if (m.id != id && m.seq >= k) {
+        if (m.id != id && edge.pass(m, k)) {
           pending[m.seq].emplace(m.id, to_error(m));
           last_heard[m.id] = now;
         }
@@ -166,7 +168,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   if (links) *links = inbox.stats_json();
   status.msg().tick = K;
   status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed,
-                 rc == kNodeOk ? "" : "ended with exit code " + std::to_string(rc));
+                 (rc == kNodeOk ? "ok " : "ended_with_exit_code=" + std::to_string(rc) + " ") + edge.summary());
   if (rc != kNodeStopped) {  // stopped: the orchestrator asked for it and is not waiting for data
     status.flush();
     cmd_w->wait_acknowledged(std::chrono::seconds(2));

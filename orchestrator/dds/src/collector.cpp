@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "convert.hpp"
+#include "edge.hpp"
 #include "node_common.hpp"
 #include "realtime.hpp"
 #include "swarmsim/dds/nodes.hpp"
@@ -45,7 +46,11 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   };
   auto status_r = p.reader<bus::StatusMsg>();
   auto ctl_w = p.writer<bus::RunControlMsg>();
-  auto state_r = p.reader<bus::SwarmStateMsg>();
+  // SwarmState is keyless: every writer on the domain shares this reader's one history, so keep far more
+  // than the plant's lead (kLockstepWindow) that a stray writer could not push a tick out of it.
+  bus::QosProfile state_qos = p.config().qos;
+  state_qos.depth = 1024;
+  auto state_r = p.reader<bus::SwarmStateMsg>(state_qos);
   auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.node.time_mode));
   auto cmd_r = p.reader<bus::CommandMsg>();
   auto clock_w = p.writer<bus::ClockMsg>();  // acknowledges recorded ticks to the plant (lockstep)
@@ -56,7 +61,10 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     if (d.kind == DroneKind::flying) expected.insert(key(bus::ProcessKind::agent, d.id));
   std::set<std::string> ready;
   std::map<DroneId, std::int64_t> lost_from;
-  std::set<std::string> failed;  // processes that reported failed  // the plant's agent_lost events: drone -> first tick without it
+  std::set<std::string> failed;  // processes that reported failed
+  nlohmann::json rejected = nlohmann::json::object();  // samples each process dropped at its edge, by reason
+  std::uint64_t unknown_statuses = 0;
+  Edge edge(s);  // the plant's agent_lost events: drone -> first tick without it
   std::vector<bus::StatusMsg> statuses;
   nlohmann::json events = nlohmann::json::array();
   auto take_statuses = [&] {
@@ -65,6 +73,17 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     for (const auto& m : statuses) {
       if (m.run_id != o.node.run_id) continue;
       const std::string who = key(m.kind, m.id);
+      if (!expected.count(who)) {  // no such process in this run
+        ++unknown_statuses;
+        continue;
+      }
+      if (m.state == bus::ProcessState::done) {
+        nlohmann::json r = parse_event(m.message);
+        nlohmann::json counts = nlohmann::json::object();
+        for (const auto& [k, v] : r.items())
+          if (k.rfind("rejected_", 0) == 0) counts[k.substr(9)] = v;
+        rejected[who] = counts;
+      }
       if (m.state == bus::ProcessState::ready) ready.insert(who);
       if (m.state == bus::ProcessState::failed) {
         const std::string why = who + " (pid " + std::to_string(m.pid) + ") failed: " + m.message;
@@ -168,6 +187,18 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   std::int64_t next = 0;
   // The results of the ticks recorded so far (all of them, or up to a fatal failure).
   auto finish = [&] {
+    // The nodes' edge counts come with their last Status (bounded wait: a lost node sends none).
+    const auto counts_by = Clock::now() + 2s;
+    while (rejected.size() + lost_from.size() + failed.size() < expected.size() && Clock::now() < counts_by) {
+      status_r->wait(std::chrono::milliseconds(20));
+      take_statuses();
+    }
+    nlohmann::json own = parse_event(edge.summary());
+    nlohmann::json counts = nlohmann::json::object();
+    for (const auto& [k, v] : own.items())
+      if (k.rfind("rejected_", 0) == 0) counts[k.substr(9)] = v;
+    counts["unknown_process_status"] = unknown_statuses;
+    rejected["orchestrator"] = counts;
     const double run_s = std::chrono::duration<double>(Clock::now() - run0).count();
     out.metrics = metrics.finish(run_s);
     out.metrics["backend"] = "dds";
@@ -176,6 +207,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     out.metrics["discovery_s"] = discovery_s;
     out.metrics["events"] = events;
     out.metrics["ticks_recorded"] = next;
+    out.metrics["rejected_at_edge"] = rejected;
     out.links = nlohmann::json::array();
     for (std::size_t i = 0; i < N; ++i)
       if (!frame.drones[i].is_virtual)
@@ -201,10 +233,14 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     state_r->take(st);
     err_r->take(er);
     cmd_r->take(cm);
+    constexpr std::int64_t ahead = kLockstepWindow + 2;  // the plant runs at most this far ahead of `next`
     for (const auto& m : st)
-      for (const auto& d : m.drones) put([](Partial& q) -> auto& { return q.state; }, d.id, m.tick, d);
-    for (const auto& m : er) put([](Partial& q) -> auto& { return q.error; }, m.id, m.seq, m);
-    for (const auto& m : cm) put([](Partial& q) -> auto& { return q.command; }, m.id, m.tick, m);
+      if (edge.pass(m, next, ahead))
+        for (const auto& d : m.drones) put([](Partial& q) -> auto& { return q.state; }, d.id, m.tick, d);
+    for (const auto& m : er)
+      if (edge.pass(m, next, ahead)) put([](Partial& q) -> auto& { return q.error; }, m.id, m.seq, m);
+    for (const auto& m : cm)
+      if (edge.pass(m, next, ahead)) put([](Partial& q) -> auto& { return q.command; }, m.id, m.tick, m);
     take_statuses();
     bool progressed = false;
     for (auto it = partial.find(next); it != partial.end() && complete(it->second, next); it = partial.find(next)) {

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "convert.hpp"
+#include "edge.hpp"
 #include "node_common.hpp"
 #include "realtime.hpp"
 #include "swarmsim/dds/nodes.hpp"
@@ -96,6 +97,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   std::vector<bool> have(s.drones.size()), lost(s.drones.size(), false);
   std::vector<Command> cmd(s.drones.size());
   int rc = kNodeOk;
+  Edge edge(s);
   bool agent_missing = false;  // some tick went on without an agent's command
   std::vector<Clock::time_point> last_heard(s.drones.size(), Clock::now());
   const auto lease = std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
@@ -123,7 +125,8 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
     while (k - recorded > kLockstepWindow && !stop.load() && Clock::now() < clock_deadline) {
       clocks.clear();
       clock_r->take(clocks);
-      for (const auto& c : clocks) recorded = std::max(recorded, c.tick);
+      for (const auto& c : clocks)
+        if (edge.pass(c, k)) recorded = std::max(recorded, c.tick);
       if (k - recorded > kLockstepWindow) clock_r->wait(kPollSlice);
     }
     if (k - recorded > kLockstepWindow && !stop.load()) {
@@ -151,8 +154,9 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
       cmd_r->take(got);
       const auto now = Clock::now();
       for (const auto& m : got) {
+        if (!edge.pass(m, k)) continue;  // garbage, or not this tick
         auto it = index.find(m.id);
-        if (it == index.end() || m.tick != k || have[it->second]) continue;  // not ours / not this tick
+        if (it == index.end() || have[it->second]) continue;
         have[it->second] = true;
         cmd[it->second] = to_command(m);
         last_heard[it->second] = now;
@@ -189,7 +193,8 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   }
   status.msg().tick = K;
   status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed,
-                 rc == kNodeOk ? (agent_missing ? "agents lost" : "") : "ended with exit code " + std::to_string(rc));
+                 (rc == kNodeOk ? (agent_missing ? "agents_lost " : "ok ") : "ended_with_exit_code=" + std::to_string(rc) + " ") +
+                     edge.summary());
   if (rc == kNodeOk && agent_missing) rc = kNodePeerLost;  // a whole run, with a drone that fell
   if (rc != kNodeStopped) {  // stopped: the orchestrator asked for it and is not waiting for data
     status.flush();

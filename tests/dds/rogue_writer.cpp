@@ -1,0 +1,80 @@
+// A hostile participant for test_dds_faults: joins a run's domain and partition and, every 5 ms until
+// killed, writes on every topic samples the nodes' edge must reject (orchestrator/dds/src/edge.hpp):
+// NaN and inf, ids no drone has, absurd magnitudes, stale (replayed) and future ticks.
+//   rogue_writer VENDOR DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS
+#include <chrono>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "swarmsim/bus/bus.hpp"
+
+using namespace swarmsim::bus;
+
+int main(int argc, char** argv) {
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: rogue_writer fast|cyclone DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS\n");
+    return 3;
+  }
+  BusConfig c;
+  c.vendor = parse_vendor(argv[1]);
+  c.domain_id = std::stoi(argv[2]);
+  c.partition = argv[3];
+  c.max_participants = std::stoi(argv[5]);
+  const std::string run_id = argv[4];
+  auto p = make_participant(c);
+  // Offering a deadline and a lease at least as strict as the nodes request (faults.lease), so the nodes'
+  // readers match these writers and the samples reach their edge.
+  QosProfile q = QosProfile::lockstep();
+  q.deadline = q.lease = std::chrono::milliseconds(100);
+  auto err_w = p->writer<ErrorStateMsg>(q);
+  auto cmd_w = p->writer<CommandMsg>(q);
+  auto state_w = p->writer<SwarmStateMsg>(q);
+  auto clock_w = p->writer<ClockMsg>();
+  auto status_w = p->writer<StatusMsg>();
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const std::int64_t far = std::int64_t{1} << 50;
+  for (std::int64_t n = 0;; ++n) {
+    ErrorStateMsg e{.id = 1, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {nan, 0, 0}, .v_e = {}};
+    err_w->write(e);                                      // non_finite
+    e = {.id = 2, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {}, .v_e = {0, -inf, 0}};
+    err_w->write(e);                                      // non_finite
+    e = {.id = 99, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
+    err_w->write(e);                                      // unknown_id
+    e = {.id = 1, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {1e300, 0, 0}, .v_e = {}};
+    err_w->write(e);                                      // absurd
+    e = {.id = 2, .seq = 0, .t_send = 0, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
+    err_w->write(e);                                      // stale (a replay of tick 0)
+    e.seq = far;
+    err_w->write(e);                                      // future
+    CommandMsg m{.id = 1, .tick = 1, .f = nan, .tau = {}, .status = 0, .stamp_wall_ns = 0};
+    cmd_w->write(m);                                      // non_finite
+    m = {.id = 77, .tick = 1, .f = 0.5, .tau = {}, .status = 0, .stamp_wall_ns = 0};
+    cmd_w->write(m);                                      // unknown_id
+    m = {.id = 2, .tick = 1, .f = 1e300, .tau = {}, .status = 0, .stamp_wall_ns = 0};
+    cmd_w->write(m);                                      // absurd
+    m = {.id = 1, .tick = 0, .f = 0.5, .tau = {}, .status = 0, .stamp_wall_ns = 0};
+    cmd_w->write(m);                                      // stale
+    m.tick = far;
+    cmd_w->write(m);                                      // future
+    // Keyless topics share one KEEP_LAST history per reader: one sample each per round, the kinds in turn.
+    SwarmStateMsg s{.tick = 0, .t = 0, .drones = {DroneStateMsg{.id = 1}, DroneStateMsg{.id = 2}}};
+    switch (n % 4) {
+      case 0: s.tick = far; break;                            // future
+      case 1: break;                                          // stale (a replay of tick 0)
+      case 2: s.drones[0].rho = {0, 0, nan}; break;           // non_finite
+      default: s.drones[0] = DroneStateMsg{.id = 55}; break;  // unknown_id
+    }
+    state_w->write(s);
+    if (n % 2 == 0)
+      clock_w->write(ClockMsg{.tick = far, .t = 0});  // future: would defeat the plant's flow control
+    else
+      clock_w->write(ClockMsg{.tick = 1, .t = nan});  // non_finite
+    StatusMsg st{.kind = ProcessKind::agent, .id = 99, .run_id = run_id, .pid = 1, .vendor = c.vendor,
+                 .participant_guid = p->guid(), .state = ProcessState::failed, .message = "rogue", .tick = 0,
+                 .samples_sent = 0, .samples_received = 0, .deadline_misses = 0, .stamp_wall_ns = 0};
+    status_w->write(st);                                  // no such process in the run
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
