@@ -3,9 +3,13 @@
 #  1. the DDS floor: ddsperf ping/pong at 200 Hz (Cyclone), one-way = round trip / 2;
 #  2. swarm run --backend dds --time realtime for N drones (circle swap, 5 s) on each vendor:
 #     command deadline-miss fraction, one-hop latency median/p99, CPU per process.
-# The largest N with < 1% misses is the capacity. Usage: bench/realtime.sh [BUILD_DIR] [N...]
+# The largest N with < 1% misses is the capacity.
+# Usage: bench/realtime.sh [--vendors "cyclone fast fast/tcp"] [BUILD_DIR] [N...]
+#   --vendors: the rows, VENDOR or fast/TRANSPORT (udp | udp-shm | tcp); default "cyclone fast" (fast = udp).
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
+vendors="cyclone fast"
+if [ "${1:-}" = "--vendors" ]; then vendors="$2"; shift 2; fi
 build="${1:-$top/build}"; shift || true
 sizes=("${@:-2 4 8 12 16 20 24}")
 swarm="$build/orchestrator/swarm"
@@ -24,16 +28,18 @@ fi
 
 printf '\n== swarm real time, 5 s, circle swap\n'
 printf '%-8s %4s %10s %12s %12s %10s\n' vendor N miss_frac hop_med_us hop_p99_us rtf
-for vendor in cyclone fast; do
+for row in $vendors; do
+  vendor="${row%%/*}"
+  transport=udp; [ "$row" != "$vendor" ] && transport="${row#*/}"
   for n in ${sizes[@]}; do
     /usr/bin/python3 "$top/bench/circle_scenario.py" "$n" 5 > "$tmp/c$n.yaml"
-    out="$tmp/rt-$vendor-$n"
-    if ! "$swarm" run --backend dds --time realtime --vendor "$vendor" --domain $domain --quiet --no-trajectories \
-         "$tmp/c$n.yaml" --out "$out" 2>"$tmp/err"; then
-      printf '%-8s %4s failed: %s\n' "$vendor" "$n" "$(tail -1 "$tmp/err")"
+    out="$tmp/rt-$vendor-$transport-$n"
+    if ! "$swarm" run --backend dds --time realtime --vendor "$vendor" --fast-transport "$transport" --domain $domain \
+         --quiet --no-trajectories "$tmp/c$n.yaml" --out "$out" 2>"$tmp/err"; then
+      printf '%-8s %4s failed: %s\n' "$row" "$n" "$(tail -1 "$tmp/err")"
       continue
     fi
-    /usr/bin/python3 - "$out/metrics.json" "$vendor" "$n" <<'PY'
+    /usr/bin/python3 - "$out/metrics.json" "$row" "$n" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1])); rt = m["realtime"]; hop = rt["one_hop_latency_us"]["error_state"]
 print(f"{sys.argv[2]:<8} {sys.argv[3]:>4} {rt['command_deadline_miss_fraction']:>10.4f} {hop['median']:>12.0f} {hop['p99']:>12.0f} {m['realtime_factor']:>10.3f}")

@@ -5,9 +5,10 @@ For N = 2 (the thesis crossing), 8 (swap8-kavoid) and 16 (a 16-drone circle swap
 written here) on each vendor it runs the scenario, reads metrics.json (realtime_factor = sim s per
 wall s, discovery_s = collector start to t = 0) and the CPU time of every process (each node is
 started through /usr/bin/time by a wrapper in SWARMSIM_BIN_DIR), and prints a Markdown table.
+--fast-transports runs the `fast` vendor once per Fast DDS transport (rows "fast/tcp", ...).
 
   bench/dds/lockstep.py --build build [--sizes 2 8 16] [--vendors fast cyclone mixed]
-                        [--duration 5] [--repeat 1] [--domain-base 190]
+                        [--fast-transports udp tcp] [--duration 5] [--repeat 1] [--domain-base 190]
 """
 import argparse
 import json
@@ -87,7 +88,7 @@ def usage_of(path):
     return float(u) + float(s), int(w) + int(c), float(s)
 
 
-def run(swarm, tmp, bindir, scenario, vendor, domain, tag):
+def run(swarm, tmp, bindir, scenario, vendor, transport, domain, tag):
     out = os.path.join(tmp, "results-" + tag)
     cpu_dir = os.path.join(tmp, "cpu-" + tag)
     os.makedirs(cpu_dir)
@@ -95,7 +96,7 @@ def run(swarm, tmp, bindir, scenario, vendor, domain, tag):
     total = os.path.join(cpu_dir, "swarm")
     cmd = ["/usr/bin/time", "-q", "-f", "%U %S %e %w %c", "-o", total, swarm, "run", scenario, "--out", out, "--quiet"]
     if vendor != "inproc":
-        cmd += ["--backend", "dds", "--vendor", vendor, "--domain", str(domain)]
+        cmd += ["--backend", "dds", "--vendor", vendor, "--domain", str(domain), "--fast-transport", transport]
     t0 = time.monotonic()
     p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=900)
     elapsed = time.monotonic() - t0
@@ -125,6 +126,8 @@ def main():
     ap.add_argument("--build", default=os.path.join(REPO, "build"))
     ap.add_argument("--sizes", type=int, nargs="+", default=[2, 8, 16])
     ap.add_argument("--vendors", nargs="+", default=["fast", "cyclone", "mixed"])
+    ap.add_argument("--fast-transports", nargs="+", default=["udp"], choices=["udp", "udp-shm", "tcp"],
+                    help="Fast DDS transports of the fast vendor's rows (cyclone and mixed always use udp)")
     ap.add_argument("--duration", type=float, default=5.0, help="sim seconds per run")
     ap.add_argument("--repeat", type=int, default=1, help="runs per cell; the table shows the median")
     ap.add_argument("--domain-base", type=int, default=190, help="domains base..base+9 are used in turn")
@@ -146,14 +149,17 @@ def main():
         k = 0
         for n in a.sizes:
             scenario = scenario_file(tmp, n, a.duration)
-            for vendor in ["inproc"] + a.vendors:
+            cells = [("inproc", "udp")] + [(v, t) for v in a.vendors for t in (a.fast_transports if v == "fast" else ["udp"])]
+            for vendor, transport in cells:
+                label = vendor if transport == "udp" else "%s/%s" % (vendor, transport)
                 rows = []
                 for r in range(a.repeat if vendor != "inproc" else 1):
-                    rows.append(run(swarm, tmp, bindir, scenario, vendor, a.domain_base + k % 10, "%d-%s-%d" % (n, vendor, r)))
+                    rows.append(run(swarm, tmp, bindir, scenario, vendor, transport, a.domain_base + k % 10,
+                                    "%d-%s-%s-%d" % (n, vendor, transport, r)))
                     k += 1
                 ok = [x for x in rows if "error" not in x]
                 if not ok:
-                    print("| %d | %s | failed: %s |||||||||" % (n, vendor, rows[0]["error"]))
+                    print("| %d | %s | failed: %s |||||||||" % (n, label, rows[0]["error"]))
                     continue
                 med = lambda key: statistics.median(x[key] for x in ok)
                 ticks, dur = ok[0]["ticks"], ok[0]["duration_s"]
@@ -163,7 +169,7 @@ def main():
                     continue
                 spt = samples_per_tick(n)
                 print("| %d | %s | %.2f | %.3f | %.3f | %.2f | %.2f / %.2f / %.2f | %d | %.1f | %.0f | %.0f%% |"
-                      % (n, vendor, med("rtf"), 1e3 * med("run_s") / ticks, med("discovery_s"), med("elapsed_s"),
+                      % (n, label, med("rtf"), 1e3 * med("run_s") / ticks, med("discovery_s"), med("elapsed_s"),
                          med("cpu_plant") / dur, med("cpu_agents") / dur, med("cpu_orch") / dur, spt,
                          1e6 * med("cpu_total") / (ticks * spt), med("switches") / ticks, 100 * med("kernel_share")))
                 sys.stdout.flush()

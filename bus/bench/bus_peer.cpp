@@ -45,9 +45,7 @@ BusConfig bus_config(const Options& o, const std::string& vendor) {
   c.partition = o.partition;
   c.max_participants = o.max_participants;
   c.qos = parse_qos_profile(o.qos);
-  if (o.fast_transport == "udp") c.fast_transport = FastTransport::udp;
-  else if (o.fast_transport == "udp-shm") c.fast_transport = FastTransport::udp_shm;
-  else throw std::invalid_argument("--fast-transport: '" + o.fast_transport + "' is not one of udp, udp-shm");
+  c.fast_transport = parse_fast_transport(o.fast_transport);
   return c;
 }
 
@@ -118,8 +116,12 @@ int run_latency(const Options& o, const std::string& self) {
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t child = 0;
-  if (posix_spawn(&child, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error("posix_spawn(" + self + ") failed");
+  posix_spawn_file_actions_t fa;  // the peer must not inherit our DDS sockets (asio: no close-on-exec)
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addclosefrom_np(&fa, 3);
+  const int spawned = posix_spawn(&child, self.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (spawned != 0) throw std::runtime_error("posix_spawn(" + self + ") failed");
 
   std::vector<StatusMsg> hello;
   const bool ready = wait_for_ids(*peers, {1}, hello, 20s).empty() && wait_matched({ping.get(), pong.get()}, 1, 20s);
@@ -193,7 +195,7 @@ int main(int argc, char** argv) {
     sub->add_option("--partition", o.partition, "DDS partition");
     sub->add_option("--max-participants", o.max_participants, "participants in the domain");
     sub->add_option("--qos", o.qos, "lockstep | tcp-like | udp-like");
-    sub->add_option("--fast-transport", o.fast_transport, "udp | udp-shm");
+    sub->add_option("--fast-transport", o.fast_transport, "udp | udp-shm | tcp (Fast DDS only)");
     sub->add_option("--timeout", o.timeout_s, "echo: exit after this many seconds [s]");
     sub->add_option("--peer-vendor", o.peer_vendor, "latency: vendor of the echo peer");
     sub->add_option("--rate", o.rate_hz, "latency: ping rate [Hz]");

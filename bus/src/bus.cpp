@@ -80,6 +80,22 @@ QosProfile parse_qos_profile(const std::string& name) {
   throw std::invalid_argument("qos profile: '" + name + "' is not one of lockstep, tcp-like, udp-like");
 }
 
+FastTransport parse_fast_transport(const std::string& name) {
+  if (name == "udp") return FastTransport::udp;
+  if (name == "udp-shm") return FastTransport::udp_shm;
+  if (name == "tcp") return FastTransport::tcp;
+  throw std::invalid_argument("fast transport: '" + name + "' is not one of udp, udp-shm, tcp");
+}
+
+const char* to_string(FastTransport t) {
+  switch (t) {
+    case FastTransport::udp: return "udp";
+    case FastTransport::udp_shm: return "udp-shm";
+    case FastTransport::tcp: return "tcp";
+  }
+  return "?";
+}
+
 std::unique_ptr<Participant> make_participant(const BusConfig& config) {
   detail::validate(config);
   switch (config.vendor) {

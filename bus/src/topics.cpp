@@ -40,6 +40,12 @@ void validate(const BusConfig& c) {
     throw std::invalid_argument("BusConfig.partition: longer than " + std::to_string(kMaxStringLength));
   if (c.partition.find_first_of("*?[]\\") != std::string::npos)
     throw std::invalid_argument("BusConfig.partition: '" + c.partition + "' contains a wildcard character");
+  if (c.fast_transport == FastTransport::tcp && c.vendor == Vendor::cyclone)
+    throw std::invalid_argument("BusConfig.fast_transport: tcp is a Fast DDS transport; Cyclone speaks UDPv4 only "
+                                "and cannot reach a Fast DDS TCP participant");
+  if (c.fast_transport == FastTransport::tcp && c.network != Network::loopback)
+    throw std::invalid_argument("BusConfig.fast_transport: tcp needs network loopback (its peers are the "
+                                "loopback listening ports; there is no TCP discovery across hosts here)");
   validate(c.qos);
 }
 

@@ -30,10 +30,36 @@ struct RunArgs {
   int domain = -1;
   bool attach = false;
   std::string network = "loopback";
+  std::string fast_transport = "udp";
   double discovery_timeout_s = 60.0;
 };
 
+dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
+  dds::LaunchOptions opt;
+  opt.run_id = run_id;
+  opt.vendor = a.vendor;
+  opt.time_mode = a.time_mode == "realtime" ? bus::TimeMode::realtime : bus::TimeMode::lockstep;
+  opt.domain_id = a.domain;
+  opt.attach = a.attach;
+  opt.network = a.network;
+  opt.fast_transport = a.fast_transport;
+  opt.record_trajectories = !a.no_trajectories;
+  opt.discovery_timeout_s = a.discovery_timeout_s;
+  opt.log = [&a](const std::string& line) {
+    if (!a.quiet || a.attach) std::cerr << "swarm run: " << line << "\n";  // --attach: the agent commands
+  };
+  return opt;
+}
+
 int run(const RunArgs& a) {
+  if (a.backend == "dds") {
+    try {
+      dds::validate_launch(launch_options(a, ""));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "swarm run: " << e.what() << "\n";
+      return kExitUsage;
+    }
+  }
   Scenario s;
   try {
     s = load_scenario_file(a.file);
@@ -57,19 +83,7 @@ int run(const RunArgs& a) {
   sim::RunOutput out;
   try {
     if (a.backend == "dds") {
-      dds::LaunchOptions opt;
-      opt.run_id = run_id;
-      opt.vendor = a.vendor;
-      opt.time_mode = a.time_mode == "realtime" ? bus::TimeMode::realtime : bus::TimeMode::lockstep;
-      opt.domain_id = a.domain;
-      opt.attach = a.attach;
-      opt.network = a.network;
-      opt.record_trajectories = !a.no_trajectories;
-      opt.discovery_timeout_s = a.discovery_timeout_s;
-      opt.log = [&a](const std::string& line) {
-        if (!a.quiet || a.attach) std::cerr << "swarm run: " << line << "\n";  // --attach: the agent commands
-      };
-      out = dds::run_dds(s, opt, g_stop);
+      out = dds::run_dds(s, launch_options(a, run_id), g_stop);
     } else {
       sim::InprocOptions opt;
       opt.record_trajectories = !a.no_trajectories;
@@ -105,6 +119,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--attach", a->attach, "dds: do not spawn agents; wait for agents started by hand");
   cmd->add_option("--network", a->network, "dds: loopback (this host only) | system (every interface: agents on other hosts)")
       ->check(CLI::IsMember({"loopback", "system"}));
+  cmd->add_option("--fast-transport", a->fast_transport,
+                  "dds, Fast DDS processes: udp | udp-shm (+ shared memory) | tcp (TCPv4; needs --vendor fast)")
+      ->check(CLI::IsMember({"udp", "udp-shm", "tcp"}));
   cmd->add_option("--discovery-timeout", a->discovery_timeout_s, "dds: seconds to wait for every process")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<run-id>");

@@ -91,18 +91,22 @@ class Parser {
     if (root.has("formation")) s.formation = read_formation(section(root, "formation"));
     if (root.has("defaults")) read_defaults(section(root, "defaults"));
     read_drones(root, s);
-    if (root.has("links")) s.links = parse_links(section(root, "links"));
+    if (root.has("links")) {
+      s.links = parse_links(section(root, "links"));
+      note_overrides(root.self()["links"], s.links);
+    }
     root.finish();
     return s;
   }
 
   // Turns a semantic failure (key path, line 0) into one naming file, line and the key as written.
-  [[noreturn]] void fail(const std::string& key, const std::string& reason, const std::string& other) const {
+  [[noreturn]] void fail(const std::string& check_key, const std::string& reason, const std::string& other) const {
+    const std::string key = as_written(check_key);
     const Origin o = lookup(key);
     std::string why = reason;
     if (o.key != key) why += " (inherited by " + key + ")";
     if (!other.empty()) {
-      const Origin oo = lookup(other);
+      const Origin oo = lookup(as_written(other));
       why += " (see " + oo.key + (oo.line > 0 ? " at line " + std::to_string(oo.line) : "") + ")";
     }
     throw ScenarioError(file_, o.line, o.column, o.key, why);
@@ -129,6 +133,28 @@ class Parser {
     const Vec3 v = m.vec3(key, def);
     note(m, key);
     return v;
+  }
+
+  // The checks number links.overrides in (from, to) order (LinksSpec is a map); the file in its own order.
+  // Records each override's origin under its file index and the renumbering from one to the other.
+  void note_overrides(const YAML::Node& links, const netem::LinksSpec& spec) {
+    const YAML::Node list = links["overrides"];
+    if (!list || !list.IsSequence()) return;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = "links.overrides[" + std::to_string(i) + "]";
+      note_node(list[i], at);
+      for (const char* end : {"from", "to"}) note_node(list[i][end], at + "." + end);
+      const auto pair = std::make_pair(list[i]["from"].as<DroneId>(), list[i]["to"].as<DroneId>());
+      const auto j = std::distance(spec.overrides.begin(), spec.overrides.find(pair));
+      override_index_["links.overrides[" + std::to_string(j) + "]"] = at;
+    }
+  }
+  // A check's key path with an override's (from, to)-order index replaced by its index in the file.
+  std::string as_written(const std::string& key) const {
+    const auto cut = key.find(']');
+    if (key.rfind("links.overrides[", 0) != 0 || cut == std::string::npos) return key;
+    const auto it = override_index_.find(key.substr(0, cut + 1));
+    return it == override_index_.end() ? key : it->second + key.substr(cut + 1);
   }
 
   // Nearest recorded origin: the key itself, else its closest parent (line only, key kept).
@@ -250,6 +276,7 @@ class Parser {
 
   std::string file_;
   std::map<std::string, Origin> origins_;
+  std::map<std::string, std::string> override_index_;  // "links.overrides[j]" (check order) -> as in the file
   PositionGains default_gains_;
   AttitudeGains default_attitude_;
   BodyParams default_body_;

@@ -1,4 +1,4 @@
-# Bus tests (label bus). Each DDS test case uses its own domain id (140..183) and partition "<test>_<pid>".
+# Bus tests (label bus). Each DDS test case uses its own domain id (140..185) and partition "<test>_<pid>".
 swarmsim_add_test(test_bus_config SOURCES test_bus_config.cpp LIBS swarmsim_bus LABELS bus)
 foreach(backend memory fast cyclone mixed processes)
   swarmsim_add_test(test_bus_${backend} SOURCES test_bus_${backend}.cpp LIBS swarmsim_bus Threads::Threads LABELS bus)

@@ -1,6 +1,6 @@
 #pragma once
 // Shared helpers of the bus tests: per-test configs, samples with awkward doubles, bitwise comparison,
-// bounded collection. Every DDS test gets its own domain id (150..179) and a partition "<test>_<pid>".
+// bounded collection. Every DDS test gets its own domain id (140..185) and a partition "<test>_<pid>".
 #include <unistd.h>
 
 #include <bit>
@@ -21,8 +21,10 @@ using namespace std::chrono_literals;
 inline constexpr auto kDiscoveryTimeout = 10s;  // DESIGN 5: N = 2 discovers in 10-25 ms; generous under load
 inline constexpr auto kDeliveryTimeout = 5s;
 
-inline BusConfig config_for(Vendor v, int domain_id, const std::string& test_name, int max_participants = 4) {
+inline BusConfig config_for(Vendor v, int domain_id, const std::string& test_name, int max_participants = 4,
+                            FastTransport fast_transport = FastTransport::udp) {
   BusConfig c;
+  c.fast_transport = fast_transport;
   c.vendor = v;
   c.domain_id = domain_id;
   c.partition = test_name + "_" + std::to_string(::getpid());

@@ -49,6 +49,24 @@ TEST_CASE("make_participant rejects bad configs naming the field", "[bus]") {
   CHECK_THAT(what_of(c), Catch::Contains("BusConfig.partition"));
 }
 
+TEST_CASE("parse_fast_transport accepts udp, udp-shm, tcp and lists them otherwise", "[bus]") {
+  for (FastTransport t : {FastTransport::udp, FastTransport::udp_shm, FastTransport::tcp})
+    CHECK(parse_fast_transport(to_string(t)) == t);
+  CHECK(parse_fast_transport("tcp") == FastTransport::tcp);
+  CHECK_THROWS_WITH(parse_fast_transport("shm"), Catch::Contains("'shm'") && Catch::Contains("udp, udp-shm, tcp"));
+}
+
+TEST_CASE("the Fast DDS TCP transport is refused where it cannot work", "[bus]") {
+  BusConfig c;
+  c.domain_id = 5;
+  c.fast_transport = FastTransport::tcp;
+  c.vendor = Vendor::cyclone;  // Cyclone speaks UDPv4 only: it would never reach a Fast DDS TCP peer
+  CHECK_THAT(what_of(c), Catch::Contains("BusConfig.fast_transport") && Catch::Contains("Cyclone"));
+  c.vendor = Vendor::fast;
+  c.network = Network::system;  // TCP peers are found only at the loopback listening ports
+  CHECK_THAT(what_of(c), Catch::Contains("BusConfig.fast_transport") && Catch::Contains("loopback"));
+}
+
 TEST_CASE("a data-topic QoS override applies per endpoint", "[bus]") {
   BusConfig c;
   c.vendor = Vendor::memory;

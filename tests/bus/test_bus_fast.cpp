@@ -1,4 +1,4 @@
-// The bus scenarios on the fast backend (domains 150..157).
+// The bus scenarios on the fast backend (domains 150..157; 184 for the TCPv4 transport).
 #include "bus_scenarios.hpp"
 
 using namespace swarmsim::bus;
@@ -46,4 +46,15 @@ TEST_CASE("fast: strings longer than kMaxStringLength are refused", "[bus][fast]
 TEST_CASE("fast: participant GUIDs are 32 hex digits and distinct", "[bus][fast]") {
   if (skip_unless_built({kV})) return;
   guids_distinct(kV, 157, "fast_guid");
+}
+
+// Two TCP participants of one process never connect (Fast DDS 2.9), so the bus refuses the second one by
+// name; test_bus_processes covers TCP delivery between processes.
+TEST_CASE("fast over TCPv4: a second TCP participant in one process is refused", "[bus][fast][tcp]") {
+  if (skip_unless_built({kV})) return;
+  auto first = make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp));
+  CHECK_THROWS_WITH(make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp)),
+                    Catch::Contains("second TCP participant in one process"));
+  first.reset();  // the index is free again
+  CHECK_NOTHROW(make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp)));
 }

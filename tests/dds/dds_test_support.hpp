@@ -1,9 +1,10 @@
 #pragma once
 // Process-level helpers of the dds backend tests: fresh temp dirs, child processes with bounded
 // waits, the /proc view of a process's children, scenario copies, and `swarm run` itself.
-// Domain ids of these tests (each run its own, never shared with another test; tests/bus uses 140..183):
+// Domain ids of these tests (each run its own, never shared with another test; tests/bus uses 140..186):
 //   test_dds_equal 100..108, test_dds_concurrent 109..113, test_dds_teardown 114..117 and 124,
-//   test_dds_attach 118..119, test_dds_netns 120..122, test_dds_stall 123; bench/dds uses 190..199.
+//   test_dds_attach 118..119, test_dds_netns 120..122, test_dds_stall 123, test_dds_tcp 125..126;
+//   bench/dds uses 190..199.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>

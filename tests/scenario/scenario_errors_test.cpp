@@ -279,3 +279,27 @@ TEST_CASE("YAML syntax errors and unreadable files", "[scenario][errors]") {
   }
   CHECK_THROWS_AS(swarmsim::load_scenario_file(SWARMSIM_SOURCE_DIR), ScenarioError);
 }
+
+TEST_CASE("a bad id in links.overrides is reported at that override's own line and column", "[scenario][errors]") {
+  // The file lists (2 -> 1) before (1 -> 9): in (from, to) order (1 -> 9) comes first, in the file second.
+  const std::string links =
+      "links:\n"                       // line 10
+      "  overrides:\n"                 // 11
+      "    - from: 2\n"                // 12
+      "      to: 1\n"                  // 13
+      "    - from: 1\n"                // 14
+      "      to: 9\n";                 // 15: `9` at column 11
+  const std::string yaml = two_drones() + links;
+  require_error(yaml, "links.overrides[1].to", 15, "no drone with id 9 (link 1 -> 9)");
+  try {
+    load_scenario_string(yaml, kFile);
+  } catch (const ScenarioError& e) {
+    CHECK(std::string(e.what()).rfind(std::string(kFile) + ":15:11: links.overrides[1].to: ", 0) == 0);
+  }
+  // With (7 -> 1) first in the file and (1 -> 2) valid, the error is at the first override's `from` (line 12).
+  require_error(edit(edit(yaml, "from: 2", "from: 7"), "to: 9", "to: 2"), "links.overrides[0].from", 12,
+                "no drone with id 7 (link 7 -> 1)");
+  // A virtual drone has no agent: the error is at the override, and names the drone's kind.
+  require_error_all(edit(edit(yaml, "to: 9", "to: 2"), "    start: {position: [0.5, 0, 0]}\n", "    kind: virtual\n"),
+                    "links.overrides[1].to", 15, {"drone 2 is virtual", "(see drones[1].kind at line 9)"});
+}

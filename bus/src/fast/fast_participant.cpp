@@ -11,18 +11,23 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/TCPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
-#include <set>
+#include <cstring>
 #include <map>
+#include <set>
+#include <utility>
 #include <mutex>
 #include <stdexcept>
 
@@ -52,38 +57,85 @@ void warn_if(bool failed, const char* call) {
 // RTPS well-known port of participant index k's metatraffic unicast locator (spec 9.6.1.1).
 std::uint32_t metatraffic_unicast_port(int domain, int k) { return 7400u + 250u * domain + 10u + 2u * k; }
 
-// True if nothing on this host holds UDP port (any address); Fast DDS and Cyclone bind their unicast
-// discovery ports without address reuse.
-bool udp_port_free(std::uint32_t port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+// TCP transport: participant index k listens on this port (the same number as its UDP metatraffic port; TCP
+// and UDP port spaces are separate) and its metatraffic logical port is metatraffic_unicast_port(d, k).
+std::uint32_t tcp_listening_port(int domain, int k) { return metatraffic_unicast_port(domain, k); }
+
+// True if nothing on this host holds the port (any address): UDP as Fast DDS and Cyclone bind their unicast
+// discovery ports, without address reuse; TCP as Fast DDS's acceptor listens, with SO_REUSEADDR (so a
+// closed connection in TIME_WAIT does not block it, but a listener does).
+bool port_free(int type, std::uint32_t port) {
+  const int fd = ::socket(AF_INET, type, 0);
   if (fd < 0) return false;
+  if (type == SOCK_STREAM) {
+    const int one = 1;
+    ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  }
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_addr.s_addr = htonl(INADDR_ANY);
   a.sin_port = htons(static_cast<std::uint16_t>(port));
-  const bool ok = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  bool ok = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  if (ok && type == SOCK_STREAM) ok = ::listen(fd, 1) == 0;
   ::close(fd);
   return ok;
 }
 
+bool index_free(const BusConfig& c, int k) {
+  if (c.fast_transport == FastTransport::tcp) return port_free(SOCK_STREAM, tcp_listening_port(c.domain_id, k));
+  return port_free(SOCK_DGRAM, metatraffic_unicast_port(c.domain_id, k));
+}
+
+// A TCP index claim across processes: an abstract Unix socket "swarmsim-fastdds-tcp-<d>-<k>" bound by the
+// claimant (bind is atomic; the kernel frees it when the process ends). -1 if another process holds it.
+// Needed because Fast DDS only logs a TCP listener it could not bind and creates the participant anyway.
+int claim_tcp_index(int domain, int k) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return -1;
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  const std::string name = "swarmsim-fastdds-tcp-" + std::to_string(domain) + "-" + std::to_string(k);
+  std::memcpy(a.sun_path + 1, name.data(), name.size());  // sun_path[0] = 0: the abstract namespace
+  const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size());
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), len) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
 // Loopback discovery only reaches participant indices 0..max_participants-1, but Fast DDS's automatic
 // participant id only ever grows within a process. So pick the lowest index that neither this process nor
-// another (of either vendor) holds; Fast DDS still moves to the next port if it loses a race for it.
+// another (of either vendor) holds; Fast DDS still moves to the next UDP port if it loses a race for it.
+// TCP participants have their own index space, claimed with claim_tcp_index, and at most one per process.
 class ParticipantIds {
  public:
-  static int acquire(const BusConfig& c) {
+  static int acquire(const BusConfig& c, int from = 0) {
     std::lock_guard lock(mu());
-    for (int k = 0; k < c.max_participants; ++k)
-      if (!used().count(k) && udp_port_free(metatraffic_unicast_port(c.domain_id, k))) {
-        used().insert(k);
-        return k;
+    const bool tcp = c.fast_transport == FastTransport::tcp;
+    if (tcp && from == 0 && std::any_of(used().begin(), used().end(), [](const auto& u) { return u.first.first; }))
+      throw std::runtime_error("Fast DDS: a second TCP participant in one process (domain " + std::to_string(c.domain_id) +
+                               "): Fast DDS 2.9's TCPv4 transport does not connect two participants of one process; "
+                               "use one process per participant, or udp");
+    for (int k = from; k < c.max_participants; ++k) {
+      if (used().count({tcp, k})) continue;
+      const int claim = tcp ? claim_tcp_index(c.domain_id, k) : -1;
+      if ((tcp && claim < 0) || !index_free(c, k)) {
+        if (claim >= 0) ::close(claim);
+        continue;
       }
+      used()[{tcp, k}] = claim;
+      return k;
+    }
     throw std::runtime_error("Fast DDS: no free participant index in 0.." + std::to_string(c.max_participants - 1) +
                              " on domain " + std::to_string(c.domain_id) + " (raise BusConfig.max_participants)");
   }
-  static void release(int k) {
+  static void release(const BusConfig& c, int k) {
     std::lock_guard lock(mu());
-    used().erase(k);
+    const auto it = used().find({c.fast_transport == FastTransport::tcp, k});
+    if (it == used().end()) return;
+    if (it->second >= 0) ::close(it->second);
+    used().erase(it);
   }
 
  private:
@@ -91,8 +143,8 @@ class ParticipantIds {
     static std::mutex m;
     return m;
   }
-  static std::set<int>& used() {
-    static std::set<int> s;
+  static std::map<std::pair<bool, int>, int>& used() {  // (tcp, index) -> claim fd (-1: none)
+    static std::map<std::pair<bool, int>, int> s;
     return s;
   }
 };
@@ -105,6 +157,16 @@ rtps::Locator_t loopback_locator(std::int32_t kind, std::uint32_t port) {
   return l;
 }
 
+// TCP: index k's listening port as physical port and its metatraffic logical port (the one its builtin
+// endpoints announce, RTPS formula with participant_id = k). A locator without a logical port would make
+// Fast DDS guess participant ids 0..3 instead.
+rtps::Locator_t tcp_peer_locator(int domain, int k) {
+  rtps::Locator_t l = loopback_locator(LOCATOR_KIND_TCPv4, 0);
+  rtps::IPLocator::setPhysicalPort(l, static_cast<std::uint16_t>(tcp_listening_port(domain, k)));
+  rtps::IPLocator::setLogicalPort(l, static_cast<std::uint16_t>(metatraffic_unicast_port(domain, k)));
+  return l;
+}
+
 dds::DomainParticipantQos participant_qos(const BusConfig& c, int participant_index) {
   dds::DomainParticipantQos q = dds::PARTICIPANT_QOS_DEFAULT;
   q.name("swarmsim");
@@ -114,6 +176,16 @@ dds::DomainParticipantQos participant_qos(const BusConfig& c, int participant_in
   if (c.network == Network::system && c.fast_transport != FastTransport::udp) return q;  // vendor defaults
   transport.use_builtin_transports = false;
   const bool loopback = c.network == Network::loopback;
+  if (c.fast_transport == FastTransport::tcp) {  // loopback only (validate)
+    auto tcp = std::make_shared<eprosima::fastdds::rtps::TCPv4TransportDescriptor>();
+    tcp->interfaceWhiteList.push_back("127.0.0.1");
+    tcp->add_listener_port(static_cast<std::uint16_t>(tcp_listening_port(c.domain_id, participant_index)));
+    tcp->enable_tcp_nodelay = true;  // 200 Hz samples of ~100 bytes: Nagle would hold them back
+    transport.user_transports.push_back(tcp);
+    // Discovery only reaches peers that listen: connect to every lower index (each pair one connection).
+    for (int k = 0; k < participant_index; ++k) builtin.initialPeersList.push_back(tcp_peer_locator(c.domain_id, k));
+    return q;
+  }
   if (c.fast_transport == FastTransport::udp_shm)
     transport.user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
@@ -154,8 +226,18 @@ class Core {
     if (c.network == Network::loopback) index_ = ParticipantIds::acquire(c);
     auto* factory = dds::DomainParticipantFactory::get_instance();
     participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_), nullptr, dds::StatusMask::none());
+    // TCP: if something else took the listening port since the probe, Fast DDS logs it and creates a participant
+    // nobody can reach (the port is still bindable by us then); try the next free index.
+    while (participant_ && c.fast_transport == FastTransport::tcp &&
+           port_free(SOCK_STREAM, tcp_listening_port(c.domain_id, index_))) {
+      warn_if(factory->delete_participant(participant_) != ReturnCode_t::RETCODE_OK, "delete_participant");
+      participant_ = nullptr;
+      ParticipantIds::release(c, index_);
+      index_ = ParticipantIds::acquire(c, index_ + 1);
+      participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_), nullptr, dds::StatusMask::none());
+    }
     if (!participant_) {
-      if (index_ >= 0) ParticipantIds::release(index_);
+      if (index_ >= 0) ParticipantIds::release(c, index_);
       fail("DomainParticipantFactory::create_participant", c);
     }
     try {
@@ -222,7 +304,7 @@ class Core {
     warn_if(dds::DomainParticipantFactory::get_instance()->delete_participant(participant_) != ReturnCode_t::RETCODE_OK,
             "delete_participant");
     participant_ = nullptr;
-    if (index_ >= 0) ParticipantIds::release(index_);
+    if (index_ >= 0) ParticipantIds::release(config_, index_);
   }
 
   BusConfig config_;

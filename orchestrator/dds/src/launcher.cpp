@@ -155,6 +155,7 @@ std::vector<std::string> node_args(const std::string& exe_path, const LaunchOpti
           "--time", bus::to_string(o.time_mode),
           "--discovery-timeout", std::to_string(o.discovery_timeout_s),
           "--network", o.network,
+          "--fast-transport", o.fast_transport,
           "--die-with-parent"};
 }
 
@@ -163,6 +164,18 @@ std::vector<std::string> node_args(const std::string& exe_path, const LaunchOpti
 std::string partition_of(const std::string& run_id) { return "swarmsim." + run_id; }
 
 int domain_of(const LaunchOptions& o) { return o.domain_id > 0 ? o.domain_id : 200 + static_cast<int>(::getpid() % 30); }
+
+void validate_launch(const LaunchOptions& o) {
+  if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
+    throw std::invalid_argument("--vendor: '" + o.vendor + "' is not one of fast, cyclone, mixed");
+  const bus::FastTransport t = bus::parse_fast_transport(o.fast_transport);
+  if (t == bus::FastTransport::tcp && o.vendor != "fast")
+    throw std::invalid_argument("--fast-transport tcp needs --vendor fast (got " + o.vendor +
+                                "): Cyclone speaks UDPv4 only and cannot reach a Fast DDS TCP participant");
+  if (t == bus::FastTransport::tcp && o.network != "loopback")
+    throw std::invalid_argument("--fast-transport tcp needs --network loopback (got " + o.network +
+                                "): TCP peers are found at the loopback listening ports only");
+}
 
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id) {
   std::string cmd = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE) + " --id " + std::to_string(id);
@@ -174,8 +187,7 @@ std::string agent_command(const LaunchOptions& o, const std::string& scenario_fi
 sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::atomic<bool>& stop) {
   if (s.feedforward == Feedforward::full)
     throw std::runtime_error("feedforward: full needs every drone's true state: only the inproc backend has it");
-  if (o.vendor != "fast" && o.vendor != "cyclone" && o.vendor != "mixed")
-    throw std::runtime_error("--vendor: '" + o.vendor + "' is not one of fast, cyclone, mixed");
+  validate_launch(o);
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
   };
@@ -209,6 +221,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   cfg.max_participants = bus_capacity(s);
   cfg.qos = bus::QosProfile::lockstep();
   cfg.network = o.network == "system" ? bus::Network::system : bus::Network::loopback;
+  cfg.fast_transport = bus::parse_fast_transport(o.fast_transport);
   auto participant = bus::make_participant(cfg);
   CollectorOptions co;
   co.node.run_id = o.run_id;
@@ -246,6 +259,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   out.metrics["domain_id"] = domain_of(o);
   out.metrics["partition"] = partition_of(o.run_id);
   out.metrics["vendor"] = o.vendor;
+  out.metrics["fast_transport"] = o.fast_transport;
   return out;
 }
 

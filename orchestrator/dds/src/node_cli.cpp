@@ -24,6 +24,8 @@ void add_node_options(CLI::App& app, NodeArgs& a) {
   app.add_option("--time", a.time_mode, "lockstep | realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--network", a.network, "loopback (this host) | system (every interface, multicast discovery)")
       ->check(CLI::IsMember({"loopback", "system"}));
+  app.add_option("--fast-transport", a.fast_transport, "Fast DDS transport: udp | udp-shm | tcp (tcp: --vendor fast, loopback)")
+      ->check(CLI::IsMember({"udp", "udp-shm", "tcp"}));
   app.add_option("--discovery-timeout", a.discovery_timeout_s, "Seconds to wait for every peer")->check(CLI::PositiveNumber);
   app.add_option("--tick-timeout", a.tick_timeout_s, "Lockstep: seconds to wait for one tick's data")->check(CLI::PositiveNumber);
   app.add_option("--stats-dir", a.stats_dir, "Agent: write links-<id>.json into this directory at the end");
@@ -39,6 +41,7 @@ NodeSetup make_node_setup(const NodeArgs& a) {
   cfg.partition = a.partition;
   cfg.max_participants = bus_capacity(st.scenario);
   cfg.network = a.network == "system" ? bus::Network::system : bus::Network::loopback;
+  cfg.fast_transport = bus::parse_fast_transport(a.fast_transport);
   cfg.qos = bus::QosProfile::lockstep();
   st.participant = bus::make_participant(cfg);
   st.options.run_id = a.run_id;

@@ -34,8 +34,9 @@ std::string format_summary(const nlohmann::json& m) {
                 m.value("wall_time_s", 0.0), m["realtime_factor"].is_null() ? 0.0 : m["realtime_factor"].get<double>());
   s += b;
   if (m.contains("vendor")) {
-    std::snprintf(b, sizeof b, "dds: vendor %s, %s, discovery %.3f s\n", m.value("vendor", "?").c_str(),
-                  m.value("time_mode", "lockstep").c_str(), m.value("discovery_s", 0.0));
+    const std::string transport = m.value("vendor", "?") == "cyclone" ? "" : " over " + m.value("fast_transport", "udp");
+    std::snprintf(b, sizeof b, "dds: vendor %s%s, %s, discovery %.3f s\n", m.value("vendor", "?").c_str(),
+                  transport.c_str(), m.value("time_mode", "lockstep").c_str(), m.value("discovery_s", 0.0));
     s += b;
   }
   if (m.contains("realtime")) {

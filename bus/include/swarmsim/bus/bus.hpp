@@ -34,11 +34,14 @@ inline constexpr int kControlDepth = 8;
 //             and the Fast DDS XML profile environment; for runs across hosts.
 enum class Network { loopback, system };
 
-// Fast DDS transport (Cyclone always speaks UDPv4). A Fast DDS TCPv4 option is not implemented.
+// Fast DDS transport (Cyclone always speaks UDPv4).
 //   udp: UDPv4 only (builtin transports off), interoperates with Cyclone. The default.
 //   udp_shm: shared memory + UDPv4 (Fast DDS peers on this host then use shared memory, which costs more
 //            CPU per sample than UDP, DESIGN 5; Cyclone peers are still reached over UDP).
-enum class FastTransport { udp, udp_shm };
+//   tcp: TCPv4 only, loopback only, Fast DDS peers only (no Cyclone participant may use it: validation
+//        refuses it). Participant index k listens on TCP port 7410 + 250 d + 2 k and connects to every
+//        other index of 0..max_participants-1 (docs/BUS.md).
+enum class FastTransport { udp, udp_shm, tcp };
 
 struct BusConfig {
   Vendor vendor = Vendor::memory;
@@ -131,5 +134,7 @@ std::unique_ptr<Participant> make_participant(const BusConfig& config);
 bool vendor_available(Vendor v);                // built into this binary
 Vendor parse_vendor(const std::string& name);  // "fast" | "cyclone" | "memory"
 QosProfile parse_qos_profile(const std::string& name);  // "lockstep" | "tcp-like" | "udp-like"
+FastTransport parse_fast_transport(const std::string& name);  // "udp" | "udp-shm" | "tcp"
+const char* to_string(FastTransport t);
 
 }  // namespace swarmsim::bus

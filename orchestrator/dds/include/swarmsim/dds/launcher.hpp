@@ -19,6 +19,7 @@ struct LaunchOptions {
   int domain_id = -1;                    // -1: 200 + pid % 30 (tests use 100..199)
   bool attach = false;                   // agents are started by hand: spawn only the plant
   std::string network = "loopback";      // loopback (this host) | system (every interface, other hosts)
+  std::string fast_transport = "udp";    // Fast DDS: udp | udp-shm | tcp (tcp: vendor fast, loopback only)
   bool record_trajectories = true;
   double discovery_timeout_s = 60.0;
   std::string plant_exe, agent_exe;      // default: the build's, or $SWARMSIM_BIN_DIR/swarm-{plant,agent}
@@ -28,6 +29,10 @@ struct LaunchOptions {
 // The partition and domain a run uses (printed for --attach).
 std::string partition_of(const std::string& run_id);
 int domain_of(const LaunchOptions& o);
+
+// Throws std::invalid_argument naming the option when vendor, network and Fast DDS transport do not fit
+// together (tcp needs every process on Fast DDS and the loopback network: Cyclone speaks UDP only).
+void validate_launch(const LaunchOptions& o);
 
 // The command that starts agent `id` by hand for an --attach run.
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id);

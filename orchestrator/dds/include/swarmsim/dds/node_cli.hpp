@@ -18,6 +18,7 @@ struct NodeArgs {
   std::string run_id;
   std::string time_mode = "lockstep";
   std::string network = "loopback";
+  std::string fast_transport = "udp";  // udp | udp-shm | tcp (Fast DDS only; docs/BUS.md)
   bool die_with_parent = false;
   std::string stats_dir;  // agent: write links-<id>.json (its incoming links' statistics) here at the end
   double discovery_timeout_s = 60.0;
