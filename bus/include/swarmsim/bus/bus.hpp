@@ -39,8 +39,8 @@ enum class Network { loopback, system };
 //   udp_shm: shared memory + UDPv4 (Fast DDS peers on this host then use shared memory, which costs more
 //            CPU per sample than UDP, DESIGN 5; Cyclone peers are still reached over UDP).
 //   tcp: TCPv4 only, loopback only, Fast DDS peers only (no Cyclone participant may use it: validation
-//        refuses it). Participant index k listens on TCP port 7410 + 250 d + 2 k and connects to every
-//        other index of 0..max_participants-1 (docs/BUS.md).
+//        refuses it), at most one per process. Participant index k listens on TCP port 7410 + 250 d + 2 k
+//        and connects to the lower indices 0..k-1 (docs/BUS.md).
 enum class FastTransport { udp, udp_shm, tcp };
 
 struct BusConfig {
