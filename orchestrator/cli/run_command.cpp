@@ -47,6 +47,7 @@ dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
   opt.fast_transport = a.fast_transport;
   opt.record_trajectories = !a.no_trajectories;
   opt.discovery_timeout_s = a.discovery_timeout_s;
+  opt.secure_dir = a.secure_dir;
   opt.log = [&a](const std::string& line) {
     if (!a.quiet || a.attach) std::cerr << "swarm run: " << line << "\n";  // --attach: the agent commands
   };

@@ -104,18 +104,25 @@ inline void keyed_instances(Vendor wv, Vendor rv, int domain, const std::string&
   CHECK(same_bits(states[0], swarm));
 }
 
-// Lockstep QoS (RELIABLE, KEEP_LAST 64): 1000 samples written at 2 kHz arrive all, in order, and are acked.
+// Lockstep QoS (RELIABLE, KEEP_LAST 64): 1000 samples written at up to 2 kHz, never more than 16 ahead of
+// what the reader has taken (the lockstep protocol's window, orchestrator/dds), arrive all, in order, and
+// are acked. (Without that window a reader descheduled for 32 ms on a loaded machine loses samples to
+// KEEP_LAST 64: that is the history's contract, not a fault.)
 inline void reliable_in_order(Vendor wv, Vendor rv, int domain, const std::string& name) {
   constexpr int kCount = 1000;
+  constexpr int kInFlight = 16;
   auto pw = make_participant(config_for(wv, domain, name));
   auto pr = make_participant(config_for(rv, domain, name));
   auto w = pw->writer<ErrorStateMsg>(QosProfile::lockstep());
   auto r = pr->reader<ErrorStateMsg>(QosProfile::lockstep());
   REQUIRE(wait_matched({w.get(), r.get()}, 1, kDiscoveryTimeout));
-  std::atomic<int> write_failures{0};
+  std::atomic<int> write_failures{0}, taken{0};
   std::thread producer([&] {
     auto next = std::chrono::steady_clock::now();
+    const auto give_up = next + 20s;
     for (int k = 0; k < kCount; ++k) {
+      while (k - taken.load() > kInFlight && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(100us);
       ErrorStateMsg m = sample_error_state(k);
       m.id = 1;
       m.seq = k;
@@ -124,7 +131,13 @@ inline void reliable_in_order(Vendor wv, Vendor rv, int domain, const std::strin
       std::this_thread::sleep_until(next);
     }
   });
-  const std::vector<ErrorStateMsg> got = collect(*r, kCount, 10s);
+  std::vector<ErrorStateMsg> got;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (got.size() < static_cast<std::size_t>(kCount) && std::chrono::steady_clock::now() < deadline) {
+    r->wait(std::chrono::milliseconds(50));
+    r->take(got);
+    taken = static_cast<int>(got.size());
+  }
   producer.join();
   CHECK(write_failures == 0);
   CHECK(w->wait_acknowledged(kDeliveryTimeout));  // the reader is alive and has everything

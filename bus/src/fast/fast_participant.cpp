@@ -27,9 +27,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
-#include <set>
 #include <map>
-#include <set>
 #include <utility>
 #include <mutex>
 #include <stdexcept>

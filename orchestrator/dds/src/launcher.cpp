@@ -187,6 +187,10 @@ void validate_launch(const LaunchOptions& o) {
   if (t == bus::FastTransport::tcp && o.network != "loopback")
     throw std::invalid_argument("--fast-transport tcp needs --network loopback (got " + o.network +
                                 "): TCP peers are found at the loopback listening ports only");
+  if (!o.secure_dir.empty() && o.vendor == "mixed")
+    throw std::invalid_argument(
+        "--secure --vendor mixed: refused: Fast DDS 2.9 and Cyclone DDS 0.10 do not reliably complete the "
+        "DDS-Security handshake with each other (docs/SECURITY.md); use --vendor fast or --vendor cyclone");
 }
 
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id) {
