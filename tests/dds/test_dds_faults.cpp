@@ -2,7 +2,8 @@
 // Command topic; its drone falls under the plant's policy while the others fly on and keep it as a
 // neighbour; the run ends whole with exit 5. A dead plant: the agents notice by liveliness, the
 // orchestrator writes what it recorded, marked failed, exit 1. No process is left over.
-// Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Domains 187..189.
+// Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Also: rogue writers on every
+// topic, and real-time overload. Domains 127, 129, 187..189.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -241,4 +242,37 @@ TEST_CASE("rogue writers on every topic of a running swarm: all rejected at the 
     for (const auto& [reason, c] : rej.at(who).items()) n += c.get<double>();
     CHECK(n > 0);
   }
+}
+
+TEST_CASE("overload: real time with more drones than 2 cores carry at 200 Hz is flagged, not silently slow",
+          "[dds][faults]") {
+  TempDir dir("overload");
+  const fs::path file = dir / "circle24.yaml";
+  // 24 drones: the measured capacity on this machine is 16 (Cyclone, docs/DDS.md 8b); at 24 the
+  // ErrorState all-to-all alone is 24 x 25 x 200 = 120 000 deliveries per second.
+  Process gen({"/usr/bin/python3", std::string(SWARMSIM_SOURCE_DIR) + "/bench/circle_scenario.py", "24", "3"},
+              Process::Options{file, dir / "gen.err", {}, false});
+  REQUIRE(gen.finish(30s) == 0);
+  SwarmRun run;
+  auto args = dds_args("cyclone", 129);
+  args.insert(args.end(), {"--time", "realtime", "--no-trajectories"});
+  const int rc = run_swarm(dir, "rt24", file, args, &run);
+  const std::string out = read_file(run.stdout_file);
+  INFO(read_file(run.stderr_file) << out);
+  REQUIRE(rc == 0);  // the run itself completed; its verdict is in the summary and metrics
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  const auto& rt = m.at("realtime");
+  CHECK(rt.at("holds_rate") == false);
+  CHECK(out.find("the rate was NOT held") != std::string::npos);
+  double agent_cpu = 0;
+  int agents = 0;
+  for (const auto& p : m.at("processes"))
+    if (p.at("process").get<std::string>().rfind("swarm-agent", 0) == 0) {
+      agent_cpu += p.at("cpu_s").get<double>();
+      ++agents;
+    }
+  REQUIRE(agents == 24);
+  WARN("real time, N = 24: " << 100 * rt.at("command_deadline_miss_fraction").get<double>()
+                             << " % command deadline misses; CPU per agent " << agent_cpu / agents / 3.0
+                             << " s per sim s (2 cores for 26 processes)");
 }

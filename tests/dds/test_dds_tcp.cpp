@@ -28,8 +28,17 @@ TEST_CASE("dds lockstep over Fast DDS TCPv4 equals inproc byte for byte: crossin
   REQUIRE(run_swarm(dir, "inproc", file, {"--quiet"}) == 0);
   const std::string ref = read_file(dir / "results/inproc/trajectories.csv");
   REQUIRE(std::count(ref.begin(), ref.end(), '\n') > 3 * 200);  // a whole run: a row per drone per tick
+  // Fast DDS 2.9's TCP discovery fails in about 1 of 10 runs on a loaded machine ("discovery timed out",
+  // docs/DDS.md 8c, not ours to fix): that one known failure, and only it, gets a second attempt.
   SwarmRun r;
-  const int rc = run_swarm(dir, "tcp", file, tcp_args("fast", 125), &r);
+  int rc = -1;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    auto args = tcp_args("fast", 125);
+    args[std::find(args.begin(), args.end(), "--discovery-timeout") - args.begin() + 1] = "15";
+    rc = run_swarm(dir, "tcp" + std::to_string(attempt), file, args, &r);
+    if (rc == 0 || read_file(r.stderr_file).find("discovery timed out") == std::string::npos) break;
+    WARN("attempt " << attempt << ": Fast DDS TCP discovery failed (known, docs/DDS.md 8c): " << read_file(r.stderr_file));
+  }
   INFO(read_file(r.stderr_file));
   REQUIRE(rc == 0);
   CHECK(read_file(r.out_dir / "trajectories.csv") == ref);

@@ -64,6 +64,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   std::set<std::string> failed;  // processes that reported failed
   nlohmann::json rejected = nlohmann::json::object();  // samples each process dropped at its edge, by reason
   std::uint64_t unknown_statuses = 0;
+  std::map<std::string, bus::StatusMsg> claimed;  // the first Status of each process of the run
   Edge edge(s);  // the plant's agent_lost events: drone -> first tick without it
   std::vector<bus::StatusMsg> statuses;
   nlohmann::json events = nlohmann::json::array();
@@ -75,6 +76,16 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       const std::string who = key(m.kind, m.id);
       if (!expected.count(who)) {  // no such process in this run
         ++unknown_statuses;
+        continue;
+      }
+      // Two processes claiming one drone (or the plant): refused, naming both.
+      auto [first, fresh] = claimed.emplace(who, m);
+      if (!fresh && first->second.participant_guid != m.participant_guid) {
+        const std::string why = "duplicate " + who + ": pid " + std::to_string(first->second.pid) + " (participant " +
+                                first->second.participant_guid + ") and pid " + std::to_string(m.pid) +
+                                " (participant " + m.participant_guid + ") both claim it";
+        if (!running) throw std::runtime_error(why);
+        if (fatal.empty()) fatal = why;
         continue;
       }
       if (m.state == bus::ProcessState::done) {

@@ -1,6 +1,7 @@
 #include "swarmsim/dds/launcher.hpp"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -37,6 +38,7 @@ struct Child {
   bool reaped = false;
   int status = 0;
   bool reported = false;  // its bad end was handed out by Children::ended_badly
+  double cpu_s = 0.0;     // user + system CPU, once reaped
 };
 
 std::string describe(const Child& c) {
@@ -67,7 +69,12 @@ class Children {
   void poll() {
     for (Child& c : children_) {
       if (c.reaped) continue;
-      if (::waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.reaped = true;
+      rusage ru{};
+      if (::wait4(c.pid, &c.status, WNOHANG, &ru) == c.pid) {
+        c.reaped = true;
+        c.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                  1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+      }
     }
   }
   // Reaps, then hands out each child that ended badly (non-zero or a signal) once.
@@ -282,7 +289,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   if (!clean) children.terminate(std::chrono::seconds(3));
   nlohmann::json exits = nlohmann::json::array();
   for (const Child& c : children.all())
-    exits.push_back({{"process", c.name}, {"pid", c.pid}, {"exit", describe(c)},
+    exits.push_back({{"process", c.name}, {"pid", c.pid}, {"exit", describe(c)}, {"cpu_s", c.cpu_s},
                      {"ok", c.reaped && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0}});
   out.metrics["processes"] = exits;
   if (o.time_mode == bus::TimeMode::realtime) out.links = stats.merged(s);  // lockstep: replayed, identical

@@ -48,6 +48,24 @@ std::string format_summary(const nlohmann::json& m) {
                   rt["one_hop_latency_us"]["error_state"].value("p99", 0.0));
     s += b;
   }
+  if (m.contains("processes") && m.value("duration_s", 0.0) > 0) {
+    double agents = 0, plant = 0;
+    int n = 0;
+    for (const auto& p : m["processes"]) {
+      const std::string name = p.value("process", "");
+      if (name.rfind("swarm-agent", 0) == 0) {
+        agents += p.value("cpu_s", 0.0);
+        ++n;
+      } else if (name == "swarm-plant") {
+        plant = p.value("cpu_s", 0.0);
+      }
+    }
+    if (n > 0) {
+      std::snprintf(b, sizeof b, "CPU per sim s: plant %.3f, each agent %.3f (mean of %d)\n", plant / m.value("duration_s", 1.0),
+                    agents / n / m.value("duration_s", 1.0), n);
+      s += b;
+    }
+  }
   if (m["min_distance"].is_null()) {
     s += "min distance: (single drone)\n";
   } else {
