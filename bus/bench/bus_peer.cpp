@@ -1,5 +1,5 @@
 // swarmsim-bus-peer: a second process on the bus, for the multi-process tests and the latency bench.
-//   echo:    announce Status ready, answer every ErrorState with a Command (id, tick = seq, f = p_e[0],
+//   echo:    once its endpoints matched the peer, announce Status ready, answer every ErrorState with a Command (id, tick = seq, f = p_e[0],
 //            tau = v_e, stamp_wall_ns = receive time) until an ErrorState with seq < 0 or --timeout.
 //   latency: spawn an echo peer (--peer-vendor), ping it at --rate Hz and print one-way latencies
 //            (forward: ping stamp -> echo receive; back: echo receive -> reply receive; same host clock).
@@ -70,8 +70,15 @@ int run_echo(const Options& o) {
   auto out = p->writer<CommandMsg>();
   auto st = p->writer<StatusMsg>();
   std::uint64_t sent = 0, received = 0;
-  if (!st->write(status(*p, ProcessState::ready, 0, 0))) throw std::runtime_error("echo: Status write failed");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
+  // Ready only once both data endpoints have matched the other side (as the swarm's nodes do): replies
+  // written before this writer knew the peer's reader would be lost (volatile durability).
+  const auto match_for = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - std::chrono::steady_clock::now());
+  if (!wait_matched({in.get(), out.get()}, 1, match_for)) {  // nobody came: as when no ErrorState comes
+    st->write(status(*p, ProcessState::failed, 0, 0));
+    return 2;
+  }
+  if (!st->write(status(*p, ProcessState::ready, 0, 0))) throw std::runtime_error("echo: Status write failed");
   std::vector<ErrorStateMsg> batch;
   bool stop = false;
   while (!stop && std::chrono::steady_clock::now() < deadline) {
