@@ -12,12 +12,17 @@ int main(int argc, char** argv) {
   swarmsim::dds::NodeArgs a;
   int id = -1;
   app.add_option("--id", id, "Drone id (from the scenario)")->required();
+  std::int64_t stall_at = -1;
+  app.add_option("--fault-stall-at-tick", stall_at,
+                 "Fault drill: at this tick the control loop stops for good while DDS runs on (docs/FAULTS.md)")
+      ->check(CLI::NonNegativeNumber);
   swarmsim::dds::add_node_options(app, a);
   if (const int rc = swarmsim::dds::parse_node_command_line(app, argc, argv, "swarm-agent"); rc >= 0) return rc;
   a.agent_id = id;
   const auto& stop = swarmsim::dds::install_stop_signals(a.die_with_parent);
   try {
     auto st = swarmsim::dds::make_node_setup(a, "agent-" + std::to_string(id));
+    st.options.fault_stall_at_tick = stall_at;
     nlohmann::json links;
     const int rc = swarmsim::dds::run_agent_node(st.scenario, id, *st.participant, st.options, stop, &links);
     if (!a.stats_dir.empty()) {

@@ -3,7 +3,7 @@
 // neighbour; the run ends whole with exit 5. A dead plant: the agents notice by liveliness, the
 // orchestrator writes what it recorded, marked failed, exit 1. No process is left over.
 // Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Also: rogue writers on every
-// topic, and real-time overload. Domains 127, 129, 187..189.
+// topic, real-time overload, a stalled control loop. Domains 127, 129, 139, 187..189.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -275,4 +275,39 @@ TEST_CASE("overload: real time with more drones than 2 cores carry at 200 Hz is 
   WARN("real time, N = 24: " << 100 * rt.at("command_deadline_miss_fraction").get<double>()
                              << " % command deadline misses; CPU per agent " << agent_cpu / agents / 3.0
                              << " s per sim s (2 cores for 26 processes)");
+}
+
+TEST_CASE("a hung control loop with live DDS threads (--fault-stall-at-tick): caught by the deadline alone",
+          "[dds][faults]") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("stalled-loop");
+  auto args = dds_args("cyclone", 139);
+  args.push_back("--attach");
+  SwarmRun run = start_swarm(dir, "attach", trio(), args, dir / "tmp");
+  REQUIRE(wait_for_text(run.stderr_file, "waiting for agent 3: ", *run.process, 20s));
+  const std::string err = read_file(run.stderr_file);
+  std::vector<std::unique_ptr<Process>> agents;
+  for (int id : {1, 2, 3}) {
+    auto argv = printed_command(err, id);
+    REQUIRE(argv.size() > 2);
+    if (id == 2) argv.insert(argv.end(), {"--fault-stall-at-tick", "600"});  // 3 s into the run
+    agents.push_back(std::make_unique<Process>(argv, Process::Options{}));
+  }
+  const int rc = run.process->finish(90s);
+  INFO(read_file(run.stderr_file));
+  REQUIRE(rc == kAgentLost);
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  const auto lost = events_named(m, "agent_lost");
+  REQUIRE(lost.size() == 1);
+  const auto& e = lost[0];
+  CHECK(e.at("id") == 2);
+  CHECK(e.at("tick") == 600);
+  CHECK(e.at("writers_not_alive") == 0);  // its process is alive: liveliness alone would never tell
+  const double silent = e.at("silent_s").get<double>();
+  const std::string by = e.at("detected_by").get<std::string>();
+  WARN("agent 2's control loop stalled, DDS alive: detected by the plant (" << by << ") after " << silent
+                                                                            << " s; lease " << kLease << " s");
+  CHECK(by == "deadline");
+  CHECK(silent >= 0.9 * kLease);
+  CHECK(silent <= kLease + 0.35);
 }

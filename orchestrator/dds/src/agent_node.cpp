@@ -3,6 +3,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <thread>
 
 #include "convert.hpp"
 #include "edge.hpp"
@@ -82,6 +83,11 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   for (std::size_t j : senders) last_heard[s.drones[j].id] = Clock::now();
 
   for (std::int64_t k = 0; k < K && rc == kNodeOk; ++k) {
+    if (k == o.fault_stall_at_tick) {  // the hung-agent drill: DDS lives on, this loop does not
+      while (!stop.load()) std::this_thread::sleep_for(kPollSlice);
+      rc = kNodeStopped;
+      break;
+    }
     // 1. This drone's state of tick k from the plant. The plant may pause (it waits for a lost agent
     //    up to a lease), so only its liveliness says it is gone.
     std::optional<DroneState> x;

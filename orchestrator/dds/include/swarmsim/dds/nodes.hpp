@@ -29,6 +29,8 @@ struct NodeOptions {
   std::chrono::nanoseconds discovery_timeout = 60s; // all readers/writers matched
   std::chrono::nanoseconds tick_timeout = 10s;      // lockstep: longest wait for one tick's data (a
                                                     // backstop: the deadline QoS, Scenario::faults, acts first)
+  std::int64_t fault_stall_at_tick = -1;            // agent, fault drill: at this tick its control loop stops
+                                                    // for good while its DDS threads run (-1: never)
 };
 
 // Lockstep flow control: the plant runs at most this many ticks ahead of the orchestrator's
