@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "convert.hpp"
+#include "edge.hpp"
 #include "swarmsim/plant/dynamics.hpp"
 #include "swarmsim/sim/metrics.hpp"
 #include "swarmsim/sim/setup.hpp"
@@ -61,6 +62,7 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
   std::vector<std::int64_t> last_heard(s.drones.size(), start.t0_wall_ns);
   std::vector<bool> lost(s.drones.size(), false);
   bool ever_lost = false;
+  Edge edge(s);
   std::uint64_t command_misses = 0, late_wakeups = 0;
   std::vector<bus::CommandMsg> got;
   bus::SwarmStateMsg frame;
@@ -73,8 +75,9 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
       cmd_r.take(got);
       const std::int64_t now = bus::wall_clock_ns();
       for (const auto& m : got) {
+        if (!edge.pass(m, 0, k - 1)) continue;  // garbage, or a tick not yet integrated
         auto it = index.find(m.id);
-        if (it == index.end() || m.tick <= newest_tick[it->second] || m.tick > k - 1) continue;
+        if (it == index.end() || m.tick <= newest_tick[it->second]) continue;
         newest_tick[it->second] = m.tick;
         newest[it->second] = to_command(m);
         last_heard[it->second] = now;
@@ -119,7 +122,7 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
   status.msg().tick = K;
   status.msg().deadline_misses = command_misses;
   status.publish(bus::ProcessState::done, "command_misses=" + std::to_string(command_misses) +
-                                              " late_wakeups=" + std::to_string(late_wakeups));
+                                              " late_wakeups=" + std::to_string(late_wakeups) + " " + edge.summary());
   status.flush();
   state_w.wait_acknowledged(std::chrono::seconds(2));
   return ever_lost ? kNodePeerLost : kNodeOk;
@@ -143,6 +146,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
   std::vector<double> age_us;  // age of each neighbour sample when this agent first used it
   age_us.reserve(static_cast<std::size_t>(K) * senders.size());
   std::int64_t last_k = -1, skipped = 0, late = 0, ticks = 0;
+  Edge edge(s);
   double now_prev = 0.0;
   int rc = kNodeOk;
   while (last_k < K - 1) {
@@ -159,7 +163,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     state_r.take(states);
     const bus::SwarmStateMsg* newest = nullptr;
     for (const auto& m : states)
-      if (m.tick > last_k && (!newest || m.tick > newest->tick)) newest = &m;
+      if (edge.pass(m, 0, K) && m.tick > last_k && (!newest || m.tick > newest->tick)) newest = &m;
     const bus::DroneStateMsg* mine = newest ? find_drone(*newest, id) : nullptr;
     if (!mine) {
       state_r.wait(std::chrono::milliseconds(20));
@@ -176,6 +180,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     err_r.take(errs);
     const std::int64_t now_wall = bus::wall_clock_ns();
     for (const auto& m : errs) {
+      if (m.id == id || !edge.pass(m, 0, K)) continue;
       auto it = last_seq.find(m.id);
       if (it == last_seq.end() || m.seq <= it->second) continue;  // own, unknown, or stale
       age_us.push_back(1e-3 * static_cast<double>(now_wall - m.stamp_wall_ns));
@@ -191,10 +196,10 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     if (cm.stamp_wall_ns > start.t0_wall_ns + (k + 1) * tick_ns) ++late;  // after the plant integrated
   }
   const Percentiles lat = percentiles(age_us);
-  char msg[200];
-  std::snprintf(msg, sizeof msg, "ticks=%lld skipped=%lld late=%lld age_us_median=%.1f age_us_p99=%.1f age_us_max=%.1f",
+  char msg[400];
+  std::snprintf(msg, sizeof msg, "ticks=%lld skipped=%lld late=%lld age_us_median=%.1f age_us_p99=%.1f age_us_max=%.1f %s",
                 static_cast<long long>(ticks), static_cast<long long>(skipped), static_cast<long long>(late), lat.median,
-                lat.p99, lat.max);
+                lat.p99, lat.max, edge.summary().c_str());
   status.msg().tick = last_k;
   status.msg().deadline_misses = static_cast<std::uint64_t>(skipped + late);
   status.publish(rc == kNodeOk ? bus::ProcessState::done : bus::ProcessState::failed, msg);
