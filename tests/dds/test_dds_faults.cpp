@@ -259,7 +259,9 @@ TEST_CASE("overload: real time with more drones than 2 cores carry at 200 Hz is 
   const int rc = run_swarm(dir, "rt24", file, args, &run);
   const std::string out = read_file(run.stdout_file);
   INFO(read_file(run.stderr_file) << out);
-  REQUIRE(rc == 0);  // the run itself completed; its verdict is in the summary and metrics
+  // The run itself completes; its verdict is in the summary and metrics. An agent starved for a whole
+  // lease is also reported lost (agent_lost, exit 5): overload is loud either way.
+  REQUIRE((rc == 0 || rc == kAgentLost));
   const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
   const auto& rt = m.at("realtime");
   CHECK(rt.at("holds_rate") == false);
@@ -274,7 +276,8 @@ TEST_CASE("overload: real time with more drones than 2 cores carry at 200 Hz is 
   REQUIRE(agents == 24);
   WARN("real time, N = 24: " << 100 * rt.at("command_deadline_miss_fraction").get<double>()
                              << " % command deadline misses; CPU per agent " << agent_cpu / agents / 3.0
-                             << " s per sim s (2 cores for 26 processes)");
+                             << " s per sim s (2 cores for 26 processes); agents lost for a lease: "
+                             << events_named(m, "agent_lost").size() << "; exit " << rc);
 }
 
 TEST_CASE("a hung control loop with live DDS threads (--fault-stall-at-tick): caught by the deadline alone",
