@@ -60,12 +60,12 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   for (const DroneSpec& d : s.drones)
     if (d.kind == DroneKind::flying) expected.insert(key(bus::ProcessKind::agent, d.id));
   std::set<std::string> ready;
-  std::map<DroneId, std::int64_t> lost_from;
+  std::map<DroneId, std::int64_t> lost_from;  // the plant's agent_lost events: drone -> first tick without it
   std::set<std::string> failed;  // processes that reported failed
   nlohmann::json rejected = nlohmann::json::object();  // samples each process dropped at its edge, by reason
   std::uint64_t unknown_statuses = 0;
   std::map<std::string, bus::StatusMsg> claimed;  // the first Status of each process of the run
-  Edge edge(s);  // the plant's agent_lost events: drone -> first tick without it
+  Edge edge(s);
   std::vector<bus::StatusMsg> statuses;
   nlohmann::json events = nlohmann::json::array();
   auto take_statuses = [&] {
