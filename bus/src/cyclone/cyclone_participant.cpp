@@ -203,7 +203,8 @@ class CycloneWriter final : public Writer<T> {
 template <class T>
 class CycloneReader final : public Reader<T> {
  public:
-  CycloneReader(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)) {
+  CycloneReader(std::shared_ptr<Core> core, const EndpointQos& e)
+      : core_(std::move(core)), watch_silence_(Topic<T>::keyed && (e.deadline_ns > 0 || e.lease_ns > 0)) {
     const std::string topic = Topic<T>::name;
     dds_listener_t* listener = nullptr;
     if (e.deadline_ns > 0) {
@@ -236,7 +237,7 @@ class CycloneReader final : public Reader<T> {
       for (dds_return_t i = 0; i < got; ++i) {
         if (infos[i].valid_data && from_wire(*static_cast<const typename Wire<T>::type*>(samples[i]), plain) &&
             (!secure || from_own_writer(plain, writer_partition(infos[i].publication_handle), core_->config()))) {
-          if (Topic<T>::keyed) deadlines_.seen(handle_bytes(infos[i].instance_handle), Topic<T>::key(plain));
+          if (watch_silence_) deadlines_.seen(handle_bytes(infos[i].instance_handle), Topic<T>::key(plain));
           out.push_back(plain);
           ++n;
         } else if (!infos[i].valid_data && infos[i].instance_state == DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
@@ -283,6 +284,7 @@ class CycloneReader final : public Reader<T> {
   }
 
   std::shared_ptr<Core> core_;
+  bool watch_silence_;     // keyed, with a deadline or a lease: learn instance handles for take_silenced
   DeadlineLog deadlines_;  // before reader_: the listener may call it until reader_ is deleted
   std::map<dds_instance_handle_t, std::string> writer_partitions_;
   Entity reader_;

@@ -435,7 +435,8 @@ class FastWriter final : public Writer<T> {
 template <class T>
 class FastReader final : public Reader<T> {
  public:
-  FastReader(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)) {
+  FastReader(std::shared_ptr<Core> core, const EndpointQos& e)
+      : core_(std::move(core)), watch_silence_(Topic<T>::keyed && (e.deadline_ns > 0 || e.lease_ns > 0)) {
     dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
     apply(e, core_->config(), q);
     const bool deadline = e.deadline_ns > 0;
@@ -453,7 +454,7 @@ class FastReader final : public Reader<T> {
     T plain;
     while (reader_->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data && from_wire(wire_, plain) && core_->accepts(plain, info.publication_handle)) {
-        if (Topic<T>::keyed) deadlines_.seen(handle_bytes(info.instance_handle), Topic<T>::key(plain));
+        if (watch_silence_) deadlines_.seen(handle_bytes(info.instance_handle), Topic<T>::key(plain));
         out.push_back(plain);
         ++n;
       } else if (!info.valid_data && info.instance_state == dds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
@@ -477,6 +478,7 @@ class FastReader final : public Reader<T> {
 
  private:
   std::shared_ptr<Core> core_;
+  bool watch_silence_;     // keyed, with a deadline or a lease: learn instance handles for take_silenced
   DeadlineLog deadlines_;
   DeadlineListener listener_{deadlines_};  // outlives reader_ (deleted in the destructor body)
   dds::DataReader* reader_ = nullptr;

@@ -77,7 +77,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   int rc = kNodeOk;
   bool running = false;
 
-  const auto lease = std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
+  const auto lease = lease_of(s);
   std::map<DroneId, Clock::time_point> last_heard;
   auto last_state = Clock::now();
   for (std::size_t j : senders) last_heard[s.drones[j].id] = Clock::now();

@@ -25,6 +25,15 @@ struct Partial {
   std::vector<std::optional<bus::CommandMsg>> command;
 };
 
+// {"non_finite": 0, ...} from the "rejected_REASON=N" words of a Status message (Edge::summary).
+nlohmann::json rejected_counts(const std::string& message) {
+  nlohmann::json counts = nlohmann::json::object();
+  const nlohmann::json event = parse_event(message);  // named: items() does not keep a temporary alive
+  for (const auto& [k, v] : event.items())
+    if (k.rfind("rejected_", 0) == 0) counts[k.substr(9)] = v;
+  return counts;
+}
+
 std::string key(bus::ProcessKind k, std::int32_t id) { return std::string(bus::to_string(k)) + " " + std::to_string(id); }
 
 }  // namespace
@@ -88,13 +97,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
         if (fatal.empty()) fatal = why;
         continue;
       }
-      if (m.state == bus::ProcessState::done) {
-        nlohmann::json r = parse_event(m.message);
-        nlohmann::json counts = nlohmann::json::object();
-        for (const auto& [k, v] : r.items())
-          if (k.rfind("rejected_", 0) == 0) counts[k.substr(9)] = v;
-        rejected[who] = counts;
-      }
+      if (m.state == bus::ProcessState::done) rejected[who] = rejected_counts(m.message);
       if (m.state == bus::ProcessState::ready) ready.insert(who);
       if (m.state == bus::ProcessState::failed) {
         const std::string why = who + " (pid " + std::to_string(m.pid) + ") failed: " + m.message;
@@ -204,10 +207,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       status_r->wait(std::chrono::milliseconds(20));
       take_statuses();
     }
-    nlohmann::json own = parse_event(edge.summary());
-    nlohmann::json counts = nlohmann::json::object();
-    for (const auto& [k, v] : own.items())
-      if (k.rfind("rejected_", 0) == 0) counts[k.substr(9)] = v;
+    nlohmann::json counts = rejected_counts(edge.summary());
     counts["unknown_process_status"] = unknown_statuses;
     rejected["orchestrator"] = counts;
     const double run_s = std::chrono::duration<double>(Clock::now() - run0).count();
@@ -287,7 +287,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       progressed = true;
     }
     if (!fatal.empty()) {  // every complete tick is in; let the agents report how they noticed (a lease)
-      const auto grace_end = Clock::now() + std::chrono::nanoseconds(static_cast<std::int64_t>(2e9 * s.faults.lease_s)) + 1s;
+      const auto grace_end = Clock::now() + 2 * lease_of(s) + 1s;
       auto all_failed = [&] {
         for (const DroneSpec& d : s.drones)
           if (d.kind == DroneKind::flying && !lost_from.count(d.id) && !failed.count(key(bus::ProcessKind::agent, d.id)))

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -74,6 +75,18 @@ class StatusPublisher {
   std::unique_ptr<bus::Writer<bus::StatusMsg>> writer_;
   bus::StatusMsg msg_;
 };
+
+// The plant's agent_lost event (the collector reads id and tick back from it, parse_event).
+inline std::string agent_lost_message(const Scenario& s, DroneId id, std::int64_t k, double t, const char* detected_by,
+                                      double silent_s, int writers_not_alive) {
+  char msg[240];
+  std::snprintf(msg, sizeof msg,
+                "agent_lost id=%d tick=%lld t=%.3f policy=hold_then_motors_off hold_s=%g detected_by=%s "
+                "silent_s=%.3f lease_s=%g writers_not_alive=%d",
+                id, static_cast<long long>(k), t, s.faults.command_hold_s, detected_by, silent_s, s.faults.lease_s,
+                writers_not_alive);
+  return msg;
+}
 
 // A Status message as an event: "agent_lost id=2 t=1.5 policy=x" -> {"event": "agent_lost", "id": 2,
 // "t": 1.5, "policy": "x", "message": the text}; numbers become numbers.

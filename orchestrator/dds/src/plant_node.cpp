@@ -29,7 +29,7 @@ bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode) {
 
 
 bus::QosProfile with_faults(bus::QosProfile base, const Scenario& s) {
-  base.deadline = base.lease = std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
+  base.deadline = base.lease = lease_of(s);
   return base;
 }
 
@@ -100,18 +100,13 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   Edge edge(s);
   bool agent_missing = false;  // some tick went on without an agent's command
   std::vector<Clock::time_point> last_heard(s.drones.size(), Clock::now());
-  const auto lease = std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
+  const auto lease = lease_of(s);
   // Declares drone i's agent lost at tick k: an agent_lost event (the collector reads it from the message).
   auto lose = [&](std::size_t i, std::int64_t k, double t, const char* by, Clock::time_point now) {
     lost[i] = true;
-    char msg[240];
-    std::snprintf(msg, sizeof msg,
-                  "agent_lost id=%d tick=%lld t=%.3f policy=hold_then_motors_off hold_s=%g detected_by=%s "
-                  "silent_s=%.3f lease_s=%g writers_not_alive=%d",
-                  s.drones[i].id, static_cast<long long>(k), t, s.faults.command_hold_s, by,
-                  std::chrono::duration<double>(now - last_heard[i]).count(), s.faults.lease_s,
-                  cmd_r->writers_not_alive());
-    status.publish(bus::ProcessState::running, msg);
+    status.publish(bus::ProcessState::running,
+                   agent_lost_message(s, s.drones[i].id, k, t, by, std::chrono::duration<double>(now - last_heard[i]).count(),
+                                      cmd_r->writers_not_alive()));
   };
   std::int64_t recorded = -1;  // newest tick the orchestrator has recorded
   std::vector<bus::ClockMsg> clocks;

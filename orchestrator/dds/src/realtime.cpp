@@ -91,13 +91,10 @@ int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunC
         auto it = index.find(static_cast<DroneId>(key));
         if (it == index.end() || lost[it->second]) continue;
         lost[it->second] = ever_lost = true;
-        char msg[240];
-        std::snprintf(msg, sizeof msg,
-                      "agent_lost id=%d tick=%lld t=%.3f policy=hold_then_motors_off hold_s=%g detected_by=deadline "
-                      "silent_s=%.3f lease_s=%g writers_not_alive=%d",
-                      static_cast<int>(key), static_cast<long long>(k), t, s.faults.command_hold_s,
-                      1e-9 * static_cast<double>(now - last_heard[it->second]), s.faults.lease_s, cmd_r.writers_not_alive());
-        status.publish(bus::ProcessState::running, msg);
+        status.publish(bus::ProcessState::running,
+                       agent_lost_message(s, static_cast<DroneId>(key), k, t, "deadline",
+                                          1e-9 * static_cast<double>(now - last_heard[it->second]),
+                                          cmd_r.writers_not_alive()));
       }
       for (std::size_t i : flying) {
         if (newest_tick[i] == k - 1) {

@@ -76,6 +76,11 @@ int flying_count(const Scenario& s);
 // with 1 s of history.
 bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode);
 
+// faults.lease_s as a duration.
+inline std::chrono::nanoseconds lease_of(const Scenario& s) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(s.faults.lease_s * 1e9));
+}
+
 // `base` with the scenario's fault detection (DEADLINE = LIVELINESS lease = faults.lease_s): every
 // endpoint of the per-tick topics (SwarmState, ErrorState, Command) uses it, writers and readers alike.
 bus::QosProfile with_faults(bus::QosProfile base, const Scenario& s);
