@@ -276,4 +276,41 @@ inline void deadline_names_the_silent_key(Vendor wv, Vendor rv, int domain, cons
   CHECK(named_after <= 0.6);
 }
 
+// Reader::wait(timeout, at_least) wakes once that many samples have arrived since the last take, not at
+// the first one: 3 of 7 commands leave it waiting out its timeout, the 7th (written by another thread
+// while it waits) wakes it, and take() then returns all 7; after the take nothing counts until a new sample.
+inline void wait_counts_samples(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  using namespace std::chrono_literals;
+  auto pw = make_participant(config_for(wv, domain, name, 9));  // 7 agents' instances, as at N = 7
+  auto pr = make_participant(config_for(rv, domain, name, 9));
+  auto w = pw->writer<CommandMsg>();
+  auto r = pr->reader<CommandMsg>();
+  REQUIRE(wait_matched({w.get(), r.get()}, 1, kDiscoveryTimeout));
+  auto write = [&](int id) {
+    CommandMsg m = sample_command(id);
+    m.id = id;
+    REQUIRE(w->write(m));
+  };
+  for (int id = 1; id <= 3; ++id) write(id);
+  REQUIRE(r->wait(kDiscoveryTimeout, 3));  // the first three are there
+  CHECK_FALSE(r->wait(200ms, 7));
+  std::thread late([&] {
+    std::this_thread::sleep_for(100ms);
+    for (int id = 4; id <= 7; ++id) write(id);
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool woke = r->wait(10s, 7);
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  late.join();
+  CHECK(woke);
+  WARN(name << ": woke " << waited << " s into a 10 s wait for 7 samples (the 7th was written after 0.1 s)");
+  CHECK(waited < 2.0);
+  std::vector<CommandMsg> got;
+  r->take(got);
+  CHECK(got.size() == 7);
+  CHECK_FALSE(r->wait(100ms, 1));
+  write(8);
+  CHECK(r->wait(kDiscoveryTimeout, 1));
+}
+
 }  // namespace swarmsim::bus::test

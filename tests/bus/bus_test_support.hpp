@@ -1,6 +1,6 @@
 #pragma once
 // Shared helpers of the bus tests: per-test configs, samples with awkward doubles, bitwise comparison,
-// bounded collection. Every DDS test gets its own domain id (140..185) and a partition "<test>_<pid>".
+// bounded collection. Every DDS test gets its own domain id (140..186) and a partition "<test>_<pid>".
 #include <unistd.h>
 
 #include <bit>

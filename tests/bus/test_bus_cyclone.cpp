@@ -1,4 +1,4 @@
-// The bus scenarios on the cyclone backend (domains 160..167).
+// The bus scenarios on the cyclone backend (domains 160..169).
 #include "bus_scenarios.hpp"
 
 using namespace swarmsim::bus;
@@ -50,4 +50,9 @@ TEST_CASE("cyclone: participant GUIDs are 32 hex digits and distinct", "[bus][cy
 
 TEST_CASE("cyclone: the deadline names the key that fell silent, and only it", "[bus][cyclone]") {
   deadline_names_the_silent_key(kV, kV, 168, "cyclone_deadline");
+}
+
+TEST_CASE("cyclone: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][cyclone]") {
+  if (skip_unless_built({kV})) return;
+  wait_counts_samples(kV, kV, 169, "cyclone_wait_count");
 }

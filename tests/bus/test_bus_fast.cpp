@@ -1,4 +1,4 @@
-// The bus scenarios on the fast backend (domains 150..157; 184 for the TCPv4 transport).
+// The bus scenarios on the fast backend (domains 150..159; 184 for the TCPv4 transport).
 #include "bus_scenarios.hpp"
 
 using namespace swarmsim::bus;
@@ -61,4 +61,9 @@ TEST_CASE("fast over TCPv4: a second TCP participant in one process is refused",
                     Catch::Contains("second TCP participant in one process"));
   first.reset();  // the index is free again
   CHECK_NOTHROW(make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp)));
+}
+
+TEST_CASE("fast: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][fast]") {
+  if (skip_unless_built({kV})) return;
+  wait_counts_samples(kV, kV, 159, "fast_wait_count");
 }

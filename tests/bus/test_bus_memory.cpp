@@ -1,4 +1,4 @@
-// The bus scenarios on the memory backend (domains 140..147).
+// The bus scenarios on the memory backend (domains 140..149).
 #include "bus_scenarios.hpp"
 
 using namespace swarmsim::bus;
@@ -50,4 +50,9 @@ TEST_CASE("memory: participant GUIDs are 32 hex digits and distinct", "[bus][mem
 
 TEST_CASE("memory: the deadline names the key that fell silent, and only it", "[bus][memory]") {
   deadline_names_the_silent_key(kV, kV, 148, "memory_deadline");
+}
+
+TEST_CASE("memory: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][memory]") {
+  if (skip_unless_built({kV})) return;
+  wait_counts_samples(kV, kV, 149, "memory_wait_count");
 }

@@ -1,4 +1,4 @@
-// Fast DDS <-> Cyclone DDS in one process over RTPS/UDPv4 on loopback (domains 170..177).
+// Fast DDS <-> Cyclone DDS in one process over RTPS/UDPv4 on loopback (domains 170..179).
 #include "bus_scenarios.hpp"
 
 using namespace swarmsim::bus;
@@ -35,4 +35,10 @@ TEST_CASE("mixed: transient-local control reaches a late reader of the other ven
   if (skip_unless_built({kF, kC})) return;
   SECTION("Fast DDS -> Cyclone") { late_joiner_gets_control(kF, kC, 176, "mixed_late_f2c"); }
   SECTION("Cyclone -> Fast DDS") { late_joiner_gets_control(kC, kF, 177, "mixed_late_c2f"); }
+}
+
+TEST_CASE("mixed: wait(timeout, n) counts samples from the other vendor", "[bus][mixed]") {
+  if (skip_unless_built({kF, kC})) return;
+  SECTION("Fast DDS -> Cyclone") { wait_counts_samples(kF, kC, 178, "mixed_wait_f2c"); }
+  SECTION("Cyclone -> Fast DDS") { wait_counts_samples(kC, kF, 179, "mixed_wait_c2f"); }
 }

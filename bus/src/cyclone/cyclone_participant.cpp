@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "../arrivals.hpp"
 #include "../backends.hpp"
 #include "../participant_impl.hpp"
 #include "../security.hpp"
@@ -206,31 +207,24 @@ class CycloneReader final : public Reader<T> {
   CycloneReader(std::shared_ptr<Core> core, const EndpointQos& e)
       : core_(std::move(core)), watch_silence_(Topic<T>::keyed && (e.deadline_ns > 0 || e.lease_ns > 0)) {
     const std::string topic = Topic<T>::name;
-    dds_listener_t* listener = nullptr;
-    if (e.deadline_ns > 0) {
-      listener = dds_create_listener(&deadlines_);
-      dds_lset_requested_deadline_missed(listener, [](dds_entity_t, const dds_requested_deadline_missed_status_t st, void* log) {
-        static_cast<DeadlineLog*>(log)->missed(handle_bytes(st.last_instance_handle));
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<CycloneReader*>(self)->arrivals_.add(); });
+    if (e.deadline_ns > 0)
+      dds_lset_requested_deadline_missed(listener, [](dds_entity_t, const dds_requested_deadline_missed_status_t st, void* self) {
+        static_cast<CycloneReader*>(self)->deadlines_.missed(handle_bytes(st.last_instance_handle));
       });
-    }
     reader_ = Entity(dds_create_reader(core_->subscriber(), core_->topic<T>(), endpoint_qos(e).get(), listener),
                      "dds_create_reader(" + topic + ")");
-    if (listener) dds_delete_listener(listener);  // the reader keeps its own copy
-    condition_ = Entity(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "dds_create_readcondition(" + topic + ")");
-    waitset_ = Entity(dds_create_waitset(core_->participant()), "dds_create_waitset(" + topic + ")");
-    check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "dds_waitset_attach(" + topic + ")");
+    dds_delete_listener(listener);  // the reader keeps its own copy
   }
-  ~CycloneReader() override {
-    waitset_ = Entity();
-    condition_ = Entity();
-    reader_ = Entity();
-  }
+  ~CycloneReader() override { reader_ = Entity(); }  // first: its listener calls into this object
   std::size_t take(std::vector<T>& out) override {
     const bool secure = core_->config().security.enabled();
     std::size_t n = 0;
     void* samples[kTakeBatch] = {nullptr};  // null: Cyclone loans its buffers
     dds_sample_info_t infos[kTakeBatch];
     T plain;
+    arrivals_.reset();
     for (;;) {
       const dds_return_t got = dds_take(reader_.get(), samples, infos, kTakeBatch, kTakeBatch);
       if (got <= 0) break;
@@ -249,8 +243,8 @@ class CycloneReader final : public Reader<T> {
     }
     return n;
   }
-  bool wait(std::chrono::nanoseconds timeout) override {
-    return dds_waitset_wait(waitset_.get(), nullptr, 0, std::max<dds_duration_t>(0, timeout.count())) > 0;
+  bool wait(std::chrono::nanoseconds timeout, std::size_t at_least) override {
+    return arrivals_.wait(timeout, at_least);  // the data-available listener counts every stored sample
   }
   int matched() const override {
     dds_subscription_matched_status_t st;
@@ -285,11 +279,10 @@ class CycloneReader final : public Reader<T> {
 
   std::shared_ptr<Core> core_;
   bool watch_silence_;     // keyed, with a deadline or a lease: learn instance handles for take_silenced
-  DeadlineLog deadlines_;  // before reader_: the listener may call it until reader_ is deleted
+  DeadlineLog deadlines_;  // before reader_: the listener may call these until reader_ is deleted
+  ArrivalGate arrivals_;
   std::map<dds_instance_handle_t, std::string> writer_partitions_;
   Entity reader_;
-  Entity condition_;
-  Entity waitset_;
 };
 
 class CycloneParticipant final : public ParticipantImpl<CycloneParticipant> {

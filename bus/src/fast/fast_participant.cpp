@@ -32,6 +32,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "../arrivals.hpp"
 #include "../backends.hpp"
 #include "../participant_impl.hpp"
 #include "../security.hpp"
@@ -250,16 +251,19 @@ DeadlineLog::Handle handle_bytes(const rtps::InstanceHandle_t& h) {
   return b;
 }
 
-// Forwards deadline misses to the reader's log (called on a Fast DDS thread).
-class DeadlineListener final : public dds::DataReaderListener {
+// Forwards deadline misses to the reader's log and the unread count to its arrival gate (Fast DDS threads;
+// on_data_available may come once for several samples, so the gate gets the count, not one per call).
+class ReaderEvents final : public dds::DataReaderListener {
  public:
-  explicit DeadlineListener(DeadlineLog& log) : log_(log) {}
+  ReaderEvents(DeadlineLog& log, ArrivalGate& arrivals) : log_(log), arrivals_(arrivals) {}
   void on_requested_deadline_missed(dds::DataReader*, const eprosima::fastrtps::RequestedDeadlineMissedStatus& st) override {
     log_.missed(handle_bytes(st.last_instance_handle));
   }
+  void on_data_available(dds::DataReader* reader) override { arrivals_.set(reader->get_unread_count()); }
 
  private:
   DeadlineLog& log_;
+  ArrivalGate& arrivals_;
 };
 
 // Secured runs: the publisher partition of every discovered writer (discovery is signed), so a
@@ -439,10 +443,9 @@ class FastReader final : public Reader<T> {
       : core_(std::move(core)), watch_silence_(Topic<T>::keyed && (e.deadline_ns > 0 || e.lease_ns > 0)) {
     dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
     apply(e, core_->config(), q);
-    const bool deadline = e.deadline_ns > 0;
-    reader_ = core_->subscriber()->create_datareader(core_->topic<T>(), q, deadline ? &listener_ : nullptr,
-                                                     deadline ? dds::StatusMask::requested_deadline_missed()
-                                                              : dds::StatusMask::none());
+    dds::StatusMask mask = dds::StatusMask::data_available();
+    if (e.deadline_ns > 0) mask << dds::StatusMask::requested_deadline_missed();
+    reader_ = core_->subscriber()->create_datareader(core_->topic<T>(), q, &listener_, mask);
     if (!reader_) fail(std::string("Subscriber::create_datareader(") + Topic<T>::name + ")", core_->config());
   }
   ~FastReader() override {
@@ -452,6 +455,7 @@ class FastReader final : public Reader<T> {
     std::size_t n = 0;
     dds::SampleInfo info;
     T plain;
+    arrivals_.reset();
     while (reader_->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data && from_wire(wire_, plain) && core_->accepts(plain, info.publication_handle)) {
         if (watch_silence_) deadlines_.seen(handle_bytes(info.instance_handle), Topic<T>::key(plain));
@@ -463,8 +467,9 @@ class FastReader final : public Reader<T> {
     }
     return n;
   }
-  bool wait(std::chrono::nanoseconds timeout) override {
-    return reader_->wait_for_unread_message(duration(timeout));
+  bool wait(std::chrono::nanoseconds timeout, std::size_t at_least) override {
+    arrivals_.set(reader_->get_unread_count());  // exact now; the listener updates it as samples come
+    return arrivals_.wait(timeout, at_least);
   }
   int matched() const override {
     dds::SubscriptionMatchedStatus st;
@@ -480,7 +485,8 @@ class FastReader final : public Reader<T> {
   std::shared_ptr<Core> core_;
   bool watch_silence_;     // keyed, with a deadline or a lease: learn instance handles for take_silenced
   DeadlineLog deadlines_;
-  DeadlineListener listener_{deadlines_};  // outlives reader_ (deleted in the destructor body)
+  ArrivalGate arrivals_;
+  ReaderEvents listener_{deadlines_, arrivals_};  // outlives reader_ (deleted in the destructor body)
   dds::DataReader* reader_ = nullptr;
   typename Wire<T>::type wire_;
 };

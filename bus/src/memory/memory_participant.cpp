@@ -93,6 +93,7 @@ class MemReader final : public Reader<T> {
     queue_.push_back(s);
     ++count_[key];
     if (qos_.deadline_ns > 0) last_[key] = std::chrono::steady_clock::now();
+    ++arrived_;
     cv_.notify_all();
   }
   std::size_t take(std::vector<T>& out) override {
@@ -101,11 +102,12 @@ class MemReader final : public Reader<T> {
     out.insert(out.end(), queue_.begin(), queue_.end());
     queue_.clear();
     count_.clear();
+    arrived_ = 0;
     return n;
   }
-  bool wait(std::chrono::nanoseconds timeout) override {
+  bool wait(std::chrono::nanoseconds timeout, std::size_t at_least) override {
     std::unique_lock lock(mu_);
-    return cv_.wait_for(lock, timeout, [&] { return !queue_.empty(); });
+    return cv_.wait_for(lock, timeout, [&] { return arrived_ >= at_least; });
   }
   int matched() const override {
     std::lock_guard lock(ch_->mu);
@@ -135,6 +137,7 @@ class MemReader final : public Reader<T> {
   std::condition_variable cv_;
   std::deque<T> queue_;
   std::map<std::int64_t, int> count_;
+  std::size_t arrived_ = 0;  // samples delivered since the last take (Reader::wait)
   std::map<std::int64_t, std::chrono::steady_clock::time_point> last_;  // deadline: newest sample per key
 };
 

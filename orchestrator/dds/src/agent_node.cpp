@@ -130,9 +130,9 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     //    the plant loses) is lost: held at its last sample and not waited for again unless it comes back.
     auto& mine = pending[k];
     auto waiting = [&] {
-      for (std::size_t j : senders)
-        if (!mine.count(s.drones[j].id) && !lost.count(s.drones[j].id)) return true;
-      return false;
+      std::size_t missing = 0;
+      for (std::size_t j : senders) missing += !mine.count(s.drones[j].id) && !lost.count(s.drones[j].id);
+      return missing;
     };
     const auto wait_start = Clock::now();
     const auto err_deadline = wait_start + std::min<Clock::duration>(o.tick_timeout, lease);  // backstop: before the plant's
@@ -153,8 +153,9 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
           continue;  // a gap the plant's pause caused, not this neighbour
         lose_neighbour(from, k, t, "deadline", now - h->second);
       }
-      if (!waiting() || stop.load() || Clock::now() >= err_deadline) break;
-      err_r->wait(kPollSlice);
+      const std::size_t missing = waiting();
+      if (missing == 0 || stop.load() || Clock::now() >= err_deadline) break;
+      err_r->wait(kPollSlice, missing);  // one wake-up for all of them
     }
     for (std::size_t j : senders) {
       const DroneId from = s.drones[j].id;

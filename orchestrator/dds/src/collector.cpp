@@ -48,9 +48,13 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   };
   bool running = false;
   std::string fatal;  // why the run cannot go on (a process died)
+  auto next_peer_check = Clock::now();
   auto check_alive = [&] {
     if (stop.load()) throw sim::Interrupted();
-    if (o.peers_alive && fatal.empty()) fatal = o.peers_alive(running);
+    if (o.peers_alive && fatal.empty() && Clock::now() >= next_peer_check) {  // a wait4 per child: not every sample
+      fatal = o.peers_alive(running);
+      next_peer_check = Clock::now() + kPeerCheckPeriod;
+    }
     if (!fatal.empty() && !running) throw std::runtime_error(fatal);
   };
   auto status_r = p.reader<bus::StatusMsg>();
@@ -321,7 +325,13 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
                                  std::to_string(std::chrono::duration<double>(2 * o.node.tick_timeout).count()) +
                                  " s; missing:" + missing);
       }
-      err_r->wait(std::chrono::milliseconds(5));
+      // A tick's commands come last (after its states and error states): one wake-up when they are all in.
+      std::size_t commands_missing = 0;
+      auto it = partial.find(next);
+      for (std::size_t i = 0; i < N; ++i)
+        commands_missing += s.drones[i].kind == DroneKind::flying && agent_in(i, next) &&
+                            (it == partial.end() || !it->second.command[i]);
+      cmd_r->wait(std::chrono::milliseconds(5), std::max<std::size_t>(commands_missing, 1));
     }
   }
   return finish();

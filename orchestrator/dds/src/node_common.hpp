@@ -22,6 +22,7 @@ namespace swarmsim::dds {
 
 using Clock = std::chrono::steady_clock;
 inline constexpr auto kPollSlice = std::chrono::milliseconds(50);
+inline constexpr auto kPeerCheckPeriod = std::chrono::milliseconds(10);  // the orchestrator reaps dead children this often
 
 // Waits until every (endpoint, count) pair is matched, the timeout passes or stop is set.
 struct MatchGoal {

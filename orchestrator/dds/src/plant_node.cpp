@@ -144,7 +144,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
     // Backstop, on this plant's clock: two leases (the DDS deadline acts after one; docs/FAULTS.md).
     const auto deadline = Clock::now() + std::min<Clock::duration>(o.tick_timeout, 2 * lease);
     while (count < expected && Clock::now() < deadline && !stop.load()) {
-      cmd_r->wait(kPollSlice);
+      cmd_r->wait(kPollSlice, expected - count);  // one wake-up for all of them
       got.clear();
       cmd_r->take(got);
       const auto now = Clock::now();

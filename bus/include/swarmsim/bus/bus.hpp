@@ -94,8 +94,12 @@ class Reader : public Endpoint {
  public:
   // Non-blocking: appends every sample available now to out; returns how many.
   virtual std::size_t take(std::vector<T>& out) = 0;
-  // Blocks until a sample is available or the timeout passes; true if data is available.
-  virtual bool wait(std::chrono::nanoseconds timeout) = 0;
+  // Blocks until at least `at_least` samples have arrived since the last take() began (or since the
+  // reader was created), or the timeout passes; true if they have. The count may include samples take()
+  // will not return (replaced in a KEEP_LAST history, refused at take, instance changes), never fewer:
+  // callers take and check what they got. One wake-up per wait, not per sample.
+  virtual bool wait(std::chrono::nanoseconds timeout, std::size_t at_least) = 0;
+  bool wait(std::chrono::nanoseconds timeout) { return wait(timeout, 1); }
   // Keys (Topic key: the drone id) that fell silent since the last call, one entry per event: the
   // requested deadline passed without a sample, or every writer of the key lost liveliness (whichever
   // the vendor reports first). Only keys this reader has taken a sample of are named; keyed topics only.
