@@ -116,9 +116,10 @@ def run(swarm, tmp, bindir, scenario, vendor, transport, domain, tag):
 
 
 def samples_per_tick(n):
-    # SwarmState: 1 written, read by N agents + the collector; ErrorState: N written, read by the N
-    # agents (own sample included) + the collector; Command: N written, read by plant + collector.
-    return (n + 1) + n * (n + 1) + 2 * n
+    # Deliveries per lockstep tick: SwarmState, 1 written, read by the N agents; ErrorState, N written, each
+    # read by the N agents (own sample included); Command, N written, read by the plant; TickRecord, 1
+    # written by the plant, read by the collector; Clock, 1 written by the collector, read by the plant.
+    return n + n * n + n + 1 + 1
 
 
 def main():

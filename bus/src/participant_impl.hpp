@@ -1,5 +1,5 @@
 #pragma once
-// CRTP glue: implements the twelve typed factories of Participant by calling the backend's templates
+// CRTP glue: implements the typed factories of Participant by calling the backend's templates
 // Derived::new_writer<T>(const EndpointQos&) and Derived::new_reader<T>(const EndpointQos&).
 #include "topics.hpp"
 
@@ -20,6 +20,7 @@ class ParticipantImpl : public Participant {
   SWARMSIM_BUS_FACTORIES(ErrorStateMsg)
   SWARMSIM_BUS_FACTORIES(SwarmStateMsg)
   SWARMSIM_BUS_FACTORIES(CommandMsg)
+  SWARMSIM_BUS_FACTORIES(TickRecordMsg)
   SWARMSIM_BUS_FACTORIES(ClockMsg)
   SWARMSIM_BUS_FACTORIES(RunControlMsg)
   SWARMSIM_BUS_FACTORIES(StatusMsg)

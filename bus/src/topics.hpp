@@ -30,6 +30,13 @@ struct Topic<SwarmStateMsg> {
   static std::int64_t key(const SwarmStateMsg&) { return 0; }
 };
 template <>
+struct Topic<TickRecordMsg> {
+  static constexpr const char* name = "swarmsim_tick_record";
+  static constexpr TopicClass topic_class = TopicClass::data;
+  static constexpr bool keyed = false;
+  static std::int64_t key(const TickRecordMsg&) { return 0; }
+};
+template <>
 struct Topic<CommandMsg> {
   static constexpr const char* name = "swarmsim_command";
   static constexpr TopicClass topic_class = TopicClass::data;
@@ -106,6 +113,7 @@ bool fits_bounds(const T&) { return true; }
 bool fits_bounds(const RunControlMsg& m);
 bool fits_bounds(const StatusMsg& m);
 bool fits_bounds(const SwarmStateMsg& m);
+bool fits_bounds(const TickRecordMsg& m);
 
 // Wire enums arrive as integers from any vendor: accept only the values the plain enum defines.
 template <class E>

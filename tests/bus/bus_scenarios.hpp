@@ -43,14 +43,16 @@ inline void round_trip_all_topics(Vendor wv, Vendor rv, int domain, const std::s
   auto w4 = pw->writer<ClockMsg>();
   auto w5 = pw->writer<RunControlMsg>();
   auto w6 = pw->writer<StatusMsg>();
+  auto w7 = pw->writer<TickRecordMsg>();
   auto r1 = pr->reader<ErrorStateMsg>();
   auto r2 = pr->reader<SwarmStateMsg>();
   auto r3 = pr->reader<CommandMsg>();
   auto r4 = pr->reader<ClockMsg>();
   auto r5 = pr->reader<RunControlMsg>();
   auto r6 = pr->reader<StatusMsg>();
-  const std::vector<const Endpoint*> all{w1.get(), w2.get(), w3.get(), w4.get(), w5.get(), w6.get(),
-                                         r1.get(), r2.get(), r3.get(), r4.get(), r5.get(), r6.get()};
+  auto r7 = pr->reader<TickRecordMsg>();
+  const std::vector<const Endpoint*> all{w1.get(), w2.get(), w3.get(), w4.get(), w5.get(), w6.get(), w7.get(),
+                                         r1.get(), r2.get(), r3.get(), r4.get(), r5.get(), r6.get(), r7.get()};
   if (!wait_matched(all, 1, kDiscoveryTimeout)) FAIL("not all matched: " << matched_counts(all));
   check_round_trip(*w1, *r1, {sample_error_state(0), sample_error_state(1), sample_error_state(2)});
   check_round_trip(*w2, *r2, {sample_swarm_state(0, 0), sample_swarm_state(1, 1), sample_swarm_state(2, kMaxSwarmDrones)});
@@ -60,6 +62,11 @@ inline void round_trip_all_topics(Vendor wv, Vendor rv, int domain, const std::s
   check_round_trip(*w4, *r4, {sample_clock(0), sample_clock(1), sample_clock(2)});
   check_round_trip(*w5, *r5, {sample_run_control(0), sample_run_control(1), sample_run_control(2)});
   check_round_trip(*w6, *r6, {sample_status(0), sample_status(1), sample_status(2)});
+  check_round_trip(*w7, *r7, {sample_tick_record(0, 0, 0), sample_tick_record(1, 8, 7),
+                              sample_tick_record(2, kMaxSwarmDrones, kMaxSwarmDrones)});
+  INFO("a tick record beyond either sequence bound is refused, not truncated");
+  CHECK_FALSE(w7->write(sample_tick_record(3, kMaxSwarmDrones + 1, 0)));
+  CHECK_FALSE(w7->write(sample_tick_record(4, 0, kMaxSwarmDrones + 1)));
 }
 
 // 24 agents' ErrorState writers (24 instances) into one reader: all 24 ids arrive (Fast DDS pitfall 1:

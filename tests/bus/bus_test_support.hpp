@@ -80,7 +80,15 @@ inline SwarmStateMsg sample_swarm_state(int i, std::size_t drones) {
 }
 inline CommandMsg sample_command(int i) {
   return {.id = 11 + i, .tick = 42 + i, .f = awkward(i + 5), .tau = awkward_array<3>(i + 7), .status = -3 - i,
-          .stamp_wall_ns = std::numeric_limits<std::int64_t>::max() - i};
+          .stamp_wall_ns = std::numeric_limits<std::int64_t>::max() - i, .p_e = awkward_array<3>(i + 17),
+          .v_e = awkward_array<3>(i + 20)};
+}
+// A tick record of `drones` states and `commands` commands (each 0 up to kMaxSwarmDrones).
+inline TickRecordMsg sample_tick_record(int i, std::size_t drones, std::size_t commands) {
+  TickRecordMsg m{.tick = 223456789012 + i, .t = awkward(i + 23), .drones = {}, .commands = {}};
+  for (std::size_t d = 0; d < drones; ++d) m.drones.push_back(sample_drone_state(i + static_cast<int>(d)));
+  for (std::size_t c = 0; c < commands; ++c) m.commands.push_back(sample_command(i + static_cast<int>(c)));
+  return m;
 }
 inline ClockMsg sample_clock(int i) { return {.tick = std::numeric_limits<std::int64_t>::min() + i, .t = awkward(i + 8)}; }
 inline RunControlMsg sample_run_control(int i) {
@@ -112,7 +120,17 @@ inline bool same_bits(const SwarmStateMsg& a, const SwarmStateMsg& b) {
 }
 inline bool same_bits(const CommandMsg& a, const CommandMsg& b) {
   return a.id == b.id && a.tick == b.tick && same_bits(a.f, b.f) && same_bits(a.tau, b.tau) && a.status == b.status &&
-         a.stamp_wall_ns == b.stamp_wall_ns;
+         a.stamp_wall_ns == b.stamp_wall_ns && same_bits(a.p_e, b.p_e) && same_bits(a.v_e, b.v_e);
+}
+inline bool same_bits(const TickRecordMsg& a, const TickRecordMsg& b) {
+  if (a.tick != b.tick || !same_bits(a.t, b.t) || a.drones.size() != b.drones.size() ||
+      a.commands.size() != b.commands.size())
+    return false;
+  for (std::size_t d = 0; d < a.drones.size(); ++d)
+    if (!same_bits(a.drones[d], b.drones[d])) return false;
+  for (std::size_t c = 0; c < a.commands.size(); ++c)
+    if (!same_bits(a.commands[c], b.commands[c])) return false;
+  return true;
 }
 inline bool same_bits(const ClockMsg& a, const ClockMsg& b) { return a.tick == b.tick && same_bits(a.t, b.t); }
 inline bool same_bits(const RunControlMsg& a, const RunControlMsg& b) {

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   auto err_w = p->writer<ErrorStateMsg>(q);
   auto cmd_w = p->writer<CommandMsg>(q);
   auto state_w = p->writer<SwarmStateMsg>(q);
+  auto record_w = p->writer<TickRecordMsg>(q);
   auto clock_w = p->writer<ClockMsg>();
   auto status_w = p->writer<StatusMsg>();
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
@@ -67,6 +68,15 @@ int main(int argc, char** argv) {
       default: s.drones[0] = DroneStateMsg{.id = 55}; break;  // unknown_id
     }
     state_w->write(s);
+    TickRecordMsg r{.tick = 1, .t = 0, .drones = {DroneStateMsg{.id = 1}, DroneStateMsg{.id = 2}},
+                    .commands = {CommandMsg{.id = 1, .tick = 1}}};
+    switch (n % 4) {
+      case 0: r.tick = r.commands[0].tick = far; break;          // future
+      case 1: r.tick = r.commands[0].tick = 0; break;            // stale (a replay of tick 0)
+      case 2: r.commands[0].p_e = {inf, 0, 0}; break;            // non_finite (the command's error state)
+      default: r.drones[1] = DroneStateMsg{.id = 44}; break;     // unknown_id
+    }
+    record_w->write(r);
     if (n % 2 == 0)
       clock_w->write(ClockMsg{.tick = far, .t = 0});  // future: would defeat the plant's flow control
     else

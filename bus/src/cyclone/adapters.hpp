@@ -14,6 +14,7 @@ template <class T>
 struct Wire;
 template <> struct Wire<ErrorStateMsg> { using type = swarm_ErrorState; static const dds_topic_descriptor_t* desc() { return &swarm_ErrorState_desc; } };
 template <> struct Wire<SwarmStateMsg> { using type = swarm_SwarmState; static const dds_topic_descriptor_t* desc() { return &swarm_SwarmState_desc; } };
+template <> struct Wire<TickRecordMsg> { using type = swarm_TickRecord; static const dds_topic_descriptor_t* desc() { return &swarm_TickRecord_desc; } };
 template <> struct Wire<CommandMsg> { using type = swarm_Command; static const dds_topic_descriptor_t* desc() { return &swarm_Command_desc; } };
 template <> struct Wire<ClockMsg> { using type = swarm_Clock; static const dds_topic_descriptor_t* desc() { return &swarm_Clock_desc; } };
 template <> struct Wire<RunControlMsg> { using type = swarm_RunControl; static const dds_topic_descriptor_t* desc() { return &swarm_RunControl_desc; } };
@@ -86,6 +87,8 @@ inline void to_wire(const CommandMsg& m, swarm_Command& w) {
   copy_in(m.tau, w.tau);
   w.status = m.status;
   w.stamp_wall_ns = m.stamp_wall_ns;
+  copy_in(m.p_e, w.p_e);
+  copy_in(m.v_e, w.v_e);
 }
 inline bool from_wire(const swarm_Command& w, CommandMsg& m) {
   m.id = w.id;
@@ -94,6 +97,37 @@ inline bool from_wire(const swarm_Command& w, CommandMsg& m) {
   copy_out(w.tau, m.tau);
   m.status = w.status;
   m.stamp_wall_ns = w.stamp_wall_ns;
+  copy_out(w.p_e, m.p_e);
+  copy_out(w.v_e, m.v_e);
+  return true;
+}
+
+// The sequences' buffers are the writer's scratch, which must outlive the dds_write call.
+struct TickRecordScratch {
+  std::vector<swarm_DroneState> drones;
+  std::vector<swarm_Command> commands;
+};
+inline void to_wire(const TickRecordMsg& m, swarm_TickRecord& w, TickRecordScratch& scratch) {
+  w.tick = m.tick;
+  w.t = m.t;
+  scratch.drones.resize(m.drones.size());
+  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], scratch.drones[i]);
+  scratch.commands.resize(m.commands.size());
+  for (std::size_t i = 0; i < m.commands.size(); ++i) to_wire(m.commands[i], scratch.commands[i]);
+  w.drones._maximum = w.drones._length = static_cast<std::uint32_t>(scratch.drones.size());
+  w.drones._buffer = scratch.drones.data();
+  w.drones._release = false;
+  w.commands._maximum = w.commands._length = static_cast<std::uint32_t>(scratch.commands.size());
+  w.commands._buffer = scratch.commands.data();
+  w.commands._release = false;
+}
+inline bool from_wire(const swarm_TickRecord& w, TickRecordMsg& m) {
+  m.tick = w.tick;
+  m.t = w.t;
+  m.drones.resize(w.drones._length);
+  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones._buffer[i], m.drones[i]);
+  m.commands.resize(w.commands._length);
+  for (std::size_t i = 0; i < m.commands.size(); ++i) from_wire(w.commands._buffer[i], m.commands[i]);
   return true;
 }
 
@@ -162,6 +196,7 @@ struct NoScratch {};
 template <class T>
 struct Scratch { using type = NoScratch; };
 template <> struct Scratch<SwarmStateMsg> { using type = std::vector<swarm_DroneState>; };
+template <> struct Scratch<TickRecordMsg> { using type = TickRecordScratch; };
 template <class T, class W>
 void to_wire(const T& m, W& w, NoScratch&) { to_wire(m, w); }
 

@@ -10,6 +10,7 @@ template <class T>
 struct Wire;
 template <> struct Wire<ErrorStateMsg> { using type = swarm::ErrorState; using pubsub = swarm::ErrorStatePubSubType; };
 template <> struct Wire<SwarmStateMsg> { using type = swarm::SwarmState; using pubsub = swarm::SwarmStatePubSubType; };
+template <> struct Wire<TickRecordMsg> { using type = swarm::TickRecord; using pubsub = swarm::TickRecordPubSubType; };
 template <> struct Wire<CommandMsg> { using type = swarm::Command; using pubsub = swarm::CommandPubSubType; };
 template <> struct Wire<ClockMsg> { using type = swarm::Clock; using pubsub = swarm::ClockPubSubType; };
 template <> struct Wire<RunControlMsg> { using type = swarm::RunControl; using pubsub = swarm::RunControlPubSubType; };
@@ -71,6 +72,8 @@ inline void to_wire(const CommandMsg& m, swarm::Command& w) {
   w.tau(m.tau);
   w.status(m.status);
   w.stamp_wall_ns(m.stamp_wall_ns);
+  w.p_e(m.p_e);
+  w.v_e(m.v_e);
 }
 inline bool from_wire(const swarm::Command& w, CommandMsg& m) {
   m.id = w.id();
@@ -79,6 +82,26 @@ inline bool from_wire(const swarm::Command& w, CommandMsg& m) {
   m.tau = w.tau();
   m.status = w.status();
   m.stamp_wall_ns = w.stamp_wall_ns();
+  m.p_e = w.p_e();
+  m.v_e = w.v_e();
+  return true;
+}
+
+inline void to_wire(const TickRecordMsg& m, swarm::TickRecord& w) {
+  w.tick(m.tick);
+  w.t(m.t);
+  w.drones().resize(m.drones.size());
+  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], w.drones()[i]);
+  w.commands().resize(m.commands.size());
+  for (std::size_t i = 0; i < m.commands.size(); ++i) to_wire(m.commands[i], w.commands()[i]);
+}
+inline bool from_wire(const swarm::TickRecord& w, TickRecordMsg& m) {
+  m.tick = w.tick();
+  m.t = w.t();
+  m.drones.resize(w.drones().size());
+  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones()[i], m.drones[i]);
+  m.commands.resize(w.commands().size());
+  for (std::size_t i = 0; i < m.commands.size(); ++i) from_wire(w.commands()[i], m.commands[i]);
   return true;
 }
 

@@ -316,6 +316,7 @@ class Core {
     try {
       register_type<ErrorStateMsg>();
       register_type<SwarmStateMsg>();
+      register_type<TickRecordMsg>();
       register_type<CommandMsg>();
       register_type<ClockMsg>();
       register_type<RunControlMsg>();

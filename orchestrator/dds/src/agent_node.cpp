@@ -29,10 +29,13 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
   auto cmd_w = p.writer<bus::CommandMsg>(with_faults(p.config().qos, s));
   auto ctl_r = p.reader<bus::RunControlMsg>();
   std::string why;
+  // Readers of this agent's writers: the neighbours and itself, the plant, and in real time the orchestrator
+  // (in lockstep it records from the plant's TickRecord instead).
+  const int orchestrator = o.time_mode == bus::TimeMode::realtime ? 1 : 0;
   if (!wait_all_matched({{state_r.get(), 1, "SwarmState reader"},
                          {err_r.get(), n, "ErrorState reader"},
-                         {err_w.get(), n + 1, "ErrorState writer"},
-                         {cmd_w.get(), 2, "Command writer"}},
+                         {err_w.get(), n + orchestrator, "ErrorState writer"},
+                         {cmd_w.get(), 1 + orchestrator, "Command writer"}},
                         o.discovery_timeout, stop, why)) {
     status.publish(bus::ProcessState::failed, "discovery: " + why);
     status.flush();
@@ -124,7 +127,8 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     }
     const double t = sim::tick_time(s, k);
     // 2. Publish its error state (3.81).
-    err_w->write(error_msg(id, k, t, ctl.error_state(*x, t)));
+    const ErrorState e = ctl.error_state(*x, t);
+    err_w->write(error_msg(id, k, t, e));
     // 3. Every flying neighbour's error state of tick k (reliable, in order). A neighbour whose error
     //    state misses its deadline (half a lease: before the plant's, so one dead agent is the only one
     //    the plant loses) is lost: held at its last sample and not waited for again unless it comes back.
@@ -170,7 +174,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     pending.erase(k);
     // 4. The controller, unchanged, and its command.
     const agent::ControlOutput c = ctl.update(*x, inbox.read(t), t);
-    cmd_w->write(command_msg(id, k, c));
+    cmd_w->write(command_msg(id, k, c, e));
   }
   if (links) *links = inbox.stats_json();
   status.msg().tick = K;

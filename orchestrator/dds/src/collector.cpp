@@ -1,5 +1,7 @@
 // The orchestrator's side of a dds run: synchronised start, then every tick's states, error
-// states and commands gathered into the same frames, metrics and files as run_inproc.
+// states and commands gathered into the same frames, metrics and files as run_inproc. Lockstep: from
+// the plant's one TickRecord per tick; real time: from the three topics themselves (realtime.cpp).
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -18,12 +20,6 @@
 namespace swarmsim::dds {
 
 namespace {
-
-struct Partial {
-  std::vector<std::optional<bus::DroneStateMsg>> state;
-  std::vector<std::optional<bus::ErrorStateMsg>> error;
-  std::vector<std::optional<bus::CommandMsg>> command;
-};
 
 // {"non_finite": 0, ...} from the "rejected_REASON=N" words of a Status message (Edge::summary).
 nlohmann::json rejected_counts(const std::string& message) {
@@ -59,13 +55,23 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   };
   auto status_r = p.reader<bus::StatusMsg>();
   auto ctl_w = p.writer<bus::RunControlMsg>();
-  // SwarmState is keyless: every writer on the domain shares this reader's one history, so keep far more
-  // than the plant's lead (kLockstepWindow) that a stray writer could not push a tick out of it.
-  bus::QosProfile state_qos = p.config().qos;
-  state_qos.depth = 1024;
-  auto state_r = p.reader<bus::SwarmStateMsg>(state_qos);
-  auto err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.node.time_mode));
-  auto cmd_r = p.reader<bus::CommandMsg>();
+  // SwarmState and TickRecord are keyless: every writer on the domain shares this reader's one history, so
+  // keep far more than the plant's lead (kLockstepWindow) that a stray writer could not push a tick out of it.
+  bus::QosProfile keyless_qos = p.config().qos;
+  keyless_qos.depth = 1024;
+  // Lockstep reads only the plant's records (one sample per tick, not 2N + 1); real time the topics themselves.
+  const bool lockstep = o.node.time_mode == bus::TimeMode::lockstep;
+  std::unique_ptr<bus::Reader<bus::TickRecordMsg>> record_r;
+  std::unique_ptr<bus::Reader<bus::SwarmStateMsg>> state_r;
+  std::unique_ptr<bus::Reader<bus::ErrorStateMsg>> err_r;
+  std::unique_ptr<bus::Reader<bus::CommandMsg>> cmd_r;
+  if (lockstep) {
+    record_r = p.reader<bus::TickRecordMsg>(keyless_qos);
+  } else {
+    state_r = p.reader<bus::SwarmStateMsg>(keyless_qos);
+    err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.node.time_mode));
+    cmd_r = p.reader<bus::CommandMsg>();
+  }
   auto clock_w = p.writer<bus::ClockMsg>();  // acknowledges recorded ticks to the plant (lockstep)
 
   // 1. Synchronised start: every node ready (its own endpoints matched) and ours matched.
@@ -129,8 +135,9 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   for (;;) {
     check_alive();
     take_statuses();
-    bool ours = state_r->matched() >= 1 && err_r->matched() >= n && cmd_r->matched() >= n && ctl_w->matched() >= 1 &&
-                clock_w->matched() >= 1;
+    const bool data = lockstep ? record_r->matched() >= 1
+                               : state_r->matched() >= 1 && err_r->matched() >= n && cmd_r->matched() >= n;
+    const bool ours = data && ctl_w->matched() >= 1 && clock_w->matched() >= 1;
     if (ours && ready.size() == expected.size()) break;
     if (Clock::now() >= discovery_deadline) {
       std::string missing;
@@ -163,8 +170,6 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   }
 
   // 2. Gather tick by tick.
-  std::map<DroneId, std::size_t> index;
-  for (std::size_t i = 0; i < N; ++i) index[s.drones[i].id] = i;
   std::vector<sim::Inbox> inboxes;  // the agents' link models replayed: links.json
   for (std::size_t i = 0; i < N; ++i) inboxes.emplace_back(s, i);
   for (std::size_t j = 0; j < N; ++j)
@@ -175,32 +180,29 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   sim::RunOutput out;
   const std::int64_t K = sim::tick_count(s);
   if (o.record_trajectories) out.trajectories_csv = sim::trajectory_csv_header();
-  std::map<std::int64_t, Partial> partial;
-  auto slot = [&](std::int64_t k) -> Partial& {
-    auto it = partial.find(k);
-    if (it != partial.end()) return it->second;
-    Partial& q = partial[k];
-    q.state.resize(N);
-    q.error.resize(N);
-    q.command.resize(N);
-    return q;
-  };
-  // A tick is complete with every flying drone's state, and the error state and command of every agent
-  // not lost by then (a lost agent's drone is still integrated by the plant).
+  std::map<std::int64_t, bus::TickRecordMsg> partial;  // records taken, not yet complete (their first copy)
+  // A tick is complete with every flying drone's state, and the command (which carries the error state) of
+  // every agent not lost by then (a lost agent's drone is still integrated by the plant).
   auto agent_in = [&](std::size_t i, std::int64_t k) {
     auto it = lost_from.find(s.drones[i].id);
     return it == lost_from.end() || k < it->second;
   };
-  auto complete = [&](const Partial& q, std::int64_t k) {
+  auto find = [](const auto& v, std::int32_t id) {
+    auto it = std::find_if(v.begin(), v.end(), [&](const auto& m) { return m.id == id; });
+    return it == v.end() ? nullptr : &*it;
+  };
+  // What tick k's record still lacks: "" if it is complete.
+  auto missing_of = [&](const bus::TickRecordMsg* r, std::int64_t k) {
+    std::string missing;
     for (std::size_t i = 0; i < N; ++i) {
       if (s.drones[i].kind != DroneKind::flying) continue;
-      if (!q.state[i] || (agent_in(i, k) && (!q.error[i] || !q.command[i]))) return false;
+      const std::string d = std::to_string(s.drones[i].id);
+      if (!r || !find(r->drones, s.drones[i].id)) missing += " state " + d;
+      if (agent_in(i, k) && (!r || !find(r->commands, s.drones[i].id))) missing += " command " + d;
     }
-    return true;
+    return missing;
   };
-  std::vector<bus::SwarmStateMsg> st;
-  std::vector<bus::ErrorStateMsg> er;
-  std::vector<bus::CommandMsg> cm;
+  std::vector<bus::TickRecordMsg> records;
   sim::TickFrame frame = sim::empty_frame(s);
   std::int64_t next = 0;
   // The results of the ticks recorded so far (all of them, or up to a fatal failure).
@@ -233,33 +235,26 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     return out;
   };
   auto last_progress = Clock::now();
-  auto put = [&](auto vec_of, std::int32_t id, std::int64_t k, const auto& m) {
-    auto it = index.find(id);
-    if (it == index.end() || k < next || k >= K || s.drones[it->second].kind != DroneKind::flying) return;
-    Partial& q = slot(k);
-    auto& field = vec_of(q)[it->second];
-    if (!field) field = m;  // else a duplicate
-  };
   while (next < K) {
     check_alive();
-    st.clear();
-    er.clear();
-    cm.clear();
-    state_r->take(st);
-    err_r->take(er);
-    cmd_r->take(cm);
+    records.clear();
+    record_r->take(records);
     constexpr std::int64_t ahead = kLockstepWindow + 2;  // the plant runs at most this far ahead of `next`
-    for (const auto& m : st)
-      if (edge.pass(m, next, ahead))
-        for (const auto& d : m.drones) put([](Partial& q) -> auto& { return q.state; }, d.id, m.tick, d);
-    for (const auto& m : er)
-      if (edge.pass(m, next, ahead)) put([](Partial& q) -> auto& { return q.error; }, m.id, m.seq, m);
-    for (const auto& m : cm)
-      if (edge.pass(m, next, ahead)) put([](Partial& q) -> auto& { return q.command; }, m.id, m.tick, m);
+    for (auto& m : records) {
+      if (!edge.pass(m, next, ahead) || m.tick >= K) continue;
+      auto [it, fresh] = partial.try_emplace(m.tick, m);
+      if (fresh) continue;
+      // Another record of a tick already held (a duplicate, or a stray writer's): it only fills what is missing.
+      for (const auto& d : m.drones)
+        if (!find(it->second.drones, d.id)) it->second.drones.push_back(d);
+      for (const auto& c : m.commands)
+        if (!find(it->second.commands, c.id)) it->second.commands.push_back(c);
+    }
     take_statuses();
     bool progressed = false;
-    for (auto it = partial.find(next); it != partial.end() && complete(it->second, next); it = partial.find(next)) {
-      const Partial& q = it->second;
+    for (auto it = partial.find(next); it != partial.end() && missing_of(&it->second, next).empty();
+         it = partial.find(next)) {
+      const bus::TickRecordMsg& r = it->second;
       const double t = sim::tick_time(s, next);
       frame.k = next;
       frame.t = t;
@@ -269,17 +264,17 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
           d.x = sim::virtual_drone_state(s, s.drones[i], t);
           continue;
         }
-        d.x = to_state(*q.state[i]);
-        if (q.error[i]) d.e = to_error(*q.error[i]);  // else (lost agent) its last one stays
-        if (q.command[i]) {
-          d.u = sim::limited(s, to_command(*q.command[i]));
-          d.status = static_cast<agent::Status>(q.command[i]->status);
+        d.x = to_state(*find(r.drones, s.drones[i].id));
+        if (const bus::CommandMsg* c = find(r.commands, s.drones[i].id)) {
+          d.e = to_error(*c);
+          d.u = sim::limited(s, to_command(*c));
+          d.status = static_cast<agent::Status>(c->status);
         } else if (t - sim::tick_time(s, lost_from.at(s.drones[i].id)) >= s.faults.command_hold_s) {
-          d.u = Command{};  // the plant's policy: held command_hold_s, then motors off
+          d.u = Command{};  // the plant's policy: held command_hold_s, then motors off; its last e stays
         }
       }
       for (std::size_t j = 0; j < N; ++j)
-        if (!frame.drones[j].is_virtual && q.error[j])
+        if (!frame.drones[j].is_virtual && find(r.commands, frame.drones[j].id))
           for (std::size_t i = 0; i < N; ++i)
             if (i != j && !frame.drones[i].is_virtual) inboxes[i].deliver(frame.drones[j].id, frame.drones[j].e, next, t);
       for (std::size_t i = 0; i < N; ++i)
@@ -312,26 +307,13 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       clock_w->write(ack);
     } else {
       if (Clock::now() - last_progress > 2 * o.node.tick_timeout) {
-        std::string missing;
         auto it = partial.find(next);
-        for (std::size_t i = 0; i < N; ++i) {
-          if (s.drones[i].kind != DroneKind::flying) continue;
-          const std::string d = std::to_string(s.drones[i].id);
-          if (it == partial.end() || !it->second.state[i]) missing += " state " + d;
-          if (it == partial.end() || !it->second.error[i]) missing += " error " + d;
-          if (it == partial.end() || !it->second.command[i]) missing += " command " + d;
-        }
+        const std::string missing = missing_of(it == partial.end() ? nullptr : &it->second, next);
         throw std::runtime_error("no progress at tick " + std::to_string(next) + " for " +
                                  std::to_string(std::chrono::duration<double>(2 * o.node.tick_timeout).count()) +
                                  " s; missing:" + missing);
       }
-      // A tick's commands come last (after its states and error states): one wake-up when they are all in.
-      std::size_t commands_missing = 0;
-      auto it = partial.find(next);
-      for (std::size_t i = 0; i < N; ++i)
-        commands_missing += s.drones[i].kind == DroneKind::flying && agent_in(i, next) &&
-                            (it == partial.end() || !it->second.command[i]);
-      cmd_r->wait(std::chrono::milliseconds(5), std::max<std::size_t>(commands_missing, 1));
+      record_r->wait(std::chrono::milliseconds(5));
     }
   }
   return finish();

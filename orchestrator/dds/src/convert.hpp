@@ -45,6 +45,15 @@ inline ErrorState to_error(const bus::ErrorStateMsg& m) {
   return e;
 }
 
+// The error state a command carries for the record.
+inline ErrorState to_error(const bus::CommandMsg& m) {
+  ErrorState e;
+  e.id = m.id;
+  e.p_e_F = vec(m.p_e);
+  e.v_e_F = vec(m.v_e);
+  return e;
+}
+
 inline Command to_command(const bus::CommandMsg& m) { return Command{m.f, vec(m.tau)}; }
 
 // What an agent publishes at tick k (time t), stamped with the wall clock now.
@@ -58,13 +67,16 @@ inline bus::ErrorStateMsg error_msg(DroneId id, std::int64_t k, double t, const 
   m.stamp_wall_ns = bus::wall_clock_ns();
   return m;
 }
-inline bus::CommandMsg command_msg(DroneId id, std::int64_t k, const agent::ControlOutput& c) {
+// e: the agent's own error state of tick k (3.81), which the command carries for the record.
+inline bus::CommandMsg command_msg(DroneId id, std::int64_t k, const agent::ControlOutput& c, const ErrorState& e) {
   bus::CommandMsg m;
   m.id = id;
   m.tick = k;
   m.f = c.command.f_N;
   m.tau = arr(c.command.tau_B);
   m.status = static_cast<std::int32_t>(c.status);
+  m.p_e = arr(e.p_e_F);
+  m.v_e = arr(e.v_e_F);
   m.stamp_wall_ns = bus::wall_clock_ns();
   return m;
 }

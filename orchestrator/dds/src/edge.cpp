@@ -55,19 +55,31 @@ bool Edge::pass(const bus::ErrorStateMsg& m, std::int64_t k, std::int64_t ahead)
 }
 
 bool Edge::pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead) {
-  if (!std::isfinite(m.f) || !finite(m.tau)) return reject(Reject::non_finite);
+  if (!std::isfinite(m.f) || !finite(m.tau) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
   if (!flying(m.id)) return reject(Reject::unknown_id);
-  if (std::abs(m.f) > kAbsurd || !sane(m.tau)) return reject(Reject::absurd);
+  if (std::abs(m.f) > kAbsurd || !sane(m.tau) || !sane(m.p_e) || !sane(m.v_e)) return reject(Reject::absurd);
   return tick_ok(m.tick, k, ahead);
 }
 
-bool Edge::pass(const bus::SwarmStateMsg& m, std::int64_t k, std::int64_t ahead) {
-  if (!std::isfinite(m.t)) return reject(Reject::non_finite);
-  for (const auto& d : m.drones) {
+bool Edge::pass_drones(const std::vector<bus::DroneStateMsg>& drones) {
+  for (const auto& d : drones) {
     if (!finite(d.rho) || !finite(d.v) || !finite(d.q) || !finite(d.w)) return reject(Reject::non_finite);
     if (!flying(d.id)) return reject(Reject::unknown_id);
     if (!sane(d.rho) || !sane(d.v) || !sane(d.w) || !sane(d.q)) return reject(Reject::absurd);
   }
+  return true;
+}
+
+bool Edge::pass(const bus::SwarmStateMsg& m, std::int64_t k, std::int64_t ahead) {
+  if (!std::isfinite(m.t)) return reject(Reject::non_finite);
+  return pass_drones(m.drones) && tick_ok(m.tick, k, ahead);
+}
+
+bool Edge::pass(const bus::TickRecordMsg& m, std::int64_t k, std::int64_t ahead) {
+  if (!std::isfinite(m.t)) return reject(Reject::non_finite);
+  if (!pass_drones(m.drones)) return false;
+  for (const auto& c : m.commands)
+    if (!pass(c, m.tick)) return false;
   return tick_ok(m.tick, k, ahead);
 }
 

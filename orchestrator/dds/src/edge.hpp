@@ -5,8 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
-
-
+#include <vector>
 
 #include "swarmsim/bus/messages.hpp"
 #include "swarmsim/scenario/scenario.hpp"
@@ -29,6 +28,7 @@ class Edge {
   bool pass(const bus::ErrorStateMsg& m, std::int64_t k, std::int64_t ahead = 1);
   bool pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead = 0);
   bool pass(const bus::SwarmStateMsg& m, std::int64_t k, std::int64_t ahead = 0);
+  bool pass(const bus::TickRecordMsg& m, std::int64_t k, std::int64_t ahead = 0);  // its commands answer its tick
   bool pass(const bus::ClockMsg& m, std::int64_t k);  // the orchestrator never acknowledges a tick not yet run
   std::uint64_t count(Reject r) const { return counts_[static_cast<std::size_t>(r)]; }
   std::uint64_t total() const;
@@ -38,6 +38,7 @@ class Edge {
  private:
   bool reject(Reject r);
   bool flying(std::int32_t id) const;
+  bool pass_drones(const std::vector<bus::DroneStateMsg>& drones);
   bool tick_ok(std::int64_t tick, std::int64_t k, std::int64_t ahead);
   const Scenario& s_;
   std::array<std::uint64_t, kRejectKinds> counts_{};

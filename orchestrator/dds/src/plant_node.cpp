@@ -58,15 +58,20 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   const int n = flying_count(s);
   StatusPublisher status(p, bus::ProcessKind::plant, 0, o.run_id);
   status.publish(bus::ProcessState::starting);
+  const bool lockstep = o.time_mode == bus::TimeMode::lockstep;
   auto state_w = p.writer<bus::SwarmStateMsg>(with_faults(p.config().qos, s));
   auto cmd_r = p.reader<bus::CommandMsg>(with_faults(p.config().qos, s));
   auto ctl_r = p.reader<bus::RunControlMsg>();
   auto clock_r = p.reader<bus::ClockMsg>();  // lockstep flow control: the ticks the orchestrator has recorded
+  // Lockstep: the orchestrator records from this (one sample per tick); in real time it reads the topics.
+  std::unique_ptr<bus::Writer<bus::TickRecordMsg>> record_w;
+  if (lockstep) record_w = p.writer<bus::TickRecordMsg>();
+  std::vector<MatchGoal> goals{{state_w.get(), lockstep ? n : n + 1, "SwarmState writer"},
+                               {cmd_r.get(), n, "Command reader"},
+                               {clock_r.get(), 1, "Clock reader"}};
+  if (record_w) goals.push_back({record_w.get(), 1, "TickRecord writer"});
   std::string why;
-  if (!wait_all_matched({{state_w.get(), n + 1, "SwarmState writer"},
-                         {cmd_r.get(), n, "Command reader"},
-                         {clock_r.get(), 1, "Clock reader"}},
-                        o.discovery_timeout, stop, why)) {
+  if (!wait_all_matched(goals, o.discovery_timeout, stop, why)) {
     status.publish(bus::ProcessState::failed, "discovery: " + why);
     status.flush();
     return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
@@ -96,6 +101,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   const std::int64_t K = sim::tick_count(s);
   std::vector<bool> have(s.drones.size()), lost(s.drones.size(), false);
   std::vector<Command> cmd(s.drones.size());
+  std::vector<bus::CommandMsg> answer(s.drones.size());  // as received, for the record
   int rc = kNodeOk;
   Edge edge(s);
   bool agent_missing = false;  // some tick went on without an agent's command
@@ -111,6 +117,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   std::int64_t recorded = -1;  // newest tick the orchestrator has recorded
   std::vector<bus::ClockMsg> clocks;
   bus::SwarmStateMsg frame;
+  bus::TickRecordMsg record;
 
   for (std::int64_t k = 0; k < K; ++k) {
     const double t = sim::tick_time(s, k);
@@ -154,6 +161,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
         if (it == index.end() || have[it->second]) continue;
         have[it->second] = true;
         cmd[it->second] = to_command(m);
+        answer[it->second] = m;
         last_heard[it->second] = now;
         if (!lost[it->second]) ++count;
         lost[it->second] = false;
@@ -173,6 +181,13 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
       rc = kNodeStopped;
       break;
     }
+    record.tick = k;
+    record.t = t;
+    record.drones = frame.drones;
+    record.commands.clear();
+    for (std::size_t i : flying)
+      if (have[i]) record.commands.push_back(answer[i]);
+    record_w->write(record);
     for (std::size_t i : flying) {
       if (have[i]) {
         missing_since[i] = -1.0;
@@ -194,6 +209,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   if (rc != kNodeStopped) {  // stopped: the orchestrator asked for it and is not waiting for data
     status.flush();
     state_w->wait_acknowledged(std::chrono::seconds(2));
+    record_w->wait_acknowledged(std::chrono::seconds(2));
   }
   return rc;
 }

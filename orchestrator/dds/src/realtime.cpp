@@ -172,7 +172,8 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     ++ticks;
     const DroneState x = to_state(*mine);
     const double t = sim::tick_time(s, k);
-    err_w.write(error_msg(id, k, t, ctl.error_state(x, t)));
+    const ErrorState e = ctl.error_state(x, t);
+    err_w.write(error_msg(id, k, t, e));
     errs.clear();
     err_r.take(errs);
     const std::int64_t now_wall = bus::wall_clock_ns();
@@ -188,7 +189,7 @@ int agent_realtime_loop(const Scenario& s, std::size_t me, const std::vector<std
     const double now_sim = std::max(now_prev, 1e-9 * static_cast<double>(now_wall - start.t0_wall_ns));
     now_prev = now_sim;
     const agent::ControlOutput c = ctl.update(x, inbox.read(now_sim), t);
-    const bus::CommandMsg cm = command_msg(id, k, c);
+    const bus::CommandMsg cm = command_msg(id, k, c, e);
     cmd_w.write(cm);
     if (cm.stamp_wall_ns > start.t0_wall_ns + (k + 1) * tick_ns) ++late;  // after the plant integrated
   }

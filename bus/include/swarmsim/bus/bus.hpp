@@ -14,7 +14,7 @@ namespace swarmsim::bus {
 
 enum class Reliability { reliable, best_effort };
 
-// QoS of the data topics (ErrorState, SwarmState, Command, Clock). History is always KEEP_LAST with an
+// QoS of the data topics (ErrorState, SwarmState, Command, TickRecord, Clock). History is always KEEP_LAST with an
 // explicit per-instance depth (never KEEP_ALL: Fast DDS pitfall 2). RunControl and Status always use
 // RELIABLE + TRANSIENT_LOCAL + KEEP_LAST kControlDepth, whatever the profile.
 struct QosProfile {
@@ -81,7 +81,7 @@ template <class T>
 class Writer : public Endpoint {
  public:
   // False (and nothing sent) if the vendor refused the sample, a string exceeds kMaxStringLength or a
-  // SwarmStateMsg holds more than kMaxSwarmDrones drones.
+  // SwarmStateMsg or TickRecordMsg holds more than kMaxSwarmDrones drones or commands.
   virtual bool write(const T& sample) = 0;
   // Blocks until every matched reader has acknowledged every sample written so far, or the timeout passes;
   // true if all were acknowledged (best-effort writers: at once). Call it before deleting a writer whose
@@ -111,7 +111,8 @@ class Reader : public Endpoint {
 template <class T>
 concept BusMessage =
     std::is_same_v<T, ErrorStateMsg> || std::is_same_v<T, SwarmStateMsg> || std::is_same_v<T, CommandMsg> ||
-    std::is_same_v<T, ClockMsg> || std::is_same_v<T, RunControlMsg> || std::is_same_v<T, StatusMsg>;
+    std::is_same_v<T, TickRecordMsg> || std::is_same_v<T, ClockMsg> || std::is_same_v<T, RunControlMsg> ||
+    std::is_same_v<T, StatusMsg>;
 
 template <class T>
 struct Tag {};
@@ -141,12 +142,14 @@ class Participant {
   virtual std::unique_ptr<Writer<ErrorStateMsg>> make_writer(Tag<ErrorStateMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<SwarmStateMsg>> make_writer(Tag<SwarmStateMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<CommandMsg>> make_writer(Tag<CommandMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Writer<TickRecordMsg>> make_writer(Tag<TickRecordMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<ClockMsg>> make_writer(Tag<ClockMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<RunControlMsg>> make_writer(Tag<RunControlMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Writer<StatusMsg>> make_writer(Tag<StatusMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<ErrorStateMsg>> make_reader(Tag<ErrorStateMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<SwarmStateMsg>> make_reader(Tag<SwarmStateMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<CommandMsg>> make_reader(Tag<CommandMsg>, const QosProfile&) = 0;
+  virtual std::unique_ptr<Reader<TickRecordMsg>> make_reader(Tag<TickRecordMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<ClockMsg>> make_reader(Tag<ClockMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<RunControlMsg>> make_reader(Tag<RunControlMsg>, const QosProfile&) = 0;
   virtual std::unique_ptr<Reader<StatusMsg>> make_reader(Tag<StatusMsg>, const QosProfile&) = 0;

@@ -60,10 +60,22 @@ struct CommandMsg {
   std::array<double, 3> tau{};          // moment in B [N m]
   std::int32_t status = 0;              // controller's typed status as an integer (0 = ok)
   std::int64_t stamp_wall_ns = 0;
+  std::array<double, 3> p_e{};          // the agent's own error state of this tick (3.81), in F [m], for the record
+  std::array<double, 3> v_e{};          // in F [m/s]
   bool operator==(const CommandMsg&) const = default;
 };
 
-// Plant -> all: the lockstep tick. Keyless.
+// Plant -> orchestrator, once per lockstep tick when every answer is in: the states it published and the
+// commands that answered them (what the results are written from). Keyless.
+struct TickRecordMsg {
+  std::int64_t tick = 0;                // control tick
+  double t = 0.0;                       // sim time [s]
+  std::vector<DroneStateMsg> drones;    // the tick's SwarmState, scenario order
+  std::vector<CommandMsg> commands;     // the answers that came (a lost agent's is missing), scenario order
+  bool operator==(const TickRecordMsg&) const = default;
+};
+
+// Orchestrator -> plant: the newest lockstep tick it has recorded (flow control). Keyless.
 struct ClockMsg {
   std::int64_t tick = 0;
   double t = 0.0;                       // sim time [s]
