@@ -15,5 +15,9 @@ if(SWARMSIM_BENCH_PYTHON3)
   add_custom_target(bench_dds_lockstep
                     COMMAND ${SWARMSIM_BENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/dds/lockstep.py --build ${PROJECT_BINARY_DIR}
                     USES_TERMINAL)
-  add_dependencies(bench_dds_lockstep swarm swarm_plant swarm_agent)
+  add_dependencies(bench_dds_lockstep swarm swarm_plant swarm_agent bench_loopback_floor)
 endif()
+
+# The OS floor under a lockstep tick: one loopback datagram with a wake-up, no DDS (docs/DDS.md 8).
+# Run: build/bench/bench_loopback_floor
+add_executable(bench_loopback_floor dds/loopback_floor.cpp)

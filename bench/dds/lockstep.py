@@ -6,6 +6,8 @@ written here) on each vendor it runs the scenario, reads metrics.json (realtime_
 wall s, discovery_s = collector start to t = 0) and the CPU time of every process (each node is
 started through /usr/bin/time by a wrapper in SWARMSIM_BIN_DIR), and prints a Markdown table.
 --fast-transports runs the `fast` vendor once per Fast DDS transport (rows "fast/tcp", ...).
+A footer gives the OS floor measured before and after (build/bench/bench_loopback_floor: one loopback
+datagram with its wake-up, no DDS) and the lockstep rate that floor alone would allow.
 
   bench/dds/lockstep.py --build build [--sizes 2 8 16] [--vendors fast cyclone mixed]
                         [--fast-transports udp tcp] [--duration 5] [--repeat 1] [--domain-base 190]
@@ -122,6 +124,18 @@ def samples_per_tick(n):
     return n + n * n + n + 1 + 1
 
 
+def loopback_floor(build):
+    """us of CPU per loopback datagram with a wake-up, no DDS (bench_loopback_floor); None if not built."""
+    exe = os.path.join(build, "bench", "bench_loopback_floor")
+    if not os.access(exe, os.X_OK):
+        return None
+    out = subprocess.run([exe, "20000"], stdout=subprocess.PIPE, text=True, check=True, timeout=120).stdout
+    m = re.search(r"([0-9.]+) us CPU per datagram", out)
+    if not m:
+        sys.exit("lockstep.py: cannot read bench_loopback_floor's output: " + out)
+    return float(m.group(1))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(REPO, "build"))
@@ -139,6 +153,7 @@ def main():
     tmp = tempfile.mkdtemp(prefix="swarmsim-bench-dds-")
     try:
         bindir = wrappers(tmp, a.build)
+        floors = [loopback_floor(a.build)]
         with open("/proc/loadavg") as f:
             load = f.read().split()[:3]
         print("# dds lockstep, %g s of sim per run, %d run(s) per cell (median), %d cores, load average %s at start"
@@ -174,6 +189,15 @@ def main():
                          med("cpu_plant") / dur, med("cpu_agents") / dur, med("cpu_orch") / dur, spt,
                          1e6 * med("cpu_total") / (ticks * spt), med("switches") / ticks, 100 * med("kernel_share")))
                 sys.stdout.flush()
+        floors.append(loopback_floor(a.build))
+        if None not in floors:
+            print()
+            print("# OS floor (bench_loopback_floor, no DDS): %.1f us CPU per loopback datagram with its wake-up at the"
+                  " start, %.1f at the end; at that cost alone a tick of N agents (N^2 + N + 2 cross-process"
+                  " deliveries on %d cores) could go at most %s sim s per wall s"
+                  % (floors[0], floors[1], os.cpu_count(),
+                     ", ".join("%.1f (N = %d)" % (5000.0 * os.cpu_count() / ((n * n + n + 2) * min(floors)), n)
+                               for n in a.sizes)))
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

@@ -84,7 +84,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
     return stop.load() ? kNodeStopped : kNodeDiscoveryTimeout;
   }
   status.publish(bus::ProcessState::running);
-  if (o.time_mode == bus::TimeMode::realtime) return plant_realtime_loop(s, o, *start, *state_w, *cmd_r, status, stop);
+  if (o.time_mode == bus::TimeMode::realtime) return plant_realtime_loop(s, *start, *state_w, *cmd_r, status, stop);
 
   std::vector<std::size_t> flying;
   std::vector<DroneState> x(s.drones.size());

@@ -41,7 +41,7 @@ Percentiles percentiles(std::vector<double>& v) {
   return p;
 }
 
-int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunControlMsg& start,
+int plant_realtime_loop(const Scenario& s, const bus::RunControlMsg& start,
                         bus::Writer<bus::SwarmStateMsg>& state_w, bus::Reader<bus::CommandMsg>& cmd_r,
                         StatusPublisher& status, const std::atomic<bool>& stop) {
   const std::int64_t K = sim::tick_count(s);

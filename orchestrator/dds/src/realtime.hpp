@@ -19,7 +19,7 @@
 
 namespace swarmsim::dds {
 
-int plant_realtime_loop(const Scenario& s, const NodeOptions& o, const bus::RunControlMsg& start,
+int plant_realtime_loop(const Scenario& s, const bus::RunControlMsg& start,
                         bus::Writer<bus::SwarmStateMsg>& state_w, bus::Reader<bus::CommandMsg>& cmd_r,
                         StatusPublisher& status, const std::atomic<bool>& stop);
 
