@@ -62,24 +62,6 @@ inline void from_wire(const swarm_DroneState& w, DroneStateMsg& m) {
   m.on_ground = w.on_ground;
 }
 
-// The sequence's buffer is the writer's scratch, which must outlive the dds_write call.
-inline void to_wire(const SwarmStateMsg& m, swarm_SwarmState& w, std::vector<swarm_DroneState>& scratch) {
-  w.tick = m.tick;
-  w.t = m.t;
-  scratch.resize(m.drones.size());
-  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], scratch[i]);
-  w.drones._maximum = w.drones._length = static_cast<std::uint32_t>(scratch.size());
-  w.drones._buffer = scratch.data();
-  w.drones._release = false;
-}
-inline bool from_wire(const swarm_SwarmState& w, SwarmStateMsg& m) {
-  m.tick = w.tick;
-  m.t = w.t;
-  m.drones.resize(w.drones._length);
-  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones._buffer[i], m.drones[i]);
-  return true;
-}
-
 inline void to_wire(const CommandMsg& m, swarm_Command& w) {
   w.id = m.id;
   w.tick = m.tick;
@@ -102,7 +84,33 @@ inline bool from_wire(const swarm_Command& w, CommandMsg& m) {
   return true;
 }
 
-// The sequences' buffers are the writer's scratch, which must outlive the dds_write call.
+// An idlc sequence over the writer's scratch buffer (which must outlive the dds_write call), and back.
+template <class Seq, class W, class P>
+void to_sequence(const std::vector<P>& plain, Seq& seq, std::vector<W>& scratch) {
+  scratch.resize(plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) to_wire(plain[i], scratch[i]);
+  seq._maximum = seq._length = static_cast<std::uint32_t>(scratch.size());
+  seq._buffer = scratch.data();
+  seq._release = false;
+}
+template <class Seq, class P>
+void from_sequence(const Seq& seq, std::vector<P>& plain) {
+  plain.resize(seq._length);
+  for (std::size_t i = 0; i < plain.size(); ++i) from_wire(seq._buffer[i], plain[i]);
+}
+
+inline void to_wire(const SwarmStateMsg& m, swarm_SwarmState& w, std::vector<swarm_DroneState>& scratch) {
+  w.tick = m.tick;
+  w.t = m.t;
+  to_sequence(m.drones, w.drones, scratch);
+}
+inline bool from_wire(const swarm_SwarmState& w, SwarmStateMsg& m) {
+  m.tick = w.tick;
+  m.t = w.t;
+  from_sequence(w.drones, m.drones);
+  return true;
+}
+
 struct TickRecordScratch {
   std::vector<swarm_DroneState> drones;
   std::vector<swarm_Command> commands;
@@ -110,24 +118,14 @@ struct TickRecordScratch {
 inline void to_wire(const TickRecordMsg& m, swarm_TickRecord& w, TickRecordScratch& scratch) {
   w.tick = m.tick;
   w.t = m.t;
-  scratch.drones.resize(m.drones.size());
-  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], scratch.drones[i]);
-  scratch.commands.resize(m.commands.size());
-  for (std::size_t i = 0; i < m.commands.size(); ++i) to_wire(m.commands[i], scratch.commands[i]);
-  w.drones._maximum = w.drones._length = static_cast<std::uint32_t>(scratch.drones.size());
-  w.drones._buffer = scratch.drones.data();
-  w.drones._release = false;
-  w.commands._maximum = w.commands._length = static_cast<std::uint32_t>(scratch.commands.size());
-  w.commands._buffer = scratch.commands.data();
-  w.commands._release = false;
+  to_sequence(m.drones, w.drones, scratch.drones);
+  to_sequence(m.commands, w.commands, scratch.commands);
 }
 inline bool from_wire(const swarm_TickRecord& w, TickRecordMsg& m) {
   m.tick = w.tick;
   m.t = w.t;
-  m.drones.resize(w.drones._length);
-  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones._buffer[i], m.drones[i]);
-  m.commands.resize(w.commands._length);
-  for (std::size_t i = 0; i < m.commands.size(); ++i) from_wire(w.commands._buffer[i], m.commands[i]);
+  from_sequence(w.drones, m.drones);
+  from_sequence(w.commands, m.commands);
   return true;
 }
 

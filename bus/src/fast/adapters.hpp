@@ -1,6 +1,8 @@
 #pragma once
 // Plain message <-> fastddsgen type, field by field. from_wire returns false for an enum value the plain
 // type does not define (the reader then drops the sample).
+#include <vector>
+
 #include "../topics.hpp"
 #include "swarm_idl_fast/swarmPubSubTypes.h"
 
@@ -51,20 +53,6 @@ inline void from_wire(const swarm::DroneState& w, DroneStateMsg& m) {
   m.on_ground = w.on_ground();
 }
 
-inline void to_wire(const SwarmStateMsg& m, swarm::SwarmState& w) {
-  w.tick(m.tick);
-  w.t(m.t);
-  w.drones().resize(m.drones.size());
-  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], w.drones()[i]);
-}
-inline bool from_wire(const swarm::SwarmState& w, SwarmStateMsg& m) {
-  m.tick = w.tick();
-  m.t = w.t();
-  m.drones.resize(w.drones().size());
-  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones()[i], m.drones[i]);
-  return true;
-}
-
 inline void to_wire(const CommandMsg& m, swarm::Command& w) {
   w.id(m.id);
   w.tick(m.tick);
@@ -87,21 +75,41 @@ inline bool from_wire(const swarm::Command& w, CommandMsg& m) {
   return true;
 }
 
+// A fastddsgen sequence from plain structs, and back.
+template <class W, class P>
+void to_sequence(const std::vector<P>& plain, std::vector<W>& seq) {
+  seq.resize(plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) to_wire(plain[i], seq[i]);
+}
+template <class W, class P>
+void from_sequence(const std::vector<W>& seq, std::vector<P>& plain) {
+  plain.resize(seq.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) from_wire(seq[i], plain[i]);
+}
+
+inline void to_wire(const SwarmStateMsg& m, swarm::SwarmState& w) {
+  w.tick(m.tick);
+  w.t(m.t);
+  to_sequence(m.drones, w.drones());
+}
+inline bool from_wire(const swarm::SwarmState& w, SwarmStateMsg& m) {
+  m.tick = w.tick();
+  m.t = w.t();
+  from_sequence(w.drones(), m.drones);
+  return true;
+}
+
 inline void to_wire(const TickRecordMsg& m, swarm::TickRecord& w) {
   w.tick(m.tick);
   w.t(m.t);
-  w.drones().resize(m.drones.size());
-  for (std::size_t i = 0; i < m.drones.size(); ++i) to_wire(m.drones[i], w.drones()[i]);
-  w.commands().resize(m.commands.size());
-  for (std::size_t i = 0; i < m.commands.size(); ++i) to_wire(m.commands[i], w.commands()[i]);
+  to_sequence(m.drones, w.drones());
+  to_sequence(m.commands, w.commands());
 }
 inline bool from_wire(const swarm::TickRecord& w, TickRecordMsg& m) {
   m.tick = w.tick();
   m.t = w.t();
-  m.drones.resize(w.drones().size());
-  for (std::size_t i = 0; i < m.drones.size(); ++i) from_wire(w.drones()[i], m.drones[i]);
-  m.commands.resize(w.commands().size());
-  for (std::size_t i = 0; i < m.commands.size(); ++i) from_wire(w.commands()[i], m.commands[i]);
+  from_sequence(w.drones(), m.drones);
+  from_sequence(w.commands(), m.commands);
   return true;
 }
 

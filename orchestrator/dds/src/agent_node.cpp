@@ -133,7 +133,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
     //    state misses its deadline (half a lease: before the plant's, so one dead agent is the only one
     //    the plant loses) is lost: held at its last sample and not waited for again unless it comes back.
     auto& mine = pending[k];
-    auto waiting = [&] {
+    auto missing_neighbours = [&] {
       std::size_t missing = 0;
       for (std::size_t j : senders) missing += !mine.count(s.drones[j].id) && !lost.count(s.drones[j].id);
       return missing;
@@ -157,7 +157,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const Nod
           continue;  // a gap the plant's pause caused, not this neighbour
         lose_neighbour(from, k, t, "deadline", now - h->second);
       }
-      const std::size_t missing = waiting();
+      const std::size_t missing = missing_neighbours();
       if (missing == 0 || stop.load() || Clock::now() >= err_deadline) break;
       err_r->wait(kPollSlice, missing);  // one wake-up for all of them
     }

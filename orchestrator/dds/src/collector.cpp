@@ -242,7 +242,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     constexpr std::int64_t ahead = kLockstepWindow + 2;  // the plant runs at most this far ahead of `next`
     for (auto& m : records) {
       if (!edge.pass(m, next, ahead) || m.tick >= K) continue;
-      auto [it, fresh] = partial.try_emplace(m.tick, m);
+      auto [it, fresh] = partial.try_emplace(m.tick, std::move(m));  // moves only if fresh
       if (fresh) continue;
       // Another record of a tick already held (a duplicate, or a stray writer's): it only fills what is missing.
       for (const auto& d : m.drones)

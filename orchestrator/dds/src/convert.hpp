@@ -1,5 +1,7 @@
 #pragma once
 // Bus messages <-> the plain types the libraries use (doubles copied, never recomputed).
+#include <type_traits>
+
 #include "swarmsim/agent/controller.hpp"
 #include "swarmsim/bus/messages.hpp"
 #include "swarmsim/bus/wall_clock.hpp"
@@ -37,16 +39,10 @@ inline const bus::DroneStateMsg* find_drone(const bus::SwarmStateMsg& m, DroneId
   return nullptr;
 }
 
-inline ErrorState to_error(const bus::ErrorStateMsg& m) {
-  ErrorState e;
-  e.id = m.id;
-  e.p_e_F = vec(m.p_e);
-  e.v_e_F = vec(m.v_e);
-  return e;
-}
-
-// The error state a command carries for the record.
-inline ErrorState to_error(const bus::CommandMsg& m) {
+// From an ErrorState sample, or from a Command, which carries its agent's error state for the record.
+template <class M>
+  requires std::is_same_v<M, bus::ErrorStateMsg> || std::is_same_v<M, bus::CommandMsg>
+ErrorState to_error(const M& m) {
   ErrorState e;
   e.id = m.id;
   e.p_e_F = vec(m.p_e);

@@ -100,8 +100,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
   for (std::size_t i : flying) index[s.drones[i].id] = i;
   const std::int64_t K = sim::tick_count(s);
   std::vector<bool> have(s.drones.size()), lost(s.drones.size(), false);
-  std::vector<Command> cmd(s.drones.size());
-  std::vector<bus::CommandMsg> answer(s.drones.size());  // as received, for the record
+  std::vector<bus::CommandMsg> answer(s.drones.size());  // this tick's commands as received (also for the record)
   int rc = kNodeOk;
   Edge edge(s);
   bool agent_missing = false;  // some tick went on without an agent's command
@@ -160,7 +159,6 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
         auto it = index.find(m.id);
         if (it == index.end() || have[it->second]) continue;
         have[it->second] = true;
-        cmd[it->second] = to_command(m);
         answer[it->second] = m;
         last_heard[it->second] = now;
         if (!lost[it->second]) ++count;
@@ -191,7 +189,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const NodeOptions& o,
     for (std::size_t i : flying) {
       if (have[i]) {
         missing_since[i] = -1.0;
-        last[i] = sim::limited(s, cmd[i]);
+        last[i] = sim::limited(s, to_command(answer[i]));
       } else {  // policy: hold the last command for faults.command_hold_s of sim time, then motors off
         if (!lost[i]) lose(i, k, t, "timeout", Clock::now());
         if (missing_since[i] < 0) missing_since[i] = t;
