@@ -116,7 +116,7 @@ EOF
   } > "$name.permissions.xml"
 }
 
-permissions plant swarmsim_swarm_state swarmsim_tick_record swarmsim_clock swarmsim_status
+permissions plant swarmsim_swarm_state swarmsim_tick_record swarmsim_status
 permissions orchestrator swarmsim_run_control swarmsim_clock swarmsim_status
 for ((k = 1; k <= n; k++)); do
   permissions "agent-$k" swarmsim_error_state swarmsim_command swarmsim_status
