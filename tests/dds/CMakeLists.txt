@@ -1,4 +1,7 @@
 swarmsim_add_test(test_dds_nodes SOURCES test_nodes_memory.cpp LIBS swarmsim_dds swarmsim_scenario LABELS dds)
+# The nodes' edge checks, pure (no DDS): orchestrator/dds/src/edge.hpp is private to swarmsim_dds.
+swarmsim_add_test(test_dds_edge SOURCES test_edge.cpp LIBS swarmsim_dds swarmsim_scenario LABELS unit)
+target_include_directories(test_dds_edge PRIVATE ${PROJECT_SOURCE_DIR}/orchestrator/dds/src)
 
 # Process-level tests: `swarm run --backend dds` with real swarm-plant / swarm-agent processes.
 # Each run has its own DDS domain (dds_test_support.hpp lists them) and a fresh temp directory.
