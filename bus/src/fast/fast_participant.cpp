@@ -297,9 +297,11 @@ class Core {
   explicit Core(const BusConfig& c) : config_(c) {
     if (c.network == Network::loopback) index_ = ParticipantIds::acquire(c);
     auto* factory = dds::DomainParticipantFactory::get_instance();
-    participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_),
-                                               c.security.enabled() ? &writer_partitions_ : nullptr,
-                                               dds::StatusMask::none());
+    auto create = [&] {
+      return factory->create_participant(c.domain_id, participant_qos(c, index_),
+                                         c.security.enabled() ? &writer_partitions_ : nullptr, dds::StatusMask::none());
+    };
+    participant_ = create();
     // TCP: if something else took the listening port since the probe, Fast DDS logs it and creates a participant
     // nobody can reach (the port is still bindable by us then); try the next free index.
     while (participant_ && c.fast_transport == FastTransport::tcp &&
@@ -308,9 +310,7 @@ class Core {
       participant_ = nullptr;
       ParticipantIds::release(c, index_);
       index_ = ParticipantIds::acquire(c, index_ + 1);
-      participant_ = factory->create_participant(c.domain_id, participant_qos(c, index_),
-                                                 c.security.enabled() ? &writer_partitions_ : nullptr,
-                                                 dds::StatusMask::none());
+      participant_ = create();
     }
     if (!participant_) fail("DomainParticipantFactory::create_participant", c);  // index kept: Fast DDS keeps it too
     try {

@@ -191,14 +191,14 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     auto it = std::find_if(v.begin(), v.end(), [&](const auto& m) { return m.id == id; });
     return it == v.end() ? nullptr : &*it;
   };
-  // What tick k's record still lacks: "" if it is complete.
+  // What tick k's record still lacks: "" (no allocation) if it is complete.
   auto missing_of = [&](const bus::TickRecordMsg* r, std::int64_t k) {
     std::string missing;
     for (std::size_t i = 0; i < N; ++i) {
       if (s.drones[i].kind != DroneKind::flying) continue;
-      const std::string d = std::to_string(s.drones[i].id);
-      if (!r || !find(r->drones, s.drones[i].id)) missing += " state " + d;
-      if (agent_in(i, k) && (!r || !find(r->commands, s.drones[i].id))) missing += " command " + d;
+      const DroneId id = s.drones[i].id;
+      if (!r || !find(r->drones, id)) missing += " state " + std::to_string(id);
+      if (agent_in(i, k) && (!r || !find(r->commands, id))) missing += " command " + std::to_string(id);
     }
     return missing;
   };
