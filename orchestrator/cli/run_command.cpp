@@ -55,6 +55,10 @@ dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
 }
 
 int run(const RunArgs& a) {
+  if (a.backend != "dds" && !a.secure_dir.empty()) {
+    std::cerr << "swarm run: --secure: needs --backend dds (inproc has no DDS)\n";
+    return kExitUsage;
+  }
   if (a.backend == "dds") {
     try {
       dds::validate_launch(launch_options(a, ""));
@@ -88,7 +92,6 @@ int run(const RunArgs& a) {
     if (a.backend == "dds") {
       out = dds::run_dds(s, launch_options(a, run_id), g_stop);
     } else {
-      if (!a.secure_dir.empty()) throw std::runtime_error("--secure: needs --backend dds (inproc has no DDS)");
       sim::InprocOptions opt;
       opt.record_trajectories = !a.no_trajectories;
       opt.stop = &g_stop;

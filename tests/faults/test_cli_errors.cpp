@@ -67,6 +67,8 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
       {"run: --out exists", {kSwarm, "run", F, "--out", existing.string()}, kUsage, existing.string()},
       {"run: --out under a file", {kSwarm, "run", F, "--out", under_file}, kUsage, under_file},
       {"run: --out not creatable", {kSwarm, "run", F, "--out", under_proc}, kUsage, under_proc},
+      {"run: --secure without dds", {kSwarm, "run", F, "--secure", existing.string(), "--out", out}, kUsage,
+       "--secure"},
       {"check: unknown flag", {kSwarm, "check", "--bogus", F}, kUsage, "--bogus"},
       {"check: no FILE", {kSwarm, "check"}, kUsage, "FILE"},
       {"check: missing file", {kSwarm, "check", missing}, kInvalidScenario, missing},

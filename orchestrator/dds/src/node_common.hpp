@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -90,7 +91,7 @@ inline std::string agent_lost_message(const Scenario& s, DroneId id, std::int64_
 }
 
 // A Status message as an event: "agent_lost id=2 t=1.5 policy=x" -> {"event": "agent_lost", "id": 2,
-// "t": 1.5, "policy": "x", "message": the text}; numbers become numbers.
+// "t": 1.5, "policy": "x", "message": the text}; finite numbers become numbers.
 inline nlohmann::json parse_event(const std::string& text) {
   nlohmann::json j = nlohmann::json::object();
   std::size_t pos = 0;
@@ -104,7 +105,7 @@ inline nlohmann::json parse_event(const std::string& text) {
       const std::string v = word.substr(eq + 1);
       char* stop = nullptr;
       const double d = std::strtod(v.c_str(), &stop);
-      if (!v.empty() && stop && *stop == '\0')
+      if (!v.empty() && stop && *stop == '\0' && std::isfinite(d))  // "nan" stays text: JSON has no NaN
         j[word.substr(0, eq)] = d;
       else
         j[word.substr(0, eq)] = v;
