@@ -24,17 +24,16 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Dependencies point down this list (docs/ARCHITECTURE.md); nothing links orchestrator/.
 add_subdirectory(core)
-add_subdirectory(plant)
-add_subdirectory(agent)
 add_subdirectory(netem)
+add_subdirectory(scenario)
+add_subdirectory(idl)   # the DDS wire contract
+add_subdirectory(bus)   # the only code that includes a DDS vendor header
+add_subdirectory(node)
+add_subdirectory(agent)
+add_subdirectory(plant)
 add_subdirectory(orchestrator)
-# DDS wire contract and bus layer (the only code that includes a vendor header).
-foreach(dir idl bus)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
 
 if(SWARMSIM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

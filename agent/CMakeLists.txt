@@ -1,4 +1,4 @@
-# Controller library (pure: the thesis law, SO(3) maths). Eigen only: no DDS, no I/O, no clock.
+# The law (pure: the thesis's (3.81), (3.110)-(3.132), SO(3) maths). Eigen only: no DDS, no I/O, no clock.
 add_library(swarmsim_agent
   src/thrust_direction.cpp
   src/reference.cpp
@@ -9,7 +9,17 @@ add_library(swarmsim_agent
 target_include_directories(swarmsim_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_agent PUBLIC swarmsim_core)
 
-# swarm-agent: the thin process shell around the agent node (dds backend).
+# The agent's step (pure): its inbox of seeded incoming links and the law, one tick.
+add_library(swarmsim_agent_step src/inbox.cpp src/agent_step.cpp)
+target_include_directories(swarmsim_agent_step PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarmsim_agent_step PUBLIC swarmsim_agent swarmsim_netem swarmsim_scenario nlohmann_json::nlohmann_json)
+
+# The agent process's loops (lockstep, real time) on the bus.
+add_library(swarmsim_agent_node src/agent_node.cpp src/agent_realtime.cpp)
+target_include_directories(swarmsim_agent_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarmsim_agent_node PUBLIC swarmsim_node PRIVATE swarmsim_agent_step)
+
+# swarm-agent: the thin process shell.
 add_executable(swarm_agent swarm_agent_main.cpp)
 set_target_properties(swarm_agent PROPERTIES OUTPUT_NAME swarm-agent)
-target_link_libraries(swarm_agent PRIVATE swarmsim_dds_cli)
+target_link_libraries(swarm_agent PRIVATE swarmsim_agent_node swarmsim_node)

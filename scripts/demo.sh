@@ -3,7 +3,7 @@
 # and print its metrics.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
-"$top/scripts/build.sh"
+"$top/scripts/build.sh" swarm swarm_plant swarm_agent
 backend="${1:-inproc}"
 "$top/build/orchestrator/swarm" run --backend "$backend" --results-root "$top/results" \
   "$top/scenarios/thesis/crossing-k5-0.5.yaml"

@@ -16,8 +16,8 @@ function(swarmsim_add_test name)
   endif()
 endfunction()
 
-foreach(component core plant agent netem scenario sim bus dds sweep scripts processes faults security)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
+# One folder per component (netem/ .. orchestrator/), then the suites that run the executables (dds, faults,
+# security, scripts).
+foreach(component netem scenario agent plant bus node orchestrator dds faults security scripts)
+  add_subdirectory(${component})
 endforeach()

@@ -71,14 +71,7 @@ Controller::Controller(const ControllerConfig& cfg) : cfg_(cfg), J_(cfg.body.J()
 }
 
 ErrorState Controller::error_state(const DroneState& x, double t) const {
-  const Mat3 R_f = cfg_.formation.R_f(t);
-  const Vec3 rho_r = cfg_.formation.rho_f_W + R_f * cfg_.p_r_F;
-  const Vec3 v_r_F = skew(cfg_.formation.omega_f_F) * cfg_.p_r_F;
-  ErrorState e;
-  e.id = cfg_.id;
-  e.p_e_F = R_f.transpose() * (rho_r - x.rho_W);  // (3.81a)
-  e.v_e_F = v_r_F - R_f.transpose() * x.v_W;       // (3.81b)
-  return e;
+  return error_state_of(cfg_.formation, cfg_.id, cfg_.p_r_F, x, t);  // (3.81)
 }
 
 Controller::Desired Controller::desired(const DroneState& x, std::span<const NeighbourView> nbrs,

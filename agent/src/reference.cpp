@@ -5,11 +5,6 @@
 
 namespace swarmsim::agent {
 
-Mat3 Formation::R_f(double t) const {
-  if (omega_f_F.isZero(0.0)) return R_f0;  // the shipped scenarios: F fixed
-  return R_f0 * exp_so3(omega_f_F * t);
-}
-
 Reference reference_at(const Formation& F, const Vec3& p_r_F, double mass_kg, double t) {
   Reference r;
   r.R_f = F.R_f(t);

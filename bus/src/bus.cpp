@@ -54,6 +54,28 @@ const char* to_string(ProcessState s) {
   return "?";
 }
 
+const char* to_string(EventKind k) {
+  switch (k) {
+    case EventKind::none: return "none";
+    case EventKind::agent_lost: return "agent_lost";
+    case EventKind::agent_back: return "agent_back";
+    case EventKind::neighbour_lost: return "neighbour_lost";
+    case EventKind::neighbour_back: return "neighbour_back";
+    case EventKind::plant_lost: return "plant_lost";
+  }
+  return "?";
+}
+
+const char* to_string(Detection d) {
+  switch (d) {
+    case Detection::none: return "none";
+    case Detection::deadline: return "deadline";
+    case Detection::timeout: return "timeout";
+    case Detection::liveliness: return "liveliness";
+  }
+  return "?";
+}
+
 bool vendor_available(Vendor v) {
   switch (v) {
     case Vendor::memory: return true;

@@ -3,16 +3,12 @@
 // registers the subcommand and its callback; swarm_main.cpp calls them all.
 #include <CLI/CLI.hpp>
 
+#include "swarmsim/core/exit_codes.hpp"
+
 namespace swarmsim::cli {
 
-// Exit codes shared by the subcommands. A callback fails by throwing CLI::RuntimeError(code),
+// Exit codes: the table of core/exit_codes.hpp. A callback fails by throwing CLI::RuntimeError(code),
 // which CLI::App::exit() turns into the process exit code without printing anything more.
-inline constexpr int kExitRunFailed = 1;        // the run failed (I/O, the plant died: what was recorded is written, marked failed)
-inline constexpr int kExitInvalidScenario = 2;  // a scenario file failed to load or validate
-inline constexpr int kExitUsage = 3;            // bad arguments the parser could not catch (e.g. --out exists)
-inline constexpr int kExitCollision = 4;        // --fail-on-collision and a pair came closer than 2 r
-inline constexpr int kExitAgentLost = 5;        // dds: an agent was lost mid-run; the others flew on, results written
-inline constexpr int kExitInterrupted = 130;    // SIGINT/SIGTERM: nothing was written
 
 // `swarm check FILE...`: load and validate scenario files without running them.
 void add_check_command(CLI::App& app);

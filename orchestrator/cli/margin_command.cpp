@@ -113,7 +113,7 @@ int margin_command(const MarginArgs& a) {
     return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "swarm margin: " << e.what() << "\n";
-    return kExitRunFailed;
+    return kExitFailed;
   }
   std::cout << "margin of " << base.name << " in " << o.key << " over [" << sweep::number_text(o.lo) << ", "
             << sweep::number_text(o.hi) << "], tol " << sweep::number_text(o.tol) << ", " << o.probes

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "out_dir.hpp"
 #include "stop_signal.hpp"
+#include "swarmsim/dds/collector.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/inproc.hpp"
@@ -116,17 +117,20 @@ int run(const RunArgs& a) {
     } catch (const std::exception& w) {
       std::cerr << "swarm run: " << e.what() << "; and writing what was recorded failed: " << w.what() << "\n";
     }
-    return kExitRunFailed;
+    return kExitFailed;
+  } catch (const dds::DiscoveryTimeout& e) {
+    std::cerr << "swarm run: " << e.what() << "\n";
+    return kExitDiscoveryTimeout;
   } catch (const std::exception& e) {
     std::cerr << "swarm run: " << e.what() << "\n";
-    return kExitRunFailed;
+    return kExitFailed;
   }
   if (!a.quiet) std::cout << sim::format_summary(out.metrics) << "results: " << dir.string() << "\n";
   if (a.fail_on_collision && !out.metrics["collisions"].empty()) return kExitCollision;
   if (out.metrics["run_status"] == "agent_lost") {
     for (const auto& ev : out.metrics["events"])
       if (ev.value("event", "") == "agent_lost") std::cerr << "swarm run: " << ev.value("message", "") << "\n";
-    return kExitAgentLost;
+    return kExitPeerLost;
   }
   return 0;
 }

@@ -38,10 +38,10 @@ int main(int argc, char** argv) {
     return e.get_exit_code();  // a subcommand failed and said why
   } catch (const CLI::ParseError& e) {
     std::cerr << usage_error_line(app, e) << "\n";
-    return swarmsim::cli::kExitUsage;
+    return swarmsim::kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "swarm: " << e.what() << "\n";
-    return swarmsim::cli::kExitRunFailed;
+    return swarmsim::kExitFailed;
   }
   return 0;
 }

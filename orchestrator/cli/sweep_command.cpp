@@ -158,7 +158,7 @@ int sweep_command(const SweepArgs& a) {
     if (!csv) throw std::runtime_error("cannot write " + (dir / "sweep.csv").string());
   } catch (const std::exception& e) {
     std::cerr << "swarm sweep: " << e.what() << "\n";
-    return kExitRunFailed;
+    return kExitFailed;
   }
 
   const std::atomic<bool>& g_stop = install_stop_signal();
@@ -183,7 +183,7 @@ int sweep_command(const SweepArgs& a) {
     write_file(dir / "summary.csv", sweep::summary_csv(plan, results));
   } catch (const std::exception& e) {
     std::cerr << "\nswarm sweep: " << e.what() << "\n";
-    return kExitRunFailed;
+    return kExitFailed;
   }
   if (!complete) {
     progress.interrupted();

@@ -10,4 +10,4 @@ add_library(swarmsim_sweep
   src/margin.cpp
 )
 target_include_directories(swarmsim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarmsim_sweep PUBLIC swarmsim_sim swarmsim_scenario swarmsim_netem nlohmann_json::nlohmann_json)
+target_link_libraries(swarmsim_sweep PUBLIC swarmsim_results swarmsim_scenario swarmsim_netem nlohmann_json::nlohmann_json PRIVATE swarmsim_inproc)

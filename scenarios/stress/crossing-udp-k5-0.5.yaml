@@ -7,7 +7,7 @@ control_rate: 200         # [Hz] thesis control and sample rate
 plant_rate: 1000          # [Hz] RK4 substeps, 5 per control tick
 collision_radius: 0.09    # [m] Parrot Mambo body about 0.18 x 0.18 m (thesis 4.1)
 seed: 1                   # run seeds of `swarm sweep --seeds N` are 1..N
-feedforward: agent        # derivatives from what the agent has (DESIGN.md 1, last erratum)
+feedforward: agent        # derivatives from what the agent has (docs/THESIS_NOTES.md, "The feedforward")
 formation:
   rho_f: [0, 0, -1.5]     # [m] W: "1.5 meters above the origin", rho_f = [0 0 1.5] (§4.3)
   attitude_rpy: [0, 0, 0] # [rad] R_f = I
@@ -23,7 +23,7 @@ drones:
   # p_1,r = -p_2,r = [-0.5 0 0] in F. Starts rho_1(t0) = -rho_2(t0) = [0.1375 -.010] with the
   # small y disturbance of the simulation; the thesis's vector lost its z, which is 0 (on the
   # ground): then d_12(0) = 2 sqrt(0.1375^2 + 0.01^2) = 0.2757 m, the thesis's min(d_12) for
-  # k5 = 0.5 (DESIGN.md errata).
+  # k5 = 0.5 (docs/THESIS_NOTES.md, errata).
   - id: 1
     kind: flying
     reference: [-0.5, 0, 0]   # [m] F: 0.5 m along -x at 1.5 m altitude

@@ -16,7 +16,7 @@ control_rate: 200         # [Hz] thesis control rate
 plant_rate: 1000          # [Hz] RK4 substeps, 5 per control tick
 collision_radius: 0.09    # [m] Parrot Mambo body about 0.18 x 0.18 m (thesis 4.1)
 seed: 1                   # no random element here (ideal links); kept explicit
-feedforward: agent        # derivatives from what the agent has (DESIGN.md 1, last erratum)
+feedforward: agent        # derivatives from what the agent has (docs/THESIS_NOTES.md, "The feedforward")
 formation:
   rho_f: [0, 0, -1.5]     # [m] W: formation centre 1.5 m above the origin, as in §4.3
   attitude_rpy: [0, 0, 0] # [rad] R_f = I

@@ -18,7 +18,7 @@ namespace swarmsim::bus::test {
 
 using namespace std::chrono_literals;
 
-inline constexpr auto kDiscoveryTimeout = 10s;  // DESIGN 5: N = 2 discovers in 10-25 ms; generous under load
+inline constexpr auto kDiscoveryTimeout = 10s;  // N = 2 discovers in 10-25 ms here (docs/DDS.md); generous under load
 inline constexpr auto kDeliveryTimeout = 5s;
 
 inline BusConfig config_for(Vendor v, int domain_id, const std::string& test_name, int max_participants = 4,
@@ -85,9 +85,12 @@ inline CommandMsg sample_command(int i) {
 }
 // A tick record of `drones` states and `commands` commands (each 0 up to kMaxSwarmDrones).
 inline TickRecordMsg sample_tick_record(int i, std::size_t drones, std::size_t commands) {
-  TickRecordMsg m{.tick = 223456789012 + i, .t = awkward(i + 23), .drones = {}, .commands = {}};
+  TickRecordMsg m{.tick = 223456789012 + i, .t = awkward(i + 23), .drones = {}, .commands = {}, .applied = {}};
   for (std::size_t d = 0; d < drones; ++d) m.drones.push_back(sample_drone_state(i + static_cast<int>(d)));
   for (std::size_t c = 0; c < commands; ++c) m.commands.push_back(sample_command(i + static_cast<int>(c)));
+  for (std::size_t d = 0; d < drones; ++d)
+    m.applied.push_back({.id = 7 + static_cast<std::int32_t>(d), .f = awkward(i + 31 + static_cast<int>(d)),
+                         .tau = {awkward(i + 32), -awkward(i + 33), awkward(i + 34)}});
   return m;
 }
 inline ClockMsg sample_clock(int i) { return {.tick = std::numeric_limits<std::int64_t>::min() + i, .t = awkward(i + 8)}; }
@@ -99,7 +102,13 @@ inline RunControlMsg sample_run_control(int i) {
 inline StatusMsg sample_status(int i) {
   return {.kind = ProcessKind::orchestrator, .id = 5 + i, .run_id = "r" + std::to_string(i), .pid = 99999 + i,
           .vendor = Vendor::cyclone, .participant_guid = std::string(32, 'a'), .state = ProcessState::failed,
-          .message = std::string(200, 'x') + "\n\t\x01" + std::to_string(i), .tick = -1 - i,
+          .message = std::string(200, 'x') + "\n\t\x01" + std::to_string(i),
+          .event = {.kind = EventKind::plant_lost, .drone = 3 + i, .tick = (std::int64_t{1} << 40) + i, .t = awkward(i + 40),
+                    .detected_by = Detection::liveliness, .silent_s = awkward(i + 41), .writers_not_alive = 2 + i},
+          .report = {.rejected = {1, 2, 3, 4, std::numeric_limits<std::uint64_t>::max()}, .ticks = -5 - i,
+                     .skipped = 6 + i, .late = 7, .command_misses = 8, .late_wakeups = 9,
+                     .age_us = {awkward(i + 42), awkward(i + 43), awkward(i + 44)}},
+          .tick = -1 - i,
           .samples_sent = std::uint64_t{1} << 63, .samples_received = 17 + static_cast<std::uint64_t>(i),
           .deadline_misses = 0, .stamp_wall_ns = 9 + i};
 }
@@ -130,6 +139,11 @@ inline bool same_bits(const TickRecordMsg& a, const TickRecordMsg& b) {
     if (!same_bits(a.drones[d], b.drones[d])) return false;
   for (std::size_t c = 0; c < a.commands.size(); ++c)
     if (!same_bits(a.commands[c], b.commands[c])) return false;
+  if (a.applied.size() != b.applied.size()) return false;
+  for (std::size_t d = 0; d < a.applied.size(); ++d)
+    if (a.applied[d].id != b.applied[d].id || !same_bits(a.applied[d].f, b.applied[d].f) ||
+        !same_bits(a.applied[d].tau, b.applied[d].tau))
+      return false;
   return true;
 }
 inline bool same_bits(const ClockMsg& a, const ClockMsg& b) { return a.tick == b.tick && same_bits(a.t, b.t); }
@@ -138,7 +152,11 @@ inline bool same_bits(const RunControlMsg& a, const RunControlMsg& b) {
          same_bits(a.duration_s, b.duration_s) && a.n_drones == b.n_drones && a.seed == b.seed;
 }
 inline bool same_bits(const StatusMsg& a, const StatusMsg& b) {
-  return a == b;  // no doubles
+  StatusMsg a0 = a, b0 = b;  // the doubles bit for bit, the rest with ==
+  a0.event.t = a0.event.silent_s = b0.event.t = b0.event.silent_s = 0;
+  a0.report.age_us = b0.report.age_us = {};
+  return a0 == b0 && same_bits(a.event.t, b.event.t) && same_bits(a.event.silent_s, b.event.silent_s) &&
+         same_bits(a.report.age_us, b.report.age_us);
 }
 
 // Takes until at least n samples arrived or the timeout passed.

@@ -1,7 +1,6 @@
-swarmsim_add_test(test_dds_nodes SOURCES test_nodes_memory.cpp LIBS swarmsim_dds swarmsim_scenario LABELS dds)
-# The nodes' edge checks, pure (no DDS): orchestrator/dds/src/edge.hpp is private to swarmsim_dds.
-swarmsim_add_test(test_dds_edge SOURCES test_edge.cpp LIBS swarmsim_dds swarmsim_scenario LABELS unit)
-target_include_directories(test_dds_edge PRIVATE ${PROJECT_SOURCE_DIR}/orchestrator/dds/src)
+# The dds backend: the plant, agent and orchestrator loops as threads over the memory bus, then as processes.
+swarmsim_add_test(test_dds_nodes SOURCES test_nodes_memory.cpp
+                  LIBS swarmsim_dds swarmsim_plant_node swarmsim_agent_node swarmsim_inproc LABELS dds)
 
 # Process-level tests: `swarm run --backend dds` with real swarm-plant / swarm-agent processes.
 # Each run has its own DDS domain (dds_test_support.hpp lists them) and a fresh temp directory.
@@ -27,3 +26,16 @@ target_compile_definitions(test_dds_netns PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT
 add_dependencies(test_dds_netns swarm swarm_plant swarm_agent)
 add_test(NAME test_dds_netns COMMAND test_dds_netns)
 set_tests_properties(test_dds_netns PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Property: random valid scenarios (scenario_generator.hpp), lockstep over the memory bus equals inproc
+# byte for byte; test_distributed_equals_inproc_processes runs a few of them as real processes over
+# Cyclone, Fast DDS and mixed vendors (domains 90..98).
+swarmsim_add_test(test_distributed_equals_inproc SOURCES test_distributed_equals_inproc.cpp
+                  LIBS swarmsim_dds swarmsim_plant_node swarmsim_agent_node swarmsim_inproc nlohmann_json::nlohmann_json
+                  LABELS dds)
+target_include_directories(test_distributed_equals_inproc PRIVATE ${PROJECT_SOURCE_DIR}/tests/faults)  # pcg32.hpp
+target_compile_definitions(test_distributed_equals_inproc PRIVATE ${SWARMSIM_DDS_EXES})
+add_dependencies(test_distributed_equals_inproc swarm swarm_plant swarm_agent)
+set_tests_properties(test_distributed_equals_inproc PROPERTIES TIMEOUT 300)
+add_test(NAME test_distributed_equals_inproc_processes COMMAND test_distributed_equals_inproc "[processes]")
+set_tests_properties(test_distributed_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)

@@ -1,5 +1,5 @@
 // A hostile participant for test_dds_faults: joins a run's domain and partition and, every 5 ms until
-// killed, writes on every topic samples the nodes' edge must reject (orchestrator/dds/src/edge.hpp):
+// killed, writes on every topic samples the nodes' edge must reject (node/include/swarmsim/node/edge.hpp):
 // NaN and inf, ids no drone has, absurd magnitudes, stale (replayed) and future ticks.
 //   rogue_writer VENDOR DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS
 #include <chrono>
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     }
     state_w->write(s);
     TickRecordMsg r{.tick = 1, .t = 0, .drones = {DroneStateMsg{.id = 1}, DroneStateMsg{.id = 2}},
-                    .commands = {CommandMsg{.id = 1, .tick = 1}}};
+                    .commands = {CommandMsg{.id = 1, .tick = 1}}, .applied = {ActuationMsg{.id = 1}}};
     switch (n % 4) {
       case 0: r.tick = r.commands[0].tick = far; break;          // future
       case 1: r.tick = r.commands[0].tick = 0; break;            // stale (a replay of tick 0)
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     else
       clock_w->write(ClockMsg{.tick = 1, .t = nan});  // non_finite
     StatusMsg st{.kind = ProcessKind::agent, .id = 99, .run_id = run_id, .pid = 1, .vendor = c.vendor,
-                 .participant_guid = p->guid(), .state = ProcessState::failed, .message = "rogue", .tick = 0,
+                 .participant_guid = p->guid(), .state = ProcessState::failed, .message = "rogue", .event = {}, .report = {}, .tick = 0,
                  .samples_sent = 0, .samples_received = 0, .deadline_misses = 0, .stamp_wall_ns = 0};
     status_w->write(st);                                  // no such process in the run
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -1,5 +1,5 @@
 // `swarm run --backend dds` (real processes over Fast DDS, Cyclone DDS, or both) writes the same
-// trajectories.csv and links.json as `swarm run --backend inproc`, byte for byte (DESIGN 3: a
+// trajectories.csv and links.json as `swarm run --backend inproc`, byte for byte (docs/ARCHITECTURE.md: a
 // lockstep run is deterministic and equals inproc to the bit). Domains 100..108.
 #include <catch2/catch.hpp>
 

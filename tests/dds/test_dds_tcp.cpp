@@ -1,5 +1,5 @@
 // `swarm run --backend dds --vendor fast --fast-transport tcp`: every process on Fast DDS's TCPv4
-// transport. A lockstep run writes the same trajectories.csv as inproc, byte for byte (DESIGN 3), and
+// transport. A lockstep run writes the same trajectories.csv as inproc, byte for byte (docs/ARCHITECTURE.md), and
 // the combinations TCP cannot serve (a Cyclone process, another network) are refused before anything
 // starts, with one line naming the option and exit code 3 (usage). Domains 125..126.
 #include <catch2/catch.hpp>

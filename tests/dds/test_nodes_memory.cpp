@@ -3,7 +3,11 @@
 
 #include <thread>
 
-#include "swarmsim/dds/nodes.hpp"
+#include "swarmsim/agent/agent_node.hpp"
+#include "swarmsim/core/exit_codes.hpp"
+#include "swarmsim/dds/collector.hpp"
+#include "swarmsim/plant/plant_node.hpp"
+#include "swarmsim/sim/inproc.hpp"
 #include "swarmsim/scenario/load.hpp"
 
 using namespace swarmsim;
@@ -19,8 +23,8 @@ sim::RunOutput run_threads(const Scenario& s, const std::string& partition) {
   cfg.vendor = bus::Vendor::memory;
   cfg.domain_id = 150;
   cfg.partition = partition;
-  cfg.max_participants = dds::bus_capacity(s);
-  dds::NodeOptions opt;
+  cfg.max_participants = node::bus_capacity(s);
+  node::NodeOptions opt;
   opt.run_id = partition;
   opt.discovery_timeout = std::chrono::seconds(20);
   std::atomic<bool> stop{false};
@@ -30,12 +34,12 @@ sim::RunOutput run_threads(const Scenario& s, const std::string& partition) {
   std::vector<std::unique_ptr<bus::Participant>> agents;
   for (const DroneSpec& d : s.drones)
     if (d.kind == DroneKind::flying) agents.push_back(bus::make_participant(cfg));
-  threads.emplace_back([&] { rc[0] = dds::run_plant_node(s, *plant_p, opt, stop); });
+  threads.emplace_back([&] { rc[0] = plant::run_plant_node(s, *plant_p, opt, stop); });
   std::size_t a = 0;
   for (const DroneSpec& d : s.drones) {
     if (d.kind != DroneKind::flying) continue;
     bus::Participant* p = agents[a].get();
-    threads.emplace_back([&, p, id = d.id, slot = a + 1] { rc[slot] = dds::run_agent_node(s, id, *p, opt, stop); });
+    threads.emplace_back([&, p, id = d.id, slot = a + 1] { rc[slot] = agent::run_agent_node(s, id, *p, opt, stop); });
     ++a;
   }
   auto coll_p = bus::make_participant(cfg);
@@ -50,7 +54,7 @@ sim::RunOutput run_threads(const Scenario& s, const std::string& partition) {
     throw;
   }
   for (auto& t : threads) t.join();
-  for (std::size_t i = 0; i < a + 1; ++i) CHECK(rc[i] == dds::kNodeOk);
+  for (std::size_t i = 0; i < a + 1; ++i) CHECK(rc[i] == kExitOk);
   return out;
 }
 

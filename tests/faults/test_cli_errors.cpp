@@ -1,8 +1,9 @@
 // Every command line's errors: unknown flags, missing or bad values, missing files, unwritable
 // output directories, a drone id not in the scenario. Each gives exactly one line on stderr that
 // names the culprit, nothing on stdout, no output directory, and the exit code of
-// orchestrator/cli/commands.hpp: 3 usage, 2 invalid scenario (a missing file included).
-// Nodes are given domain 57 and a 2 s discovery timeout; none of these cases reaches discovery.
+// core/exit_codes.hpp: 3 usage, 2 invalid scenario (a missing file included), 6 discovery timeout.
+// Nodes are given domain 57 and a 2 s discovery timeout; none of these cases reaches discovery, except
+// the lone nodes (domains 55 and 56), which must time out.
 #include <catch2/catch.hpp>
 
 #include <iostream>
@@ -13,8 +14,9 @@ using namespace swarmsim::dds::test;
 
 namespace {
 
-constexpr int kInvalidScenario = 2;  // orchestrator/cli/commands.hpp
+constexpr int kInvalidScenario = 2;  // core/exit_codes.hpp
 constexpr int kUsage = 3;
+constexpr int kDiscoveryTimeout = 6;  // core/exit_codes.hpp
 
 struct Case {
   std::string what;
@@ -23,9 +25,10 @@ struct Case {
   std::string names;  // text the error line must contain
 };
 
-std::vector<std::string> node_args(const std::string& scenario, const std::string& domain = "57") {
+std::vector<std::string> node_args(const std::string& scenario, const std::string& domain = "57",
+                                   const std::string& discovery_timeout = "2") {
   return {"--scenario", scenario, "--domain", domain, "--partition", "faults", "--run-id", "faults-cli",
-          "--discovery-timeout", "2"};
+          "--discovery-timeout", discovery_timeout};
 }
 
 std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -125,4 +128,27 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
   CHECK(left == std::vector<std::string>{"a-file", "bad.yaml", "case.err", "case.out", "existing"});
   std::cout << "cli errors: " << passed << " of " << cases.size()
             << " bad command lines gave one line naming the culprit, the documented exit code, nothing written\n";
+}
+
+TEST_CASE("a node alone: its discovery times out with exit code 6 and one line saying what it missed",
+          "[faults][cli]") {
+  TempDir dir("lone");
+  const std::string F = thesis_scenario("crossing-k5-0.5");
+  const std::vector<Case> cases{
+      {"plant alone (domain 55)", cat({kPlant}, node_args(F, "55", "1")), kDiscoveryTimeout,
+       "swarm-plant: discovery timed out: SwarmState writer matched 0 of 2"},
+      {"agent alone (domain 56)", cat({kAgent, "--id", "1"}, node_args(F, "56", "1")), kDiscoveryTimeout,
+       "swarm-agent 1: discovery timed out: SwarmState reader matched 0 of 1"},
+  };
+  for (const Case& c : cases) {
+    const fs::path o = dir / "case.out", e = dir / "case.err";
+    Process p(c.argv, Process::Options{o, e, {}, false});
+    const int rc = p.finish(30s);
+    const std::string err = read_file(e);
+    INFO(c.what << "\nstderr: " << err);
+    CHECK(rc == c.code);
+    CHECK(read_file(o).empty());
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK(err.find(c.names) != std::string::npos);
+  }
 }

@@ -1,5 +1,5 @@
-# Dynamics library (3.76): invariants, an independent model, ground contact, saturation.
-swarmsim_add_test(plant_dynamics_test
-  SOURCES rigid_body_test.cpp ground_test.cpp
+# The dynamics (3.76): invariants, an independent model, ground contact, saturation.
+swarmsim_add_test(test_plant_dynamics
+  SOURCES test_rigid_body.cpp test_ground.cpp
   LIBS swarmsim_plant
   LABELS unit)

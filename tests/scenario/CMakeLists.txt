@@ -1,11 +1,12 @@
-# Scenario format: strict loading, validation errors, round trip, shipped files, `swarm check`.
-swarmsim_add_test(scenario_tests
-  SOURCES scenario_errors_test.cpp scenario_roundtrip_test.cpp scenario_shipped_test.cpp scenario_hostile_test.cpp
+# Scenario format: strict loading, validation errors, round trip, shipped files, the `links:` section, `swarm check`.
+swarmsim_add_test(test_scenario
+  SOURCES test_scenario_errors.cpp test_scenario_roundtrip.cpp test_scenario_shipped.cpp test_scenario_hostile.cpp
+          test_links_yaml.cpp
   LIBS swarmsim_scenario
   LABELS scenario)
 
-swarmsim_add_test(scenario_cli_tests
-  SOURCES scenario_cli_test.cpp
+swarmsim_add_test(test_scenario_cli
+  SOURCES test_scenario_cli.cpp
   LABELS scenario)
-target_compile_definitions(scenario_cli_tests PRIVATE SWARM_EXE="$<TARGET_FILE:swarm>")
-add_dependencies(scenario_cli_tests swarm)
+target_compile_definitions(test_scenario_cli PRIVATE SWARM_EXE="$<TARGET_FILE:swarm>")
+add_dependencies(test_scenario_cli swarm)

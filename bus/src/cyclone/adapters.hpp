@@ -84,6 +84,17 @@ inline bool from_wire(const swarm_Command& w, CommandMsg& m) {
   return true;
 }
 
+inline void to_wire(const ActuationMsg& m, swarm_Actuation& w) {
+  w.id = m.id;
+  w.f = m.f;
+  copy_in(m.tau, w.tau);
+}
+inline void from_wire(const swarm_Actuation& w, ActuationMsg& m) {
+  m.id = w.id;
+  m.f = w.f;
+  copy_out(w.tau, m.tau);
+}
+
 // An idlc sequence over the writer's scratch buffer (which must outlive the dds_write call), and back.
 template <class Seq, class W, class P>
 void to_sequence(const std::vector<P>& plain, Seq& seq, std::vector<W>& scratch) {
@@ -114,18 +125,21 @@ inline bool from_wire(const swarm_SwarmState& w, SwarmStateMsg& m) {
 struct TickRecordScratch {
   std::vector<swarm_DroneState> drones;
   std::vector<swarm_Command> commands;
+  std::vector<swarm_Actuation> applied;
 };
 inline void to_wire(const TickRecordMsg& m, swarm_TickRecord& w, TickRecordScratch& scratch) {
   w.tick = m.tick;
   w.t = m.t;
   to_sequence(m.drones, w.drones, scratch.drones);
   to_sequence(m.commands, w.commands, scratch.commands);
+  to_sequence(m.applied, w.applied, scratch.applied);
 }
 inline bool from_wire(const swarm_TickRecord& w, TickRecordMsg& m) {
   m.tick = w.tick;
   m.t = w.t;
   from_sequence(w.drones, m.drones);
   from_sequence(w.commands, m.commands);
+  from_sequence(w.applied, m.applied);
   return true;
 }
 
@@ -167,6 +181,20 @@ inline void to_wire(const StatusMsg& m, swarm_Status& w) {
   w.participant_guid = c_str(m.participant_guid);
   w.state = static_cast<swarm_ProcessState>(m.state);
   w.message = c_str(m.message);
+  w.peer_event.kind = static_cast<swarm_EventKind>(m.event.kind);
+  w.peer_event.drone = m.event.drone;
+  w.peer_event.tick = m.event.tick;
+  w.peer_event.t = m.event.t;
+  w.peer_event.detected_by = static_cast<swarm_Detection>(m.event.detected_by);
+  w.peer_event.silent_s = m.event.silent_s;
+  w.peer_event.writers_not_alive = m.event.writers_not_alive;
+  std::copy(m.report.rejected.begin(), m.report.rejected.end(), std::begin(w.report.rejected));
+  w.report.ticks = m.report.ticks;
+  w.report.skipped = m.report.skipped;
+  w.report.late = m.report.late;
+  w.report.command_misses = m.report.command_misses;
+  w.report.late_wakeups = m.report.late_wakeups;
+  copy_in(m.report.age_us, w.report.age_us);
   w.tick = m.tick;
   w.samples_sent = m.samples_sent;
   w.samples_received = m.samples_received;
@@ -179,6 +207,18 @@ inline bool from_wire(const swarm_Status& w, StatusMsg& m) {
   m.pid = w.pid;
   m.participant_guid = from_c(w.participant_guid);
   m.message = from_c(w.message);
+  m.event.drone = w.peer_event.drone;
+  m.event.tick = w.peer_event.tick;
+  m.event.t = w.peer_event.t;
+  m.event.silent_s = w.peer_event.silent_s;
+  m.event.writers_not_alive = w.peer_event.writers_not_alive;
+  std::copy(std::begin(w.report.rejected), std::end(w.report.rejected), m.report.rejected.begin());
+  m.report.ticks = w.report.ticks;
+  m.report.skipped = w.report.skipped;
+  m.report.late = w.report.late;
+  m.report.command_misses = w.report.command_misses;
+  m.report.late_wakeups = w.report.late_wakeups;
+  copy_out(w.report.age_us, m.report.age_us);
   m.tick = w.tick;
   m.samples_sent = w.samples_sent;
   m.samples_received = w.samples_received;
@@ -186,7 +226,9 @@ inline bool from_wire(const swarm_Status& w, StatusMsg& m) {
   m.stamp_wall_ns = w.stamp_wall_ns;
   return enum_from_wire(w.kind, ProcessKind::orchestrator, m.kind) &&
          enum_from_wire(w.vendor, Vendor::memory, m.vendor) &&
-         enum_from_wire(w.state, ProcessState::failed, m.state);
+         enum_from_wire(w.state, ProcessState::failed, m.state) &&
+         enum_from_wire(w.peer_event.kind, EventKind::plant_lost, m.event.kind) &&
+         enum_from_wire(w.peer_event.detected_by, Detection::liveliness, m.event.detected_by);
 }
 
 // What a writer keeps between writes for the wire form of T (only sequences need one).
@@ -204,5 +246,7 @@ static_assert(swarm_TIME_REALTIME == static_cast<int>(TimeMode::realtime));
 static_assert(swarm_PROCESS_ORCHESTRATOR == static_cast<int>(ProcessKind::orchestrator));
 static_assert(swarm_VENDOR_MEMORY == static_cast<int>(Vendor::memory));
 static_assert(swarm_STATE_FAILED == static_cast<int>(ProcessState::failed));
+static_assert(swarm_EVENT_PLANT_LOST == static_cast<int>(EventKind::plant_lost));
+static_assert(swarm_DETECTED_BY_LIVELINESS == static_cast<int>(Detection::liveliness));
 
 }  // namespace swarmsim::bus::detail::cyclone

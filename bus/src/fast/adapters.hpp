@@ -75,6 +75,17 @@ inline bool from_wire(const swarm::Command& w, CommandMsg& m) {
   return true;
 }
 
+inline void to_wire(const ActuationMsg& m, swarm::Actuation& w) {
+  w.id(m.id);
+  w.f(m.f);
+  w.tau(m.tau);
+}
+inline void from_wire(const swarm::Actuation& w, ActuationMsg& m) {
+  m.id = w.id();
+  m.f = w.f();
+  m.tau = w.tau();
+}
+
 // A fastddsgen sequence from plain structs, and back.
 template <class W, class P>
 void to_sequence(const std::vector<P>& plain, std::vector<W>& seq) {
@@ -104,12 +115,14 @@ inline void to_wire(const TickRecordMsg& m, swarm::TickRecord& w) {
   w.t(m.t);
   to_sequence(m.drones, w.drones());
   to_sequence(m.commands, w.commands());
+  to_sequence(m.applied, w.applied());
 }
 inline bool from_wire(const swarm::TickRecord& w, TickRecordMsg& m) {
   m.tick = w.tick();
   m.t = w.t();
   from_sequence(w.drones(), m.drones);
   from_sequence(w.commands(), m.commands);
+  from_sequence(w.applied(), m.applied);
   return true;
 }
 
@@ -151,6 +164,22 @@ inline void to_wire(const StatusMsg& m, swarm::Status& w) {
   w.participant_guid(m.participant_guid);
   w.state(static_cast<swarm::ProcessState>(m.state));
   w.message(m.message);
+  swarm::Event& e = w.peer_event();
+  e.kind(static_cast<swarm::EventKind>(m.event.kind));
+  e.drone(m.event.drone);
+  e.tick(m.event.tick);
+  e.t(m.event.t);
+  e.detected_by(static_cast<swarm::Detection>(m.event.detected_by));
+  e.silent_s(m.event.silent_s);
+  e.writers_not_alive(m.event.writers_not_alive);
+  swarm::NodeReport& r = w.report();
+  r.rejected(m.report.rejected);
+  r.ticks(m.report.ticks);
+  r.skipped(m.report.skipped);
+  r.late(m.report.late);
+  r.command_misses(m.report.command_misses);
+  r.late_wakeups(m.report.late_wakeups);
+  r.age_us(m.report.age_us);
   w.tick(m.tick);
   w.samples_sent(m.samples_sent);
   w.samples_received(m.samples_received);
@@ -163,6 +192,20 @@ inline bool from_wire(const swarm::Status& w, StatusMsg& m) {
   m.pid = w.pid();
   m.participant_guid = w.participant_guid();
   m.message = w.message();
+  const swarm::Event& e = w.peer_event();
+  m.event.drone = e.drone();
+  m.event.tick = e.tick();
+  m.event.t = e.t();
+  m.event.silent_s = e.silent_s();
+  m.event.writers_not_alive = e.writers_not_alive();
+  const swarm::NodeReport& r = w.report();
+  m.report.rejected = r.rejected();
+  m.report.ticks = r.ticks();
+  m.report.skipped = r.skipped();
+  m.report.late = r.late();
+  m.report.command_misses = r.command_misses();
+  m.report.late_wakeups = r.late_wakeups();
+  m.report.age_us = r.age_us();
   m.tick = w.tick();
   m.samples_sent = w.samples_sent();
   m.samples_received = w.samples_received();
@@ -170,7 +213,9 @@ inline bool from_wire(const swarm::Status& w, StatusMsg& m) {
   m.stamp_wall_ns = w.stamp_wall_ns();
   return enum_from_wire(w.kind(), ProcessKind::orchestrator, m.kind) &&
          enum_from_wire(w.vendor(), Vendor::memory, m.vendor) &&
-         enum_from_wire(w.state(), ProcessState::failed, m.state);
+         enum_from_wire(w.state(), ProcessState::failed, m.state) &&
+         enum_from_wire(e.kind(), EventKind::plant_lost, m.event.kind) &&
+         enum_from_wire(e.detected_by(), Detection::liveliness, m.event.detected_by);
 }
 
 // The plain enums are declared with the IDL's enumerator values.
@@ -180,5 +225,7 @@ static_assert(swarm::PROCESS_ORCHESTRATOR == static_cast<int>(ProcessKind::orche
 static_assert(swarm::VENDOR_MEMORY == static_cast<int>(Vendor::memory));
 static_assert(swarm::VENDOR_CYCLONE == static_cast<int>(Vendor::cyclone));
 static_assert(swarm::STATE_FAILED == static_cast<int>(ProcessState::failed));
+static_assert(swarm::EVENT_PLANT_LOST == static_cast<int>(EventKind::plant_lost));
+static_assert(swarm::DETECTED_BY_LIVELINESS == static_cast<int>(Detection::liveliness));
 
 }  // namespace swarmsim::bus::detail::fast

@@ -1,44 +1,34 @@
 // The orchestrator's side of a dds run: synchronised start, then every tick's states, error
 // states and commands gathered into the same frames, metrics and files as run_inproc. Lockstep: from
-// the plant's one TickRecord per tick; real time: from the three topics themselves (realtime.cpp).
+// the plant's one TickRecord per tick; real time: from the three topics themselves (collector_realtime.cpp).
 #include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
 
-#include "convert.hpp"
-#include "edge.hpp"
-#include "node_common.hpp"
-#include "realtime.hpp"
-#include "swarmsim/dds/nodes.hpp"
-#include "swarmsim/sim/inbox.hpp"
+#include "collector_realtime.hpp"
+#include "status_json.hpp"
+#include "swarmsim/agent/inbox.hpp"
+#include "swarmsim/dds/collector.hpp"
+#include "swarmsim/node/convert.hpp"
+#include "swarmsim/node/edge.hpp"
+#include "swarmsim/scenario/setup.hpp"
+#include "swarmsim/sim/frame.hpp"
 #include "swarmsim/sim/metrics.hpp"
-#include "swarmsim/sim/setup.hpp"
 #include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::dds {
 
-namespace {
-
-// {"non_finite": 0, ...} from the "rejected_REASON=N" words of a Status message (Edge::summary).
-nlohmann::json rejected_counts(const std::string& message) {
-  nlohmann::json counts = nlohmann::json::object();
-  const nlohmann::json event = parse_event(message);  // named: items() does not keep a temporary alive
-  for (const auto& [k, v] : event.items())
-    if (k.rfind("rejected_", 0) == 0) counts[k.substr(9)] = v;
-  return counts;
-}
-
-std::string key(bus::ProcessKind k, std::int32_t id) { return std::string(bus::to_string(k)) + " " + std::to_string(id); }
-
-}  // namespace
+using node::Clock;
+using namespace std::chrono_literals;
 
 sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const CollectorOptions& o,
                              const std::atomic<bool>& stop) {
   const auto wall0 = Clock::now();
   const std::size_t N = s.drones.size();
   const int n = flying_count(s);
+  const std::vector<std::size_t> flying = flying_indices(s);
   auto log = [&](const std::string& line) {
     if (o.log) o.log(line);
   };
@@ -49,7 +39,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     if (stop.load()) throw sim::Interrupted();
     if (o.peers_alive && fatal.empty() && Clock::now() >= next_peer_check) {  // a wait4 per child: not every sample
       fatal = o.peers_alive(running);
-      next_peer_check = Clock::now() + kPeerCheckPeriod;
+      next_peer_check = Clock::now() + 10ms;  // the launcher reaps dead children this often: a wait4 per child
     }
     if (!fatal.empty() && !running) throw std::runtime_error(fatal);
   };
@@ -69,22 +59,21 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     record_r = p.reader<bus::TickRecordMsg>(keyless_qos);
   } else {
     state_r = p.reader<bus::SwarmStateMsg>(keyless_qos);
-    err_r = p.reader<bus::ErrorStateMsg>(error_state_qos(s, o.node.time_mode));
+    err_r = p.reader<bus::ErrorStateMsg>(node::error_state_qos(s, o.node.time_mode));
     cmd_r = p.reader<bus::CommandMsg>();
   }
   auto clock_w = p.writer<bus::ClockMsg>();  // acknowledges recorded ticks to the plant (lockstep)
 
   // 1. Synchronised start: every node ready (its own endpoints matched) and ours matched.
-  std::set<std::string> expected{key(bus::ProcessKind::plant, 0)};
-  for (const DroneSpec& d : s.drones)
-    if (d.kind == DroneKind::flying) expected.insert(key(bus::ProcessKind::agent, d.id));
+  std::set<std::string> expected{process_name(bus::ProcessKind::plant, 0)};
+  for (std::size_t i : flying) expected.insert(process_name(bus::ProcessKind::agent, s.drones[i].id));
   std::set<std::string> ready;
   std::map<DroneId, std::int64_t> lost_from;  // the plant's agent_lost events: drone -> first tick without it
   std::set<std::string> failed;  // processes that reported failed
   nlohmann::json rejected = nlohmann::json::object();  // samples each process dropped at its edge, by reason
   std::uint64_t unknown_statuses = 0;
   std::map<std::string, bus::StatusMsg> claimed;  // the first Status of each process of the run
-  Edge edge(s);
+  node::Edge edge(s);
   std::vector<bus::StatusMsg> statuses;
   nlohmann::json events = nlohmann::json::array();
   auto take_statuses = [&] {
@@ -92,7 +81,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     status_r->take(statuses);
     for (const auto& m : statuses) {
       if (m.run_id != o.node.run_id) continue;
-      const std::string who = key(m.kind, m.id);
+      const std::string who = process_name(m.kind, m.id);
       if (!expected.count(who)) {  // no such process in this run
         ++unknown_statuses;
         continue;
@@ -107,26 +96,22 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
         if (fatal.empty()) fatal = why;
         continue;
       }
-      if (m.state == bus::ProcessState::done) rejected[who] = rejected_counts(m.message);
+      if (m.state == bus::ProcessState::done) rejected[who] = rejected_json(m.report.rejected);
       if (m.state == bus::ProcessState::ready) ready.insert(who);
       if (m.state == bus::ProcessState::failed) {
         const std::string why = who + " (pid " + std::to_string(m.pid) + ") failed: " + m.message;
         if (!running) throw std::runtime_error(why);
         if (fatal.empty()) fatal = why;  // running: keep what was recorded
-        nlohmann::json ev = parse_event(m.message);
-        ev["process"] = who;
+        nlohmann::json ev = event_json(s, m);
         ev["state"] = "failed";
         ev["t_wall_ns"] = m.stamp_wall_ns;
         events.push_back(ev);
         failed.insert(who);
       }
-      if (!m.message.empty() && m.state == bus::ProcessState::running) {
-        nlohmann::json ev = parse_event(m.message);
-        ev["process"] = who;
-        if (m.kind == bus::ProcessKind::plant && ev.value("event", "") == "agent_lost" && ev.contains("id") &&
-            ev.contains("tick"))
-          lost_from[static_cast<DroneId>(ev["id"].get<double>())] = static_cast<std::int64_t>(ev["tick"].get<double>());
-        events.push_back(ev);
+      if (m.event.kind != bus::EventKind::none && m.state == bus::ProcessState::running) {
+        if (m.kind == bus::ProcessKind::plant && m.event.kind == bus::EventKind::agent_lost)
+          lost_from[m.event.drone] = m.event.tick;
+        events.push_back(event_json(s, m));
       }
     }
   };
@@ -143,9 +128,9 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       std::string missing;
       for (const auto& e : expected)
         if (!ready.count(e)) missing += " " + e;
-      throw std::runtime_error("discovery timed out; not ready:" + (missing.empty() ? std::string(" (our endpoints)") : missing));
+      throw DiscoveryTimeout("discovery timed out; not ready:" + (missing.empty() ? std::string(" (our endpoints)") : missing));
     }
-    status_r->wait(kPollSlice);
+    status_r->wait(node::kPollSlice);
   }
   bus::RunControlMsg start;
   start.run_id = o.node.run_id;
@@ -170,15 +155,11 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   }
 
   // 2. Gather tick by tick.
-  std::vector<sim::Inbox> inboxes;  // the agents' link models replayed: links.json
-  for (std::size_t i = 0; i < N; ++i) inboxes.emplace_back(s, i);
-  for (std::size_t j = 0; j < N; ++j)
-    if (s.drones[j].kind == DroneKind::flying)
-      for (std::size_t i = 0; i < N; ++i)
-        if (i != j && s.drones[i].kind == DroneKind::flying) inboxes[i].preroll(s.drones[j].id, sim::resting_error_state(s, j));
+  std::vector<std::optional<agent::Inbox>> inboxes(N);  // the agents' link models replayed: links.json
+  for (std::size_t i : flying) inboxes[i].emplace(s, i);
   sim::MetricsAccumulator metrics(s);
   sim::RunOutput out;
-  const std::int64_t K = sim::tick_count(s);
+  const std::int64_t K = tick_count(s);
   if (o.record_trajectories) out.trajectories_csv = sim::trajectory_csv_header();
   std::map<std::int64_t, bus::TickRecordMsg> partial;  // records taken, not yet complete (their first copy)
   // A tick is complete with every flying drone's state, and the command (which carries the error state) of
@@ -194,10 +175,10 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   // What tick k's record still lacks: "" (no allocation) if it is complete.
   auto missing_of = [&](const bus::TickRecordMsg* r, std::int64_t k) {
     std::string missing;
-    for (std::size_t i = 0; i < N; ++i) {
-      if (s.drones[i].kind != DroneKind::flying) continue;
+    for (std::size_t i : flying) {
       const DroneId id = s.drones[i].id;
       if (!r || !find(r->drones, id)) missing += " state " + std::to_string(id);
+      if (!r || !find(r->applied, id)) missing += " applied " + std::to_string(id);
       if (agent_in(i, k) && (!r || !find(r->commands, id))) missing += " command " + std::to_string(id);
     }
     return missing;
@@ -213,7 +194,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       status_r->wait(std::chrono::milliseconds(20));
       take_statuses();
     }
-    nlohmann::json counts = rejected_counts(edge.summary());
+    nlohmann::json counts = rejected_json(edge.counts());
     counts["unknown_process_status"] = unknown_statuses;
     rejected["orchestrator"] = counts;
     const double run_s = std::chrono::duration<double>(Clock::now() - run0).count();
@@ -226,9 +207,8 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     out.metrics["ticks_recorded"] = next;
     out.metrics["rejected_at_edge"] = rejected;
     out.links = nlohmann::json::array();
-    for (std::size_t i = 0; i < N; ++i)
-      if (!frame.drones[i].is_virtual)
-        for (auto& l : inboxes[i].stats_json()) out.links.push_back(l);
+    for (std::size_t i : flying)
+      for (auto& l : inboxes[i]->stats_json()) out.links.push_back(l);
     bus::RunControlMsg done = start;
     done.command = bus::RunCommand::stop;
     ctl_w->write(done);
@@ -239,7 +219,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     check_alive();
     records.clear();
     record_r->take(records);
-    constexpr std::int64_t ahead = kLockstepWindow + 2;  // the plant runs at most this far ahead of `next`
+    constexpr std::int64_t ahead = node::kLockstepWindow + 2;  // the plant runs at most this far ahead of `next`
     for (auto& m : records) {
       if (!edge.pass(m, next, ahead) || m.tick >= K) continue;
       auto [it, fresh] = partial.try_emplace(m.tick, std::move(m));  // moves only if fresh
@@ -249,36 +229,35 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
         if (!find(it->second.drones, d.id)) it->second.drones.push_back(d);
       for (const auto& c : m.commands)
         if (!find(it->second.commands, c.id)) it->second.commands.push_back(c);
+      for (const auto& a : m.applied)
+        if (!find(it->second.applied, a.id)) it->second.applied.push_back(a);
     }
     take_statuses();
     bool progressed = false;
     for (auto it = partial.find(next); it != partial.end() && missing_of(&it->second, next).empty();
          it = partial.find(next)) {
       const bus::TickRecordMsg& r = it->second;
-      const double t = sim::tick_time(s, next);
+      const double t = tick_time(s, next);
       frame.k = next;
       frame.t = t;
       for (std::size_t i = 0; i < N; ++i) {
         sim::DroneTick& d = frame.drones[i];
         if (d.is_virtual) {
-          d.x = sim::virtual_drone_state(s, s.drones[i], t);
+          d.x = virtual_drone_state(s, s.drones[i], t);
           continue;
         }
-        d.x = to_state(*find(r.drones, s.drones[i].id));
-        if (const bus::CommandMsg* c = find(r.commands, s.drones[i].id)) {
-          d.e = to_error(*c);
-          d.u = sim::limited(s, to_command(*c));
+        d.x = node::to_state(*find(r.drones, d.id));
+        d.u = node::to_command(*find(r.applied, d.id));  // what the plant integrated with
+        if (const bus::CommandMsg* c = find(r.commands, d.id)) {  // a lost agent's last e and status stay
+          d.e = node::to_error(*c);
           d.status = static_cast<agent::Status>(c->status);
-        } else if (t - sim::tick_time(s, lost_from.at(s.drones[i].id)) >= s.faults.command_hold_s) {
-          d.u = Command{};  // the plant's policy: held command_hold_s, then motors off; its last e stays
         }
       }
-      for (std::size_t j = 0; j < N; ++j)
-        if (!frame.drones[j].is_virtual && find(r.commands, frame.drones[j].id))
-          for (std::size_t i = 0; i < N; ++i)
-            if (i != j && !frame.drones[i].is_virtual) inboxes[i].deliver(frame.drones[j].id, frame.drones[j].e, next, t);
-      for (std::size_t i = 0; i < N; ++i)
-        if (!frame.drones[i].is_virtual) inboxes[i].read(t);
+      for (std::size_t j : flying)
+        if (find(r.commands, frame.drones[j].id))
+          for (std::size_t i : flying)
+            if (i != j) inboxes[i]->deliver(frame.drones[j].id, frame.drones[j].e, next, t);
+      for (std::size_t i : flying) inboxes[i]->read(t);
       metrics.add(frame);
       if (o.record_trajectories) sim::append_trajectory_rows(frame, out.trajectories_csv);
       partial.erase(it);
@@ -286,15 +265,15 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       progressed = true;
     }
     if (!fatal.empty()) {  // every complete tick is in; let the agents report how they noticed (a lease)
-      const auto grace_end = Clock::now() + 2 * lease_of(s) + 1s;
+      const auto grace_end = Clock::now() + 2 * node::lease_of(s) + 1s;
       auto all_failed = [&] {
-        for (const DroneSpec& d : s.drones)
-          if (d.kind == DroneKind::flying && !lost_from.count(d.id) && !failed.count(key(bus::ProcessKind::agent, d.id)))
+        for (std::size_t i : flying)
+          if (!lost_from.count(s.drones[i].id) && !failed.count(process_name(bus::ProcessKind::agent, s.drones[i].id)))
             return false;
         return true;
       };
       while (!all_failed() && Clock::now() < grace_end && !stop.load()) {
-        status_r->wait(kPollSlice);
+        status_r->wait(node::kPollSlice);
         take_statuses();
       }
       throw sim::RunFailed(fatal, finish());
@@ -303,7 +282,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       last_progress = Clock::now();
       bus::ClockMsg ack;
       ack.tick = next - 1;
-      ack.t = sim::tick_time(s, next - 1);
+      ack.t = tick_time(s, next - 1);
       clock_w->write(ack);
     } else {
       if (Clock::now() - last_progress > 2 * o.node.tick_timeout) {

@@ -16,7 +16,9 @@
 
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/bus/wall_clock.hpp"
-#include "swarmsim/dds/nodes.hpp"
+#include "swarmsim/core/exit_codes.hpp"
+#include "swarmsim/dds/collector.hpp"
+#include "swarmsim/node/node.hpp"
 #include "swarmsim/scenario/load.hpp"
 
 namespace swarmsim::dds {
@@ -241,7 +243,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   cfg.vendor = bus::parse_vendor(o.vendor == "mixed" ? "fast" : o.vendor);
   cfg.domain_id = domain_of(o);
   cfg.partition = partition_of(o.run_id);
-  cfg.max_participants = bus_capacity(s);
+  cfg.max_participants = node::bus_capacity(s);
   cfg.qos = bus::QosProfile::lockstep();
   cfg.network = o.network == "system" ? bus::Network::system : bus::Network::loopback;
   if (!o.secure_dir.empty()) cfg.security = {o.secure_dir, "orchestrator"};
@@ -262,7 +264,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
       log(describe(*c));
       deaths.push_back({{"event", "process_died"}, {"process", c->name}, {"pid", c->pid}, {"message", describe(*c)},
                         {"t_wall_ns", bus::wall_clock_ns()}});
-      const bool plant_done = WIFEXITED(c->status) && WEXITSTATUS(c->status) == kNodePeerLost;  // whole run, agents lost
+      const bool plant_done = WIFEXITED(c->status) && WEXITSTATUS(c->status) == kExitPeerLost;  // whole run, agents lost
       if ((!running || (c->name == "swarm-plant" && !plant_done)) && death.empty()) death = describe(*c);
     }
     return death;

@@ -19,21 +19,13 @@
 #include "swarmsim/agent/attitude_law.hpp"
 #include "swarmsim/agent/position_law.hpp"
 #include "swarmsim/agent/reference.hpp"
+#include "swarmsim/core/controller_config.hpp"
 #include "swarmsim/core/gains.hpp"
 #include "swarmsim/core/types.hpp"
 
 namespace swarmsim::agent {
 
-struct ControllerConfig {
-  DroneId id = 0;
-  Vec3 p_r_F = Vec3::Zero();  // own reference in F [m]
-  PositionGains gains;
-  AttitudeGains attitude;
-  BodyParams body;
-  Formation formation;
-  double tick_s = 0.005;      // control period [s]
-  Feedforward feedforward = Feedforward::agent;
-};
+using swarmsim::ControllerConfig;
 
 // Worst condition met in one update; anything but ok means the safe output was (partly) used.
 enum class Status : std::uint8_t {

@@ -1,16 +1,12 @@
 #pragma once
 // Formation frame F and one agent's reference trajectory (3.78)-(3.79), all known in closed form:
 // R_f(t) = R_f0 exp(S(w_f) t) with w_f constant in F, rho_f constant, p_r constant in F.
+#include "swarmsim/core/formation.hpp"
 #include "swarmsim/core/types.hpp"
 
 namespace swarmsim::agent {
 
-struct Formation {
-  Vec3 rho_f_W = Vec3::Zero();
-  Mat3 R_f0 = Mat3::Identity();
-  Vec3 omega_f_F = Vec3::Zero();
-  Mat3 R_f(double t) const;  // F -> W
-};
+using swarmsim::Formation;
 
 // Reference of agent i at t: rho_r and its derivatives in W, thrust f_r, attitude R_r, rates w_r, w_r' (3.78).
 struct Reference {

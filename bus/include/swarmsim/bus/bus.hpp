@@ -41,7 +41,7 @@ enum class Network { loopback, system };
 // Fast DDS transport (Cyclone always speaks UDPv4).
 //   udp: UDPv4 only (builtin transports off), interoperates with Cyclone. The default.
 //   udp_shm: shared memory + UDPv4 (Fast DDS peers on this host then use shared memory, which costs more
-//            CPU per sample than UDP, DESIGN 5; Cyclone peers are still reached over UDP).
+//            CPU per sample than UDP, docs/DDS.md; Cyclone peers are still reached over UDP).
 //   tcp: TCPv4 only, loopback only, Fast DDS peers only (no Cyclone participant may use it: validation
 //        refuses it), at most one per process. Participant index k listens on TCP port 7410 + 250 d + 2 k
 //        and connects to the lower indices 0..k-1 (docs/BUS.md).

@@ -18,6 +18,9 @@ enum class RunCommand : std::int32_t { prepare = 0, start = 1, stop = 2 };
 enum class TimeMode : std::int32_t { lockstep = 0, realtime = 1 };
 enum class ProcessKind : std::int32_t { plant = 0, agent = 1, orchestrator = 2 };
 enum class ProcessState : std::int32_t { starting = 0, ready = 1, running = 2, done = 3, failed = 4 };
+enum class EventKind : std::int32_t {
+  none = 0, agent_lost = 1, agent_back = 2, neighbour_lost = 3, neighbour_back = 4, plant_lost = 5 };
+enum class Detection : std::int32_t { none = 0, deadline = 1, timeout = 2, liveliness = 3 };
 
 // Agent j -> every agent, once per control tick (thesis 3.81). Key: id.
 struct ErrorStateMsg {
@@ -65,13 +68,22 @@ struct CommandMsg {
   bool operator==(const CommandMsg&) const = default;
 };
 
-// Plant -> orchestrator, once per lockstep tick when every answer is in: the states it published and the
-// commands that answered them (what the results are written from). Keyless.
+// What the plant integrated one drone with over a tick (3.76), after its actuator policy.
+struct ActuationMsg {
+  std::int32_t id = 0;
+  double f = 0.0;                       // total thrust along -e3 of B [N]
+  std::array<double, 3> tau{};          // moment in B [N m]
+  bool operator==(const ActuationMsg&) const = default;
+};
+
+// Plant -> orchestrator, once per lockstep tick when every answer is in: the states it published, the
+// commands that answered them and what it integrated with (what the results are written from). Keyless.
 struct TickRecordMsg {
   std::int64_t tick = 0;                // control tick
   double t = 0.0;                       // sim time [s]
   std::vector<DroneStateMsg> drones;    // the tick's SwarmState, scenario order
   std::vector<CommandMsg> commands;     // the answers that came (a lost agent's is missing), scenario order
+  std::vector<ActuationMsg> applied;    // every flying drone's input over [t, t + tick), scenario order
   bool operator==(const TickRecordMsg&) const = default;
 };
 
@@ -94,6 +106,30 @@ struct RunControlMsg {
   bool operator==(const RunControlMsg&) const = default;
 };
 
+// Something a process noticed about a peer (docs/FAULTS.md), as data.
+struct EventMsg {
+  EventKind kind = EventKind::none;     // none: the Status carries no event
+  std::int32_t drone = 0;               // the drone whose agent (or the plant, 0) it is about
+  std::int64_t tick = 0;                // the reporter's control tick when it noticed
+  double t = 0.0;                       // sim time of that tick [s]
+  Detection detected_by = Detection::none;
+  double silent_s = 0.0;                // wall time since the peer was last heard [s]
+  std::int32_t writers_not_alive = 0;   // matched writers whose liveliness lapsed, at the reporter's reader
+  bool operator==(const EventMsg&) const = default;
+};
+
+// A node's figures at the end of its run (real-time fields stay 0 in lockstep).
+struct NodeReportMsg {
+  std::array<std::uint64_t, 5> rejected{};  // dropped at its edge: non_finite, unknown_id, absurd, stale, future
+  std::int64_t ticks = 0;               // ticks it ran
+  std::int64_t skipped = 0;             // agent: states it had no time for
+  std::int64_t late = 0;                // agent: commands written after the plant integrated
+  std::uint64_t command_misses = 0;     // plant: commands that had not come when due
+  std::uint64_t late_wakeups = 0;       // plant: ticks it woke more than a tick late
+  std::array<double, 3> age_us{};       // agent: age of the neighbour samples used: median, p99, max [us]
+  bool operator==(const NodeReportMsg&) const = default;
+};
+
 // Every process -> orchestrator ("who is here"). Key: (kind, id); transient-local.
 struct StatusMsg {
   ProcessKind kind = ProcessKind::agent;
@@ -103,7 +139,9 @@ struct StatusMsg {
   Vendor vendor = Vendor::memory;
   std::string participant_guid;         // Participant::guid()
   ProcessState state = ProcessState::starting;
-  std::string message;
+  std::string message;                  // for people
+  EventMsg event;                       // what it noticed, as data
+  NodeReportMsg report;                 // with done (and failed): its end-of-run figures
   std::int64_t tick = 0;
   std::uint64_t samples_sent = 0;
   std::uint64_t samples_received = 0;
@@ -117,5 +155,7 @@ const char* to_string(RunCommand c);
 const char* to_string(TimeMode m);
 const char* to_string(ProcessKind k);
 const char* to_string(ProcessState s);
+const char* to_string(EventKind k);
+const char* to_string(Detection d);
 
 }  // namespace swarmsim::bus

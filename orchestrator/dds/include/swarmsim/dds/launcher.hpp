@@ -8,7 +8,7 @@
 
 #include "swarmsim/bus/messages.hpp"
 #include "swarmsim/scenario/scenario.hpp"
-#include "swarmsim/sim/inproc.hpp"
+#include "swarmsim/sim/run_output.hpp"
 
 namespace swarmsim::dds {
 
@@ -38,7 +38,7 @@ void validate_launch(const LaunchOptions& o);
 // The command that starts agent `id` by hand for an --attach run.
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id);
 
-// Throws std::runtime_error (a child died, discovery timed out, ...) or sim::Interrupted.
+// Throws std::runtime_error (a child died, ...), DiscoveryTimeout, sim::RunFailed or sim::Interrupted.
 sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::atomic<bool>& stop);
 
 }  // namespace swarmsim::dds

@@ -1,0 +1,27 @@
+#pragma once
+// The agent process's two loops around one AgentStep: lockstep (agent_node.cpp) and real time
+// (agent_realtime.cpp); they differ only in how they wait and which clock they read.
+#include <atomic>
+
+#include "swarmsim/agent/agent_step.hpp"
+#include "swarmsim/bus/bus.hpp"
+#include "swarmsim/node/node.hpp"
+#include "swarmsim/node/status.hpp"
+#include "swarmsim/scenario/scenario.hpp"
+
+namespace swarmsim::agent {
+
+// The endpoints both loops use.
+struct AgentEndpoints {
+  bus::Reader<bus::SwarmStateMsg>& state_r;
+  bus::Reader<bus::ErrorStateMsg>& err_r;
+  bus::Writer<bus::ErrorStateMsg>& err_w;
+  bus::Writer<bus::CommandMsg>& cmd_w;
+  bus::Reader<bus::RunControlMsg>& ctl_r;
+  node::StatusPublisher& status;
+};
+
+int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunControlMsg& start, AgentEndpoints& io,
+                        const node::NodeOptions& o, const std::atomic<bool>& stop);
+
+}  // namespace swarmsim::agent

@@ -1,0 +1,20 @@
+#pragma once
+// What one agent's law is configured with (the scenario turns a drone into one of these).
+#include "swarmsim/core/formation.hpp"
+#include "swarmsim/core/gains.hpp"
+#include "swarmsim/core/types.hpp"
+
+namespace swarmsim {
+
+struct ControllerConfig {
+  DroneId id = 0;
+  Vec3 p_r_F = Vec3::Zero();  // own reference in F [m]
+  PositionGains gains;
+  AttitudeGains attitude;
+  BodyParams body;
+  Formation formation;
+  double tick_s = 0.005;      // control period [s]
+  Feedforward feedforward = Feedforward::agent;
+};
+
+}  // namespace swarmsim

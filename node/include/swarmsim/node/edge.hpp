@@ -1,0 +1,47 @@
+#pragma once
+// The nodes' edge: every sample taken from the bus is checked before it can reach a controller, the
+// integrator or the metrics. A rejected sample is dropped and counted by reason (docs/FAULTS.md).
+// Pure: no DDS, no clocks. k is the taking node's current control tick.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarmsim/bus/messages.hpp"
+#include "swarmsim/scenario/scenario.hpp"
+
+namespace swarmsim::node {
+
+enum class Reject { non_finite, unknown_id, absurd, stale, future };
+inline constexpr std::size_t kRejectKinds = 5;
+const char* to_string(Reject r);
+
+// Beyond this any SI quantity on the wire is absurd (the law's own outputs stay far below it except
+// within ~1e-7 m of a collision, where the unsaturated law (3.132) itself diverges).
+inline constexpr double kAbsurd = 1e12;
+
+class Edge {
+ public:
+  explicit Edge(const Scenario& s) : s_(s) {}
+  // True if m may pass; else counts why. Ticks: an ErrorState/Command/SwarmState of a tick before k is
+  // stale (a replay), one more than `ahead` ticks after k is from the future.
+  bool pass(const bus::ErrorStateMsg& m, std::int64_t k, std::int64_t ahead = 1);
+  bool pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead = 0);
+  bool pass(const bus::SwarmStateMsg& m, std::int64_t k, std::int64_t ahead = 0);
+  bool pass(const bus::TickRecordMsg& m, std::int64_t k, std::int64_t ahead = 0);  // its commands answer its tick
+  bool pass(const bus::ClockMsg& m, std::int64_t k);  // the orchestrator never acknowledges a tick not yet run
+  std::uint64_t count(Reject r) const { return counts_[static_cast<std::size_t>(r)]; }
+  std::uint64_t total() const;
+  // Every count, in Reject order (what a node's end-of-run report carries).
+  const std::array<std::uint64_t, kRejectKinds>& counts() const { return counts_; }
+
+ private:
+  bool reject(Reject r);
+  bool flying(std::int32_t id) const;
+  bool pass_drones(const std::vector<bus::DroneStateMsg>& drones);
+  bool tick_ok(std::int64_t tick, std::int64_t k, std::int64_t ahead);
+  const Scenario& s_;
+  std::array<std::uint64_t, kRejectKinds> counts_{};
+};
+
+}  // namespace swarmsim::node

@@ -1,0 +1,104 @@
+#include "swarmsim/node/edge.hpp"
+
+#include <cmath>
+
+namespace swarmsim::node {
+
+namespace {
+template <std::size_t N>
+bool finite(const std::array<double, N>& a) {
+  for (double v : a)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+template <std::size_t N>
+bool sane(const std::array<double, N>& a) {
+  for (double v : a)
+    if (std::abs(v) > kAbsurd) return false;
+  return true;
+}
+}  // namespace
+
+const char* to_string(Reject r) {
+  switch (r) {
+    case Reject::non_finite: return "non_finite";
+    case Reject::unknown_id: return "unknown_id";
+    case Reject::absurd: return "absurd";
+    case Reject::stale: return "stale";
+    case Reject::future: return "future";
+  }
+  return "?";
+}
+
+bool Edge::reject(Reject r) {
+  ++counts_[static_cast<std::size_t>(r)];
+  return false;
+}
+
+bool Edge::flying(std::int32_t id) const {
+  for (const DroneSpec& d : s_.drones)
+    if (d.id == id) return d.kind == DroneKind::flying;
+  return false;
+}
+
+bool Edge::tick_ok(std::int64_t tick, std::int64_t k, std::int64_t ahead) {
+  if (tick < k) return reject(Reject::stale);
+  if (tick > k + ahead) return reject(Reject::future);
+  return true;
+}
+
+bool Edge::pass(const bus::ErrorStateMsg& m, std::int64_t k, std::int64_t ahead) {
+  if (!std::isfinite(m.t_send) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
+  if (!flying(m.id)) return reject(Reject::unknown_id);
+  if (!sane(m.p_e) || !sane(m.v_e) || std::abs(m.t_send) > kAbsurd) return reject(Reject::absurd);
+  return tick_ok(m.seq, k, ahead);
+}
+
+bool Edge::pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead) {
+  if (!std::isfinite(m.f) || !finite(m.tau) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
+  if (!flying(m.id)) return reject(Reject::unknown_id);
+  if (std::abs(m.f) > kAbsurd || !sane(m.tau) || !sane(m.p_e) || !sane(m.v_e)) return reject(Reject::absurd);
+  return tick_ok(m.tick, k, ahead);
+}
+
+bool Edge::pass_drones(const std::vector<bus::DroneStateMsg>& drones) {
+  for (const auto& d : drones) {
+    if (!finite(d.rho) || !finite(d.v) || !finite(d.q) || !finite(d.w)) return reject(Reject::non_finite);
+    if (!flying(d.id)) return reject(Reject::unknown_id);
+    if (!sane(d.rho) || !sane(d.v) || !sane(d.w) || !sane(d.q)) return reject(Reject::absurd);
+  }
+  return true;
+}
+
+bool Edge::pass(const bus::SwarmStateMsg& m, std::int64_t k, std::int64_t ahead) {
+  if (!std::isfinite(m.t)) return reject(Reject::non_finite);
+  return pass_drones(m.drones) && tick_ok(m.tick, k, ahead);
+}
+
+bool Edge::pass(const bus::TickRecordMsg& m, std::int64_t k, std::int64_t ahead) {
+  if (!std::isfinite(m.t)) return reject(Reject::non_finite);
+  if (!pass_drones(m.drones)) return false;
+  for (const auto& c : m.commands)
+    if (!pass(c, m.tick)) return false;
+  for (const auto& a : m.applied) {
+    if (!std::isfinite(a.f) || !finite(a.tau)) return reject(Reject::non_finite);
+    if (!flying(a.id)) return reject(Reject::unknown_id);
+    if (std::abs(a.f) > kAbsurd || !sane(a.tau)) return reject(Reject::absurd);
+  }
+  return tick_ok(m.tick, k, ahead);
+}
+
+bool Edge::pass(const bus::ClockMsg& m, std::int64_t k) {
+  if (!std::isfinite(m.t)) return reject(Reject::non_finite);
+  if (m.tick < -1) return reject(Reject::absurd);
+  if (m.tick > k) return reject(Reject::future);
+  return true;
+}
+
+std::uint64_t Edge::total() const {
+  std::uint64_t n = 0;
+  for (auto c : counts_) n += c;
+  return n;
+}
+
+}  // namespace swarmsim::node

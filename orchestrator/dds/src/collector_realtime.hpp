@@ -1,0 +1,30 @@
+#pragma once
+// The collector in real time: records what it receives of the three per-tick topics and measures
+// one-hop latencies (collector_realtime.cpp); the start is run_collector's.
+#include <atomic>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
+#include "swarmsim/bus/bus.hpp"
+#include "swarmsim/dds/collector.hpp"
+#include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/run_output.hpp"
+
+namespace swarmsim::dds {
+
+// The orchestrator's endpoints and what it knows at t0.
+struct RealtimeInputs {
+  bus::Reader<bus::SwarmStateMsg>& state_r;
+  bus::Reader<bus::ErrorStateMsg>& err_r;
+  bus::Reader<bus::CommandMsg>& cmd_r;
+  bus::Reader<bus::StatusMsg>& status_r;
+  bus::Writer<bus::RunControlMsg>& ctl_w;
+  bus::RunControlMsg start;
+  double discovery_s;
+  nlohmann::json events;
+};
+sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, RealtimeInputs& in,
+                                const std::function<void()>& check_alive, const std::atomic<bool>& stop);
+
+}  // namespace swarmsim::dds

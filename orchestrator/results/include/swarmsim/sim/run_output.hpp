@@ -1,0 +1,27 @@
+#pragma once
+// What a run produced, whichever backend ran it: the files of results/<run-id>/ (docs/RESULTS.md).
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace swarmsim::sim {
+
+struct RunOutput {
+  std::string trajectories_csv;  // empty unless recorded
+  nlohmann::json metrics;
+  nlohmann::json links;          // links.json
+};
+
+// A run that could not go on (dds: the plant died): `partial` holds every tick recorded before, and
+// metrics that say so; the caller writes it whole, marked failed, and exits non-zero.
+struct RunFailed : std::runtime_error {
+  RunFailed(const std::string& why, RunOutput recorded) : std::runtime_error(why), partial(std::move(recorded)) {}
+  RunOutput partial;
+};
+
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("run interrupted") {}
+};
+
+}  // namespace swarmsim::sim

@@ -1,0 +1,11 @@
+# Scenario files (strict YAML read/write, validation) -> swarmsim::Scenario, and what every process
+# builds from a scenario (setup.hpp). Pure apart from reading and writing the file.
+add_library(swarmsim_scenario
+  src/yaml_reader.cpp
+  src/links_yaml.cpp
+  src/scenario_yaml.cpp
+  src/scenario_validate.cpp
+  src/setup.cpp
+)
+target_include_directories(swarmsim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarmsim_scenario PUBLIC swarmsim_core swarmsim_netem yaml-cpp)  # yaml_reader.hpp includes yaml-cpp

@@ -1,0 +1,465 @@
+// Scenario files (docs/SCENARIO.md) -> Scenario and back. Positions NED [m]: altitude h is z = -h.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "scenario_validate.hpp"
+#include "swarmsim/netem/presets.hpp"
+#include "swarmsim/scenario/links_yaml.hpp"
+#include "swarmsim/scenario/load.hpp"
+
+namespace swarmsim {
+
+namespace {
+
+using detail::format_number;
+
+// R = Rz(yaw) Ry(pitch) Rx(roll), rpy = [roll, pitch, yaw] [rad].
+Quat quat_from_rpy(const Vec3& rpy) {
+  return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+              Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
+}
+
+// Inverse of quat_from_rpy with pitch in [-pi/2, pi/2] (roll := 0 at the singularity).
+Vec3 rpy_from_quat(const Quat& q) {
+  const Mat3 R = q.normalized().toRotationMatrix();
+  const double c = std::hypot(R(0, 0), R(1, 0));
+  const double pitch = std::atan2(-R(2, 0), c);
+  if (c < 1e-12) return Vec3(0.0, pitch, std::atan2(-R(0, 1), R(1, 1)));
+  return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+}
+
+int line_of(const YAML::Mark& m) { return m.line >= 0 ? m.line + 1 : 0; }
+int col_of(const YAML::Mark& m) { return m.column >= 0 ? m.column + 1 : 0; }
+
+// Nodes reject_duplicate_keys() visits at most, an alias counted at each use: far above any
+// scenario (a drone is ~40 nodes), far below an alias bomb's 9^k (which would never finish).
+constexpr std::size_t kMaxVisitedNodes = 1'000'000;
+
+// yaml-cpp keeps the first of two equal keys and silently drops the second; we reject it.
+void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path,
+                           std::size_t& visited) {
+  if (++visited > kMaxVisitedNodes)
+    throw ScenarioError(file, line_of(n.Mark()), col_of(n.Mark()), path.empty() ? "<root>" : path,
+                        "more than " + std::to_string(kMaxVisitedNodes) +
+                            " YAML nodes with every alias expanded: not a scenario");
+  if (n.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      const std::string kp = path.empty() ? k : path + "." + k;
+      const auto [it, fresh] = first_line.emplace(k, line_of(kv.first.Mark()));
+      if (!fresh)
+        throw ScenarioError(file, line_of(kv.first.Mark()), col_of(kv.first.Mark()), kp,
+                            "duplicate key (first at line " + std::to_string(it->second) + ")");
+      reject_duplicate_keys(kv.second, file, kp, visited);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]", visited);
+  }
+}
+
+// Where a key path's value was written: the key as written (a drone's inherited value points at
+// `defaults.*`) and its line/column (0 if unknown).
+struct Origin {
+  std::string key;
+  int line = 0;
+  int column = 0;
+};
+
+// One pass over a parsed document; remembers the origin of every value for the semantic checks.
+class Parser {
+ public:
+  explicit Parser(std::string file) : file_(std::move(file)) {}
+
+  Scenario parse(const YAML::Node& doc) {
+    YamlMap root(doc, file_, "");
+    note_node(doc, "");
+    Scenario s;
+    s.source_file = file_;
+    s.name = root.string("name");
+    note(root, "name");
+    s.duration_s = number(root, "duration", std::nullopt);
+    s.control_rate_hz = number(root, "control_rate", s.control_rate_hz);
+    s.plant_rate_hz = number(root, "plant_rate", s.plant_rate_hz);
+    s.collision_radius_m = number(root, "collision_radius", s.collision_radius_m);
+    s.seed = std::uint64_t(root.integer("seed", std::int64_t(s.seed), 0));
+    note(root, "seed");
+    const std::string ff = root.choice("feedforward", {"agent", "full", "none"}, std::string("agent"));
+    s.feedforward = ff == "full" ? Feedforward::full : ff == "none" ? Feedforward::none
+                        : Feedforward::agent;
+    note(root, "feedforward");
+    if (root.has("actuator_limits")) s.limits = read_limits(section(root, "actuator_limits"));
+    if (root.has("faults")) s.faults = read_faults(section(root, "faults"));
+    if (root.has("formation")) s.formation = read_formation(section(root, "formation"));
+    if (root.has("defaults")) read_defaults(section(root, "defaults"));
+    read_drones(root, s);
+    if (root.has("links")) {
+      s.links = parse_links(section(root, "links"));
+      note_overrides(root.self()["links"], s.links);
+    }
+    root.finish();
+    return s;
+  }
+
+  // Turns a semantic failure (key path, line 0) into one naming file, line and the key as written.
+  [[noreturn]] void fail(const std::string& check_key, const std::string& reason, const std::string& other) const {
+    const std::string key = as_written(check_key);
+    const Origin o = lookup(key);
+    std::string why = reason;
+    if (o.key != key) why += " (inherited by " + key + ")";
+    if (!other.empty()) {
+      const Origin oo = lookup(as_written(other));
+      why += " (see " + oo.key + (oo.line > 0 ? " at line " + std::to_string(oo.line) : "") + ")";
+    }
+    throw ScenarioError(file_, o.line, o.column, o.key, why);
+  }
+
+ private:
+  void note_node(const YAML::Node& n, const std::string& path) {
+    origins_[path] = Origin{path, line_of(n.Mark()), col_of(n.Mark())};
+  }
+  void note(const YamlMap& m, const std::string& key) {
+    if (m.has(key)) note_node(m.self()[key], m.key_path(key));
+  }
+  YamlMap section(YamlMap& parent, const std::string& key) {
+    YamlMap m = parent.map(key);
+    note_node(m.self(), m.path());
+    return m;
+  }
+  double number(YamlMap& m, const std::string& key, std::optional<double> def) {
+    const double v = m.number(key, def);
+    note(m, key);
+    return v;
+  }
+  Vec3 vec3(YamlMap& m, const std::string& key, std::optional<Vec3> def) {
+    const Vec3 v = m.vec3(key, def);
+    note(m, key);
+    return v;
+  }
+
+  // The checks number links.overrides in (from, to) order (LinksSpec is a map); the file in its own order.
+  // Records each override's origin under its file index and the renumbering from one to the other.
+  void note_overrides(const YAML::Node& links, const netem::LinksSpec& spec) {
+    const YAML::Node list = links["overrides"];
+    if (!list || !list.IsSequence()) return;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = "links.overrides[" + std::to_string(i) + "]";
+      note_node(list[i], at);
+      for (const char* end : {"from", "to"}) note_node(list[i][end], at + "." + end);
+      const auto pair = std::make_pair(list[i]["from"].as<DroneId>(), list[i]["to"].as<DroneId>());
+      const auto j = std::distance(spec.overrides.begin(), spec.overrides.find(pair));
+      override_index_["links.overrides[" + std::to_string(j) + "]"] = at;
+    }
+  }
+  // A check's key path with an override's (from, to)-order index replaced by its index in the file.
+  std::string as_written(const std::string& key) const {
+    const auto cut = key.find(']');
+    if (key.rfind("links.overrides[", 0) != 0 || cut == std::string::npos) return key;
+    const auto it = override_index_.find(key.substr(0, cut + 1));
+    return it == override_index_.end() ? key : it->second + key.substr(cut + 1);
+  }
+
+  // Nearest recorded origin: the key itself, else its closest parent (line only, key kept).
+  Origin lookup(const std::string& key) const {
+    if (auto it = origins_.find(key); it != origins_.end()) return it->second;
+    std::string p = key;
+    while (!p.empty()) {
+      const auto cut = p.find_last_of(".[");
+      p = cut == std::string::npos ? std::string() : p.substr(0, cut);
+      if (auto it = origins_.find(p); it != origins_.end()) return Origin{key, it->second.line, it->second.column};
+    }
+    return Origin{key, 0, 0};
+  }
+
+  ActuatorLimits read_limits(YamlMap m) {
+    ActuatorLimits l;
+    l.enabled = true;
+    l.f_min_N = number(m, "f_min", 0.0);
+    l.f_max_N = number(m, "f_max", std::nullopt);
+    l.tau_max_Nm = number(m, "tau_max", std::nullopt);
+    m.finish();
+    return l;
+  }
+
+  FaultPolicy read_faults(YamlMap m) {
+    FaultPolicy f;
+    f.lease_s = number(m, "lease", f.lease_s);
+    f.command_hold_s = number(m, "command_hold", f.command_hold_s);
+    m.finish();
+    return f;
+  }
+
+  FormationFrame read_formation(YamlMap m) {
+    FormationFrame f;
+    f.rho_f_W = vec3(m, "rho_f", Vec3::Zero());
+    f.q_f0 = quat_from_rpy(vec3(m, "attitude_rpy", Vec3::Zero()));
+    f.omega_f_F = vec3(m, "omega_f", Vec3::Zero());
+    m.finish();
+    return f;
+  }
+
+  PositionGains read_gains(YamlMap m, PositionGains g) {
+    g.kp = number(m, "kp", g.kp);
+    g.kv = number(m, "kv", g.kv);
+    g.k_avoid = number(m, "k_avoid", g.k_avoid);
+    m.finish();
+    return g;
+  }
+
+  AttitudeGains read_attitude(YamlMap m, AttitudeGains a) {
+    a.k_w = number(m, "k_w", a.k_w);
+    a.k_R = number(m, "k_R", a.k_R);
+    a.k_att = vec3(m, "k_att", a.k_att);
+    m.finish();
+    return a;
+  }
+
+  BodyParams read_body(YamlMap m, BodyParams b) {
+    b.mass_kg = number(m, "mass", b.mass_kg);
+    b.inertia_diag_kgm2 = vec3(m, "inertia", b.inertia_diag_kgm2);
+    m.finish();
+    return b;
+  }
+
+  void read_defaults(YamlMap m) {
+    if (m.has("gains")) default_gains_ = read_gains(section(m, "gains"), default_gains_);
+    if (m.has("attitude")) default_attitude_ = read_attitude(section(m, "attitude"), default_attitude_);
+    if (m.has("body")) default_body_ = read_body(section(m, "body"), default_body_);
+    m.finish();
+  }
+
+  DroneState read_start(YamlMap m) {
+    DroneState x;
+    x.rho_W = vec3(m, "position", std::nullopt);
+    x.v_W = vec3(m, "velocity", Vec3::Zero());
+    x.q_WB = quat_from_rpy(vec3(m, "attitude_rpy", Vec3::Zero()));
+    x.w_B = vec3(m, "angular_velocity", Vec3::Zero());
+    m.finish();
+    return x;
+  }
+
+  DroneSpec read_drone(YamlMap m, const FormationFrame& formation) {
+    DroneSpec d;
+    d.id = DroneId(m.integer("id", std::nullopt, std::numeric_limits<DroneId>::min(),
+                             std::numeric_limits<DroneId>::max()));
+    note(m, "id");
+    const bool is_virtual = m.choice("kind", {"flying", "virtual"}, std::string("flying")) == "virtual";
+    note(m, "kind");
+    d.kind = is_virtual ? DroneKind::virtual_drone : DroneKind::flying;
+    d.p_r_F = vec3(m, "reference", std::nullopt);
+    if (is_virtual) {
+      if (m.has("start")) m.fail("start", "a virtual drone has no start: it sits at its reference");
+      d.initial.rho_W = detail::reference_position_W(formation, d.p_r_F);
+    } else {
+      if (!m.has("start")) m.fail("start", "missing required section (a flying drone needs a start)");
+      d.initial = read_start(section(m, "start"));
+    }
+    d.gains = m.has("gains") ? read_gains(section(m, "gains"), default_gains_) : default_gains_;
+    d.attitude = m.has("attitude") ? read_attitude(section(m, "attitude"), default_attitude_) : default_attitude_;
+    d.body = m.has("body") ? read_body(section(m, "body"), default_body_) : default_body_;
+    m.finish();
+    inherit_origins(m.path());
+    return d;
+  }
+
+  // A drone's values not written in its own entry come from `defaults:` (if written there).
+  void inherit_origins(const std::string& drone_path) {
+    const std::string prefix = "defaults.";
+    std::map<std::string, Origin> inherited;
+    for (const auto& [k, o] : origins_)
+      if (k.compare(0, prefix.size(), prefix) == 0) inherited[drone_path + "." + k.substr(prefix.size())] = o;
+    for (auto& [k, o] : inherited) origins_.emplace(k, o);  // emplace keeps the drone's own entries
+  }
+
+  void read_drones(YamlMap& root, Scenario& s) {
+    const YAML::Node list = root.node("drones");
+    if (!list) root.fail("drones", "missing required list of drones");
+    if (!list.IsSequence()) root.fail_at(list, "drones", "expected a list of drones");
+    note_node(list, "drones");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string path = "drones[" + std::to_string(i) + "]";
+      YamlMap m(list[i], file_, path);
+      note_node(list[i], path);
+      s.drones.push_back(read_drone(m, s.formation));
+    }
+  }
+
+  std::string file_;
+  std::map<std::string, Origin> origins_;
+  std::map<std::string, std::string> override_index_;  // "links.overrides[j]" (check order) -> as in the file
+  PositionGains default_gains_;
+  AttitudeGains default_attitude_;
+  BodyParams default_body_;
+};
+
+// Every component as given, the sign of a zero included ("-0" reads back as -0.0): the dds nodes run the
+// scenario they read from this text, and a signed zero reaches their results (S(w_f) p_r, a -0 velocity).
+std::string vec(const Vec3& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+}
+
+// Angles recovered from a quaternion carry a few ulp of noise: 15 significant digits drop it (the
+// rotation changes by ~1e-15 rad), so that writing a loaded file again gives the same text.
+std::string angles(const Vec3& rpy) {
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) {
+    std::ostringstream os;
+    os.precision(15);
+    os << rpy[i];
+    r[i] = std::stod(os.str()) + 0.0;
+  }
+  return vec(r);
+}
+
+// One link as a map with every field explicit, in the keys parse_links() reads (docs/NETEM.md).
+// The preset is named first so that a name parse_links() knows is kept; every field then
+// overrides the preset's value, so the config reads back equal whatever the preset holds.
+void write_link(std::ostream& os, const netem::LinkConfig& c, const std::string& indent) {
+  const auto& names = netem::preset_names();
+  if (std::find(names.begin(), names.end(), c.preset) != names.end())
+    os << indent << "preset: " << c.preset << "\n";
+  os << indent << "mode: " << netem::to_string(c.mode) << "\n";
+  os << indent << "delay: " << format_number(c.delay_s) << "  # [s]\n";
+  os << indent << "jitter: {dist: " << netem::to_string(c.jitter.dist);
+  switch (c.jitter.dist) {
+    case netem::JitterDist::none:
+      break;
+    case netem::JitterDist::uniform:
+      os << ", a: " << format_number(c.jitter.a_s) << ", b: " << format_number(c.jitter.b_s);
+      break;
+    case netem::JitterDist::normal:
+      os << ", sigma: " << format_number(c.jitter.sigma_s);
+      break;
+    case netem::JitterDist::lognormal:
+      os << ", mu_log: " << format_number(c.jitter.mu_log) << ", sigma_log: " << format_number(c.jitter.sigma_log);
+      break;
+    case netem::JitterDist::pareto:
+      os << ", scale: " << format_number(c.jitter.scale_s) << ", shape: " << format_number(c.jitter.shape);
+      break;
+  }
+  os << "}\n";
+  os << indent << "drift: " << format_number(c.drift) << "\n";
+  os << indent << "loss: " << format_number(c.loss) << "\n";
+  os << indent << "burst: {p_good_to_bad: " << format_number(c.burst.p_good_to_bad)
+     << ", p_bad_to_good: " << format_number(c.burst.p_bad_to_good)
+     << ", loss_in_good: " << format_number(c.burst.loss_in_good)
+     << ", loss_in_bad: " << format_number(c.burst.loss_in_bad) << "}\n";
+  os << indent << "startup: {duration: " << format_number(c.startup.duration_s)
+     << ", loss: " << format_number(c.startup.loss) << "}\n";
+  os << indent << "dropouts: [";
+  for (std::size_t i = 0; i < c.dropouts.size(); ++i)
+    os << (i ? ", " : "") << "{at: " << format_number(c.dropouts[i].at_s)
+       << ", duration: " << format_number(c.dropouts[i].duration_s) << "}";
+  os << "]\n";
+  os << indent << "random_dropouts: {rate: " << format_number(c.random_dropouts.rate_hz)
+     << ", mean_duration: " << format_number(c.random_dropouts.mean_duration_s) << "}\n";
+  os << indent << "service_rate: " << format_number(c.service_rate_hz) << "  # [1/s]\n";
+  os << indent << "backlog: " << format_number(c.backlog_s) << "  # [s]\n";
+  os << indent << "rto: " << format_number(c.rto_s) << "  # [s]\n";
+  os << indent << "quantisation: {p_lsb: " << format_number(c.quant.p_lsb_m)
+     << ", v_lsb: " << format_number(c.quant.v_lsb_mps) << "}\n";
+  os << indent << "stale: " << netem::to_string(c.stale) << "\n";
+  os << indent << "initial: " << netem::to_string(c.initial) << "\n";
+}
+
+void write_links(std::ostream& os, const netem::LinksSpec& links) {
+  os << "links:\n  default:\n";
+  write_link(os, links.default_link, "    ");
+  if (links.overrides.empty()) return;
+  os << "  overrides:\n";
+  for (const auto& [pair, c] : links.overrides) {
+    os << "    - from: " << pair.first << "\n      to: " << pair.second << "\n";
+    write_link(os, c, "      ");
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario_string(const std::string& yaml, const std::string& name_for_errors) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(name_for_errors, line_of(e.mark), col_of(e.mark), "", "YAML syntax error: " + e.msg);
+  }
+  if (!doc || doc.IsNull())
+    throw ScenarioError(name_for_errors, 1, 1, "", "empty scenario (expected a map with name, duration, drones)");
+  std::size_t visited = 0;
+  reject_duplicate_keys(doc, name_for_errors, "", visited);
+  Parser parser(name_for_errors);
+  Scenario s = parser.parse(doc);
+  detail::check_scenario(s, [&parser](const std::string& key, const std::string& reason, const std::string& other) {
+    parser.fail(key, reason, other);
+  });
+  return s;
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError(path, 0, 0, "", "cannot read scenario file: is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, 0, 0, "", std::string("cannot read scenario file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read scenario file: read error");
+  return load_scenario_string(text.str(), path);
+}
+
+std::string scenario_to_yaml(const Scenario& s) {
+  validate_scenario(s);  // an invalid scenario would write a file that does not load
+  std::ostringstream os;
+  os << "# Scenario as run: every default explicit. Units SI; positions NED [m] (altitude h is z = -h).\n";
+  if (!s.source_file.empty()) os << "# Read from: " << s.source_file << "\n";
+  os << "name: \"" << s.name << "\"\n";
+  os << "duration: " << format_number(s.duration_s) << "  # [s]\n";
+  os << "control_rate: " << format_number(s.control_rate_hz) << "  # [Hz]\n";
+  os << "plant_rate: " << format_number(s.plant_rate_hz) << "  # [Hz]\n";
+  os << "collision_radius: " << format_number(s.collision_radius_m) << "  # [m]\n";
+  os << "seed: " << s.seed << "\n";
+  os << "feedforward: "
+     << (s.feedforward == Feedforward::full ? "full" : s.feedforward == Feedforward::none ? "none" : "agent") << "\n";
+  if (s.limits.enabled)
+    os << "actuator_limits: {f_min: " << format_number(s.limits.f_min_N) << ", f_max: "
+       << format_number(s.limits.f_max_N) << ", tau_max: " << format_number(s.limits.tau_max_Nm)
+       << "}  # [N], [N], [N m]\n";
+  else
+    os << "# actuator_limits: none (the unsaturated law)\n";
+  os << "faults: {lease: " << format_number(s.faults.lease_s) << ", command_hold: "
+     << format_number(s.faults.command_hold_s) << "}  # [s] wall, [s] sim\n";
+  os << "formation:\n";
+  os << "  rho_f: " << vec(s.formation.rho_f_W) << "  # [m] W\n";
+  os << "  attitude_rpy: " << angles(rpy_from_quat(s.formation.q_f0)) << "  # [rad]\n";
+  os << "  omega_f: " << vec(s.formation.omega_f_F) << "  # [rad/s] F\n";
+  os << "drones:\n";
+  for (const DroneSpec& d : s.drones) {
+    os << "  - id: " << d.id << "\n";
+    os << "    kind: " << (d.kind == DroneKind::virtual_drone ? "virtual" : "flying") << "\n";
+    os << "    reference: " << vec(d.p_r_F) << "  # [m] F\n";
+    if (d.kind == DroneKind::flying) {
+      os << "    start:\n";
+      os << "      position: " << vec(d.initial.rho_W) << "  # [m] W\n";
+      os << "      velocity: " << vec(d.initial.v_W) << "  # [m/s] W\n";
+      os << "      attitude_rpy: " << angles(rpy_from_quat(d.initial.q_WB)) << "  # [rad]\n";
+      os << "      angular_velocity: " << vec(d.initial.w_B) << "  # [rad/s] B\n";
+    }
+    os << "    gains: {kp: " << format_number(d.gains.kp) << ", kv: " << format_number(d.gains.kv)
+       << ", k_avoid: " << format_number(d.gains.k_avoid) << "}\n";
+    os << "    attitude: {k_w: " << format_number(d.attitude.k_w) << ", k_R: " << format_number(d.attitude.k_R)
+       << ", k_att: " << vec(d.attitude.k_att) << "}\n";
+    os << "    body: {mass: " << format_number(d.body.mass_kg) << ", inertia: " << vec(d.body.inertia_diag_kgm2)
+       << "}  # [kg], [kg m^2]\n";
+  }
+  write_links(os, s.links);
+  return os.str();
+}
+
+}  // namespace swarmsim

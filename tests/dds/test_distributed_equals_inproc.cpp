@@ -1,0 +1,435 @@
+// Property: for random valid scenarios (scenario_generator.hpp), a lockstep run of the dds backend
+// equals run_inproc byte for byte: trajectories.csv, links.json, and metrics.json without its
+// wall-clock fields.
+//
+// (a) "[dds][property]": SWARMSIM_PROP_CASES cases (default 200) over the memory bus, the plant,
+//     every agent and the collector as threads (as test_nodes_memory.cpp). As in run_dds (launcher.cpp),
+//     the orchestrator's side runs the scenario itself while the plant and the agents run what they
+//     read from the scenario file the launcher writes: load_scenario_string(scenario_to_yaml(s)).
+//     Each case also checks that this round trip is lossless, bit for bit (a -0 stays -0).
+// (b) "[.processes]" (hidden; run with the tag, or ctest test_distributed_equals_inproc_processes): a few
+//     of those cases as files through `swarm run --backend inproc` and `--backend dds` over Cyclone,
+//     Fast DDS and mixed vendors, real processes. Domains 90..98 (dds_test_support.hpp lists the others).
+// (c) "[.attitudes]" (hidden): as (a) with random formation and start attitudes (see the generator).
+//
+// A failing case prints its case seed and the first differing line; SWARMSIM_PROP_SEED=<case seed>
+// runs that one case alone. SWARMSIM_PROP_MASTER changes the sequence (default fixed).
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "dds_test_support.hpp"
+#include "scenario_generator.hpp"
+#include "swarmsim/agent/agent_node.hpp"
+#include "swarmsim/core/exit_codes.hpp"
+#include "swarmsim/dds/collector.hpp"
+#include "swarmsim/plant/plant_node.hpp"
+#include "swarmsim/scenario/load.hpp"
+#include "swarmsim/sim/inproc.hpp"
+#include "swarmsim/scenario/setup.hpp"
+
+using namespace swarmsim;
+
+namespace {
+
+constexpr std::uint64_t kMasterSeed = 20240611;
+constexpr int kMemoryDomain = 89;  // memory bus: in-process, one partition per case
+
+std::uint64_t env_number(const char* name, std::uint64_t def) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::stoull(v) : def;
+}
+
+// The case seeds to run: SWARMSIM_PROP_SEED alone, or `count` of the fixed sequence.
+std::vector<std::uint64_t> case_seeds(std::uint64_t count) {
+  if (const char* one = std::getenv("SWARMSIM_PROP_SEED"); one && *one) return {std::stoull(one)};
+  const std::uint64_t master = env_number("SWARMSIM_PROP_MASTER", kMasterSeed);
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t i = 0; i < count; ++i) out.push_back(test::case_seed(master, i));
+  return out;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// "" if equal, else the first differing line of both (1-based line number).
+std::string first_difference(const std::string& want, const std::string& got, const char* want_name = "inproc",
+                             const char* got_name = "dds") {
+  if (want == got) return "";
+  const auto a = lines_of(want), b = lines_of(got);
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const std::string la = i < a.size() ? a[i] : "<end>", lb = i < b.size() ? b[i] : "<end>";
+    if (la != lb)
+      return "line " + std::to_string(i + 1) + "\n  " + want_name + ": " + la + "\n  " + got_name + ":    " + lb;
+  }
+  return "same lines, different bytes (line endings)";
+}
+
+// Every value of a scenario, one per line, doubles as hex floats (the sign of a zero included):
+// two scenarios are bit-identical iff these texts are. A virtual drone's initial state is not part
+// of a scenario (a file cannot give it), nor is source_file.
+std::string bits(const Scenario& s) {
+  std::ostringstream o;
+  auto d = [&o](const std::string& key, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%a", v);
+    o << key << " = " << b << "\n";
+  };
+  auto v = [&d](const std::string& key, const Vec3& x) {
+    d(key + ".x", x.x());
+    d(key + ".y", x.y());
+    d(key + ".z", x.z());
+  };
+  auto q = [&d](const std::string& key, const Quat& x) {
+    d(key + ".w", x.w());
+    d(key + ".x", x.x());
+    d(key + ".y", x.y());
+    d(key + ".z", x.z());
+  };
+  auto link = [&](const std::string& k, const netem::LinkConfig& c) {
+    o << k << ".preset = " << c.preset << "\n" << k << ".mode = " << netem::to_string(c.mode) << "\n";
+    d(k + ".delay", c.delay_s);
+    o << k << ".jitter.dist = " << netem::to_string(c.jitter.dist) << "\n";
+    d(k + ".jitter.a", c.jitter.a_s);
+    d(k + ".jitter.b", c.jitter.b_s);
+    d(k + ".jitter.sigma", c.jitter.sigma_s);
+    d(k + ".jitter.mu_log", c.jitter.mu_log);
+    d(k + ".jitter.sigma_log", c.jitter.sigma_log);
+    d(k + ".jitter.scale", c.jitter.scale_s);
+    d(k + ".jitter.shape", c.jitter.shape);
+    d(k + ".drift", c.drift);
+    d(k + ".loss", c.loss);
+    d(k + ".burst.p_good_to_bad", c.burst.p_good_to_bad);
+    d(k + ".burst.p_bad_to_good", c.burst.p_bad_to_good);
+    d(k + ".burst.loss_in_good", c.burst.loss_in_good);
+    d(k + ".burst.loss_in_bad", c.burst.loss_in_bad);
+    d(k + ".startup.duration", c.startup.duration_s);
+    d(k + ".startup.loss", c.startup.loss);
+    for (std::size_t i = 0; i < c.dropouts.size(); ++i) {
+      d(k + ".dropouts[" + std::to_string(i) + "].at", c.dropouts[i].at_s);
+      d(k + ".dropouts[" + std::to_string(i) + "].duration", c.dropouts[i].duration_s);
+    }
+    d(k + ".random_dropouts.rate", c.random_dropouts.rate_hz);
+    d(k + ".random_dropouts.mean_duration", c.random_dropouts.mean_duration_s);
+    d(k + ".service_rate", c.service_rate_hz);
+    d(k + ".backlog", c.backlog_s);
+    d(k + ".rto", c.rto_s);
+    d(k + ".quantisation.p_lsb", c.quant.p_lsb_m);
+    d(k + ".quantisation.v_lsb", c.quant.v_lsb_mps);
+    o << k << ".stale = " << netem::to_string(c.stale) << "\n" << k << ".initial = " << netem::to_string(c.initial) << "\n";
+  };
+  o << "name = " << s.name << "\nseed = " << s.seed << "\nfeedforward = " << static_cast<int>(s.feedforward) << "\n";
+  d("duration", s.duration_s);
+  d("control_rate", s.control_rate_hz);
+  d("plant_rate", s.plant_rate_hz);
+  d("collision_radius", s.collision_radius_m);
+  o << "actuator_limits.enabled = " << s.limits.enabled << "\n";
+  d("actuator_limits.f_min", s.limits.f_min_N);
+  d("actuator_limits.f_max", s.limits.f_max_N);
+  d("actuator_limits.tau_max", s.limits.tau_max_Nm);
+  d("faults.lease", s.faults.lease_s);
+  d("faults.command_hold", s.faults.command_hold_s);
+  v("formation.rho_f", s.formation.rho_f_W);
+  q("formation.q_f0", s.formation.q_f0);
+  v("formation.omega_f", s.formation.omega_f_F);
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    const DroneSpec& x = s.drones[i];
+    const std::string k = "drones[" + std::to_string(i) + "]";
+    o << k << ".id = " << x.id << "\n" << k << ".kind = " << static_cast<int>(x.kind) << "\n";
+    v(k + ".reference", x.p_r_F);
+    if (x.kind == DroneKind::flying) {
+      v(k + ".start.position", x.initial.rho_W);
+      v(k + ".start.velocity", x.initial.v_W);
+      q(k + ".start.q_WB", x.initial.q_WB);
+      v(k + ".start.angular_velocity", x.initial.w_B);
+    }
+    d(k + ".gains.kp", x.gains.kp);
+    d(k + ".gains.kv", x.gains.kv);
+    d(k + ".gains.k_avoid", x.gains.k_avoid);
+    d(k + ".attitude.k_w", x.attitude.k_w);
+    d(k + ".attitude.k_R", x.attitude.k_R);
+    v(k + ".attitude.k_att", x.attitude.k_att);
+    d(k + ".body.mass", x.body.mass_kg);
+    v(k + ".body.inertia", x.body.inertia_diag_kgm2);
+  }
+  link("links.default", s.links.default_link);
+  for (const auto& [pair, c] : s.links.overrides)
+    link("links.override[" + std::to_string(pair.first) + "->" + std::to_string(pair.second) + "]", c);
+  return o.str();
+}
+
+// metrics.json without what depends on the wall clock, the backend or the results directory: every
+// key of the inproc metrics but these must be in the dds metrics with the same value.
+const std::set<std::string> kNotCompared{"wall_time_s", "realtime_factor", "backend", "results_dir"};
+
+std::string metrics_difference(const nlohmann::json& inproc, const nlohmann::json& dds) {
+  std::string want, got;
+  for (const auto& [k, val] : inproc.items()) {
+    if (kNotCompared.count(k)) continue;
+    want += k + ": " + val.dump() + "\n";
+    got += k + ": " + (dds.contains(k) ? dds[k].dump() : std::string("<absent>")) + "\n";
+  }
+  return first_difference(want, got);
+}
+
+// The lockstep nodes over the memory bus, in threads. `collector_s` is what the orchestrator runs
+// (run_dds's argument), `nodes_s` what the plant and the agents run (the scenario file they read).
+sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario& nodes_s, const std::string& partition,
+                              std::vector<int>& rc) {
+  bus::BusConfig cfg;
+  cfg.vendor = bus::Vendor::memory;
+  cfg.domain_id = kMemoryDomain;
+  cfg.partition = partition;
+  cfg.max_participants = node::bus_capacity(collector_s);
+  node::NodeOptions opt;
+  opt.run_id = partition;
+  opt.discovery_timeout = std::chrono::seconds(30);
+  opt.tick_timeout = std::chrono::seconds(30);
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  rc.assign(static_cast<std::size_t>(swarmsim::flying_count(nodes_s)) + 1, -1);  // plant, then the agents
+  auto plant_p = bus::make_participant(cfg);
+  std::vector<std::unique_ptr<bus::Participant>> agents;
+  for (const DroneSpec& d : nodes_s.drones)
+    if (d.kind == DroneKind::flying) agents.push_back(bus::make_participant(cfg));
+  auto coll_p = bus::make_participant(cfg);
+  threads.emplace_back([&] { rc[0] = plant::run_plant_node(nodes_s, *plant_p, opt, stop); });
+  std::size_t a = 0;
+  for (const DroneSpec& d : nodes_s.drones) {
+    if (d.kind != DroneKind::flying) continue;
+    bus::Participant* p = agents[a].get();
+    threads.emplace_back([&, p, id = d.id, slot = a + 1] { rc[slot] = agent::run_agent_node(nodes_s, id, *p, opt, stop); });
+    ++a;
+  }
+  dds::CollectorOptions co;
+  co.node = opt;
+  sim::RunOutput out;
+  try {
+    out = dds::run_collector(collector_s, *coll_p, co, stop);
+  } catch (...) {
+    stop = true;
+    for (auto& t : threads) t.join();
+    throw;
+  }
+  for (auto& t : threads) t.join();
+  return out;
+}
+
+// What the generator drew, over all cases: each knob must have been exercised.
+struct Coverage {
+  std::map<std::string, int> n;
+  void add(const Scenario& s) {
+    auto link = [&](const netem::LinkConfig& c) {
+      ++n[std::string("mode ") + std::string(netem::to_string(c.mode))];
+      ++n[std::string("jitter ") + std::string(netem::to_string(c.jitter.dist))];
+      ++n[std::string("stale ") + std::string(netem::to_string(c.stale))];
+      ++n[std::string("initial ") + std::string(netem::to_string(c.initial))];
+      ++n["preset " + c.preset];
+      if (c.delay_s > 0) ++n["delay"];
+      if (c.drift > 0) ++n["drift"];
+      if (c.loss > 0) ++n["loss"];
+      if (c.burst.p_good_to_bad > 0) ++n["burst"];
+      if (c.startup.duration_s > 0 && c.startup.loss > 0) ++n["startup"];
+      if (!c.dropouts.empty()) ++n["dropouts"];
+      if (c.random_dropouts.rate_hz > 0) ++n["random_dropouts"];
+      if (c.service_rate_hz > 0) ++n["service_rate"];
+      if (c.backlog_s > 0) ++n["backlog"];
+      if (c.quant.p_lsb_m > 0 || c.quant.v_lsb_mps > 0) ++n["quantisation"];
+    };
+    link(s.links.default_link);
+    for (const auto& [pair, c] : s.links.overrides) link(c);
+    if (!s.links.overrides.empty()) ++n["overrides"];
+    int virt = 0;
+    for (const DroneSpec& d : s.drones) virt += d.kind == DroneKind::virtual_drone;
+    if (virt) ++n["virtual drones"];
+    if (s.drones.size() == 2) ++n["2 drones"];
+    if (s.drones.size() == 12) ++n["12 drones"];
+    if (s.limits.enabled) ++n["actuator_limits"];
+    if (s.feedforward == Feedforward::none) ++n["feedforward none"];
+    if (s.formation.omega_f_F != Vec3::Zero()) ++n["omega_f"];
+    if (bits(s).find("= -0x0p+0") != std::string::npos) ++n["a -0 value"];
+  }
+};
+
+struct CaseResult {
+  bool ok = true;
+  double inproc_s = 0.0, memory_s = 0.0;
+};
+
+CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
+  CaseResult res;
+  auto fail = [&](const std::string& what) {
+    res.ok = false;
+    FAIL_CHECK("case seed " << seed << ": " << what
+                            << "\n  (rerun alone: SWARMSIM_PROP_SEED=" << seed << ")");
+  };
+  const Scenario s = test::random_scenario(seed, gopt);
+  // What a scenario file can express: the text the launcher writes for its nodes, loaded back.
+  const std::string text = scenario_to_yaml(s);
+  Scenario loaded;
+  try {
+    loaded = load_scenario_string(text, "scenario-as-run-" + std::to_string(seed));
+  } catch (const std::exception& e) {
+    fail(std::string("scenario_to_yaml output does not load: ") + e.what() + "\n" + text);
+    return res;
+  }
+  if (const std::string d = first_difference(bits(s), bits(loaded), "scenario", "loaded"); !d.empty())
+    fail("scenario_to_yaml + load is not lossless: " + d);
+  {
+    Scenario again = loaded;
+    again.source_file = s.source_file;  // the loader records where it read from: a "# Read from:" line
+    if (const std::string d = first_difference(text, scenario_to_yaml(again), "written", "rewritten"); !d.empty())
+      fail("scenario_to_yaml(load(text)) != text: " + d);
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::RunOutput ref = sim::run_inproc(s);
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<int> rc;
+  sim::RunOutput got;
+  try {
+    got = run_memory_bus(s, loaded, "prop-" + std::to_string(seed), rc);
+  } catch (const std::exception& e) {
+    fail(std::string("lockstep run over the memory bus failed: ") + e.what());
+    return res;
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  res.inproc_s = std::chrono::duration<double>(t1 - t0).count();
+  res.memory_s = std::chrono::duration<double>(t2 - t1).count();
+  for (std::size_t i = 0; i < rc.size(); ++i)
+    if (rc[i] != kExitOk) fail("node " + std::to_string(i) + " (0 = plant) exited " + std::to_string(rc[i]));
+  if (const std::string d = first_difference(ref.trajectories_csv, got.trajectories_csv); !d.empty())
+    fail("trajectories.csv differs at " + d);
+  if (const std::string d = first_difference(ref.links.dump(2), got.links.dump(2)); !d.empty())
+    fail("links.json differs at " + d);
+  if (const std::string d = metrics_difference(ref.metrics, got.metrics); !d.empty())
+    fail("metrics.json differs at " + d);
+  if (!got.metrics.value("events", nlohmann::json::array()).empty())
+    fail("events in a lockstep run: " + got.metrics["events"].dump());
+  if (got.metrics.value("ticks_recorded", -1) != swarmsim::tick_count(s))
+    fail("ticks_recorded " + got.metrics.value("ticks_recorded", nlohmann::json()).dump());
+  return res;
+}
+
+void run_property(std::uint64_t default_cases, const test::GeneratorOptions& gopt) {
+  const std::vector<std::uint64_t> seeds = case_seeds(env_number("SWARMSIM_PROP_CASES", default_cases));
+  Coverage cov;
+  int failed = 0;
+  double inproc_s = 0, memory_s = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::uint64_t> failed_seeds;
+  for (std::uint64_t seed : seeds) {
+    cov.add(test::random_scenario(seed, gopt));
+    const CaseResult r = check_case(seed, gopt);
+    inproc_s += r.inproc_s;
+    memory_s += r.memory_s;
+    if (!r.ok) {
+      ++failed;
+      failed_seeds.push_back(seed);
+    }
+  }
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ostringstream summary;
+  summary << seeds.size() << " cases, " << failed << " failed; " << total_s << " s in all (inproc " << inproc_s
+          << " s, lockstep over the memory bus " << memory_s << " s)";
+  if (!failed_seeds.empty()) {
+    summary << "; failed case seeds:";
+    for (auto s : failed_seeds) summary << " " << s;
+  }
+  std::cerr << "test_distributed_equals_inproc: " << summary.str() << "\n";
+  INFO(summary.str());
+  if (seeds.size() >= 200) {  // the generator reaches every knob (not checked for a single seed)
+    std::ostringstream c;
+    for (const auto& [k, v] : cov.n) c << k << " " << v << "; ";
+    INFO("coverage: " << c.str());
+    for (const char* k : {"mode best_effort", "mode reliable_fifo", "jitter none", "jitter uniform", "jitter normal",
+                          "jitter lognormal", "jitter pareto", "stale zero", "stale hold", "stale predict",
+                          "initial preroll", "initial none", "preset ideal", "preset thesis-tcp",
+                          "preset thesis-tcp-backlog", "preset thesis-udp", "delay", "drift", "loss", "burst",
+                          "startup", "dropouts", "random_dropouts", "service_rate", "backlog", "quantisation",
+                          "overrides", "virtual drones", "2 drones", "12 drones", "actuator_limits",
+                          "feedforward none", "omega_f", "a -0 value"}) {
+      INFO("knob " << k);
+      CHECK(cov.n[k] > 0);
+    }
+  }
+  CHECK(failed == 0);
+}
+
+}  // namespace
+
+TEST_CASE("property: lockstep over the memory bus equals inproc for random scenarios", "[dds][property]") {
+  run_property(200, {});
+}
+
+TEST_CASE("property with random attitudes (formation and starts)", "[.attitudes][dds][property]") {
+  test::GeneratorOptions o;
+  o.attitudes = true;
+  run_property(200, o);
+}
+
+TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.processes][dds][process]") {
+  using namespace swarmsim::dds::test;
+  // A few cases of the same sequence, small enough for processes (<= 6 drones): the first with a -0
+  // value and a link override, then the next two.
+  std::vector<std::uint64_t> seeds;
+  if (const char* one = std::getenv("SWARMSIM_PROP_SEED"); one && *one) {
+    seeds.push_back(std::stoull(one));
+  } else {
+    const std::uint64_t master = env_number("SWARMSIM_PROP_MASTER", kMasterSeed);
+    for (std::uint64_t i = 0; seeds.size() < 3 && i < 1000; ++i) {
+      const std::uint64_t seed = test::case_seed(master, i);
+      const Scenario s = test::random_scenario(seed);
+      const bool first_ok = bits(s).find("= -0x0p+0") != std::string::npos && !s.links.overrides.empty();
+      if (s.drones.size() <= 6 && (!seeds.empty() || first_ok)) seeds.push_back(seed);
+    }
+  }
+  REQUIRE(seeds.size() <= 3);  // domains 90..98: three per case
+  for (auto seed : seeds) std::cerr << "test_distributed_equals_inproc [processes]: case seed " << seed << "\n";
+  const char* vendors[] = {"cyclone", "fast", "mixed"};
+  for (std::size_t c = 0; c < seeds.size(); ++c) {
+    const std::uint64_t seed = seeds[c];
+    const Scenario s = test::random_scenario(seed);
+    TempDir dir("prop-" + std::to_string(seed));
+    const fs::path file = dir / "scenario.yaml";
+    write_file(file, scenario_to_yaml(s));
+    SwarmRun ref_run;
+    const int ref_rc = run_swarm(dir, "inproc", file, {"--quiet"}, &ref_run);
+    INFO("case seed " << seed << "\n" << read_file(ref_run.stderr_file));
+    REQUIRE(ref_rc == 0);
+    const std::string ref_traj = read_file(ref_run.out_dir / "trajectories.csv");
+    const std::string ref_links = read_file(ref_run.out_dir / "links.json");
+    const auto ref_metrics = nlohmann::json::parse(read_file(ref_run.out_dir / "metrics.json"));
+    for (int v = 0; v < 3; ++v) {
+      const int domain = 90 + 3 * static_cast<int>(c) + v;
+      SwarmRun r;
+      const int rc = run_swarm(dir, std::string("dds-") + vendors[v], file, dds_args(vendors[v], domain), &r);
+      INFO("case seed " << seed << " vendor " << vendors[v] << " domain " << domain << "\n" << read_file(r.stderr_file));
+      REQUIRE(rc == 0);
+      const std::string traj = read_file(r.out_dir / "trajectories.csv");
+      if (const std::string d = first_difference(ref_traj, traj); !d.empty())
+        FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": trajectories.csv differs at " << d);
+      if (const std::string d = first_difference(ref_links, read_file(r.out_dir / "links.json")); !d.empty())
+        FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": links.json differs at " << d);
+      const auto m = nlohmann::json::parse(read_file(r.out_dir / "metrics.json"));
+      if (const std::string d = metrics_difference(ref_metrics, m); !d.empty())
+        FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": metrics.json differs at " << d);
+      CHECK(m["vendor"] == vendors[v]);
+      CHECK(m["domain_id"] == domain);
+    }
+  }
+}

@@ -1,0 +1,101 @@
+// The nodes' edge (node/include/swarmsim/node/edge.hpp), pure: which samples pass and why the others do not.
+// Drones of crossing-k5-0.5: ids 1 and 2, both flying. The reasons are the rules the edge states, applied
+// to samples built here by hand.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <limits>
+
+#include "swarmsim/node/edge.hpp"
+#include "swarmsim/scenario/load.hpp"
+
+using namespace swarmsim;
+using swarmsim::node::Edge;
+using swarmsim::node::Reject;
+
+namespace {
+
+Scenario crossing() { return load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/crossing-k5-0.5.yaml"); }
+
+bus::TickRecordMsg record(std::int64_t k) {
+  bus::TickRecordMsg r{.tick = k, .t = 0.005 * static_cast<double>(k), .drones = {}, .commands = {}, .applied = {}};
+  for (int id : {1, 2}) {
+    r.drones.push_back(bus::DroneStateMsg{.id = id, .rho = {1.0 * id, 0.5, -1.0}});
+    r.commands.push_back(bus::CommandMsg{.id = id, .tick = k, .f = 0.8, .tau = {0, 1e-3, 0}, .p_e = {0.1, 0, 0}});
+    r.applied.push_back(bus::ActuationMsg{.id = id, .f = 0.8, .tau = {0, 1e-3, 0}});
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("edge: a tick record passes whole, or is refused for the first thing wrong in it", "[dds][edge]") {
+  const Scenario s = crossing();
+  Edge edge(s);
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(edge.pass(record(7), 7));
+  CHECK(edge.pass(record(9), 7, 2));  // within `ahead`
+  CHECK(edge.total() == 0);
+
+  CHECK_FALSE(edge.pass(record(6), 7));
+  CHECK(edge.count(Reject::stale) == 1);
+  CHECK_FALSE(edge.pass(record(10), 7, 2));
+  CHECK(edge.count(Reject::future) == 1);
+
+  auto r = record(7);
+  r.commands[1].v_e[2] = inf;  // the error state a command carries is checked like the command itself
+  CHECK_FALSE(edge.pass(r, 7));
+  CHECK(edge.count(Reject::non_finite) == 1);
+
+  r = record(7);
+  r.commands[0].p_e[0] = 2e12;
+  CHECK_FALSE(edge.pass(r, 7));
+  CHECK(edge.count(Reject::absurd) == 1);
+
+  r = record(7);
+  r.commands[0].tick = 8;  // a command answers its record's tick, no other
+  CHECK_FALSE(edge.pass(r, 7, 5));
+  CHECK(edge.count(Reject::future) == 2);
+
+  r = record(7);
+  r.drones[1].id = 3;  // no such drone
+  CHECK_FALSE(edge.pass(r, 7));
+  CHECK(edge.count(Reject::unknown_id) == 1);
+
+  r = record(7);
+  r.t = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(edge.pass(r, 7));
+  CHECK(edge.count(Reject::non_finite) == 2);
+
+  CHECK(edge.total() == 7);
+  CHECK(edge.counts() == std::array<std::uint64_t, 5>{2, 1, 1, 1, 2});  // Reject order
+}
+
+TEST_CASE("edge: a record without commands (every agent lost) still needs sane states", "[dds][edge]") {
+  const Scenario s = crossing();
+  Edge edge(s);
+  auto r = record(3);
+  r.commands.clear();
+  CHECK(edge.pass(r, 3));
+  r.drones[0].q = {std::numeric_limits<double>::quiet_NaN(), 0, 0, 0};
+  CHECK_FALSE(edge.pass(r, 3));
+  CHECK(edge.count(Reject::non_finite) == 1);
+}
+
+TEST_CASE("edge: what the plant says it applied is checked like a command", "[dds][edge]") {
+  const Scenario s = crossing();
+  Edge edge(s);
+  auto r = record(3);
+  r.applied[1].tau[2] = std::numeric_limits<double>::infinity();
+  CHECK_FALSE(edge.pass(r, 3));
+  CHECK(edge.count(Reject::non_finite) == 1);
+  r = record(3);
+  r.applied[0].id = 9;
+  CHECK_FALSE(edge.pass(r, 3));
+  CHECK(edge.count(Reject::unknown_id) == 1);
+  r = record(3);
+  r.applied[0].f = 1e13;
+  CHECK_FALSE(edge.pass(r, 3));
+  CHECK(edge.count(Reject::absurd) == 1);
+  CHECK(edge.pass(record(3), 3));
+}

@@ -1,0 +1,106 @@
+// The inproc backend: determinism, equality with a loop written without links, feedforward.
+#include <catch2/catch.hpp>
+
+#include "swarmsim/plant/dynamics.hpp"
+#include "swarmsim/scenario/load.hpp"
+#include "swarmsim/sim/inproc.hpp"
+#include "swarmsim/scenario/setup.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
+
+using namespace swarmsim;
+
+namespace {
+Scenario thesis(const std::string& name) {
+  return load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/" + name + ".yaml");
+}
+}  // namespace
+
+TEST_CASE("two runs of one scenario and seed are byte-identical", "[sim]") {
+  Scenario s = thesis("crossing-k5-0.5");
+  s.duration_s = 5.0;
+  const sim::RunOutput a = sim::run_inproc(s);
+  const sim::RunOutput b = sim::run_inproc(s);
+  REQUIRE(a.trajectories_csv.size() > 1000);
+  CHECK(a.trajectories_csv == b.trajectories_csv);
+  nlohmann::json ma = a.metrics, mb = b.metrics;
+  for (auto* m : {&ma, &mb}) {
+    m->erase("wall_time_s");
+    m->erase("realtime_factor");
+  }
+  CHECK(ma.dump() == mb.dump());
+}
+
+TEST_CASE("an ideal-link inproc run equals a loop that hands every agent the true neighbour errors",
+          "[sim]") {
+  // The independent loop: no Inbox, no netem; neighbours' p_je, v_je straight from the truth.
+  Scenario s = thesis("crossing-k5-0.5");
+  s.duration_s = 3.0;
+  const sim::RunOutput run = sim::run_inproc(s);
+
+  std::vector<agent::Controller> ctl;
+  std::vector<DroneState> x;
+  for (const DroneSpec& d : s.drones) {
+    ctl.emplace_back(swarmsim::controller_config(s, d));
+    x.push_back(d.initial);
+  }
+  std::string csv = sim::trajectory_csv_header();
+  const std::int64_t K = swarmsim::tick_count(s);
+  for (std::int64_t k = 0; k < K; ++k) {
+    const double t = swarmsim::tick_time(s, k);
+    sim::TickFrame f;
+    f.k = k;
+    f.t = t;
+    std::vector<ErrorState> e;
+    for (std::size_t i = 0; i < x.size(); ++i) e.push_back(ctl[i].error_state(x[i], t));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      std::vector<agent::NeighbourView> v;
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if (j != i) v.push_back({s.drones[j].id, s.drones[j].p_r_F, e[j].p_e_F, e[j].v_e_F});
+      const agent::ControlOutput c = ctl[i].update(x[i], v, t);
+      sim::DroneTick dt;
+      dt.id = s.drones[i].id;
+      dt.x = x[i];
+      dt.u = c.command;
+      dt.e = e[i];
+      dt.status = c.status;
+      f.drones.push_back(dt);
+    }
+    sim::append_trajectory_rows(f, csv);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (int m = 0; m < swarmsim::substeps_per_tick(s); ++m)
+        x[i] = plant::rk4_step(x[i], f.drones[i].u, swarmsim::tick_s(s) / swarmsim::substeps_per_tick(s), s.drones[i].body);
+  }
+  CHECK(run.trajectories_csv == csv);
+}
+
+TEST_CASE("the agent's feedforward converges to the full-information one as the tick shrinks", "[sim]") {
+  // Feedforward::agent differs from ::full only by the backward difference of omega_d, an O(tick)
+  // error, so the gap in the trajectory must shrink when the control tick is halved.
+  auto gap = [](double rate_hz) {
+    Scenario s = thesis("virtual-k5-1");
+    s.duration_s = 4.0;
+    s.control_rate_hz = rate_hz;
+    s.plant_rate_hz = 5 * rate_hz;
+    s.feedforward = Feedforward::agent;
+    const double d_agent = sim::run_inproc(s).metrics["min_distance"]["value"].get<double>();
+    s.feedforward = Feedforward::full;
+    const double d_full = sim::run_inproc(s).metrics["min_distance"]["value"].get<double>();
+    return std::abs(d_agent - d_full);
+  };
+  const double g200 = gap(200.0), g400 = gap(400.0);
+  WARN("min d_12 agent vs full: |diff| = " << g200 << " m at 200 Hz, " << g400 << " m at 400 Hz");
+  CHECK(g400 < g200);
+}
+
+TEST_CASE("a run checks its stop flag every tick", "[sim]") {
+  Scenario s = thesis("crossing-k5-0");
+  std::atomic<bool> stop{false};
+  sim::InprocOptions opt;
+  opt.stop = &stop;
+  int frames = 0;
+  opt.on_frame = [&](const sim::TickFrame&) {
+    if (++frames == 10) stop = true;
+  };
+  CHECK_THROWS_AS(sim::run_inproc(s, opt), sim::Interrupted);
+  CHECK(frames == 10);
+}
