@@ -14,6 +14,8 @@ endforeach()
 set_tests_properties(test_dds_equal PROPERTIES TIMEOUT 400)
 set_tests_properties(test_dds_concurrent test_dds_teardown test_dds_attach test_dds_stall test_dds_faults test_dds_tcp PROPERTIES TIMEOUT 240)
 set_tests_properties(test_dds_faults PROPERTIES LABELS "dds;faults")
+# Fast DDS 2.9 TCP discovery fails more often on a loaded machine (docs/DDS.md): run it alone.
+set_tests_properties(test_dds_tcp PROPERTIES RUN_SERIAL TRUE)
 add_executable(rogue_writer rogue_writer.cpp)  # a hostile participant (test_dds_faults)
 target_link_libraries(rogue_writer PRIVATE swarmsim_bus)
 add_dependencies(test_dds_faults rogue_writer)
