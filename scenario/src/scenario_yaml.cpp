@@ -145,6 +145,18 @@ class Parser {
     return v;
   }
 
+  // attitude_rpy [roll, pitch, yaw] (rad), or attitude_q [w, x, y, z] as written (exact: what the
+  // writer uses when the angles would not give the quaternion back to the bit); identity if neither.
+  Quat attitude(YamlMap& m) {
+    if (m.has("attitude_q") && m.has("attitude_rpy")) m.fail("attitude_q", "give attitude_q or attitude_rpy, not both");
+    if (!m.has("attitude_q")) return quat_from_rpy(vec3(m, "attitude_rpy", Vec3::Zero()));
+    const std::vector<double> c = m.numbers("attitude_q", 4);
+    note(m, "attitude_q");
+    const Quat q(c[0], c[1], c[2], c[3]);
+    if (!(std::abs(q.norm() - 1.0) <= 1e-9)) m.fail("attitude_q", "must be a unit quaternion [w, x, y, z] (|q| = 1)");
+    return q;
+  }
+
   // The checks number links.overrides in (from, to) order (LinksSpec is a map); the file in its own order.
   // Records each override's origin under its file index and the renumbering from one to the other.
   void note_overrides(const YAML::Node& links, const netem::LinksSpec& spec) {
@@ -200,7 +212,7 @@ class Parser {
   FormationFrame read_formation(YamlMap m) {
     FormationFrame f;
     f.rho_f_W = vec3(m, "rho_f", Vec3::Zero());
-    f.q_f0 = quat_from_rpy(vec3(m, "attitude_rpy", Vec3::Zero()));
+    f.q_f0 = attitude(m);
     f.omega_f_F = vec3(m, "omega_f", Vec3::Zero());
     m.finish();
     return f;
@@ -240,7 +252,7 @@ class Parser {
     DroneState x;
     x.rho_W = vec3(m, "position", std::nullopt);
     x.v_W = vec3(m, "velocity", Vec3::Zero());
-    x.q_WB = quat_from_rpy(vec3(m, "attitude_rpy", Vec3::Zero()));
+    x.q_WB = attitude(m);
     x.w_B = vec3(m, "angular_velocity", Vec3::Zero());
     m.finish();
     return x;
@@ -317,6 +329,22 @@ std::string angles(const Vec3& rpy) {
     r[i] = std::stod(os.str()) + 0.0;
   }
   return vec(r);
+}
+
+// "attitude_rpy: [...]" when those angles, as written, give q back to the bit (every attitude a person
+// writes as angles); else "attitude_q: [w, x, y, z]", exact, so that the processes run the same attitude.
+std::string attitude_line(const Quat& q) {
+  const std::string rpy = angles(rpy_from_quat(q));
+  Vec3 back;
+  std::istringstream in(rpy.substr(1, rpy.size() - 2));
+  for (int i = 0; i < 3; ++i) {
+    std::string part;
+    std::getline(in, part, ',');
+    back[i] = std::strtod(part.c_str(), nullptr);
+  }
+  if (quat_from_rpy(back).coeffs() == q.coeffs()) return "attitude_rpy: " + rpy + "  # [rad]";
+  return "attitude_q: [" + format_number(q.w()) + ", " + format_number(q.x()) + ", " + format_number(q.y()) + ", " +
+         format_number(q.z()) + "]  # [w, x, y, z], B -> W; " + rpy + " rad roll, pitch, yaw";
 }
 
 // One link as a map with every field explicit, in the keys parse_links() reads (docs/NETEM.md).
@@ -437,7 +465,7 @@ std::string scenario_to_yaml(const Scenario& s) {
      << format_number(s.faults.command_hold_s) << "}  # [s] wall, [s] sim\n";
   os << "formation:\n";
   os << "  rho_f: " << vec(s.formation.rho_f_W) << "  # [m] W\n";
-  os << "  attitude_rpy: " << angles(rpy_from_quat(s.formation.q_f0)) << "  # [rad]\n";
+  os << "  " << attitude_line(s.formation.q_f0) << "\n";
   os << "  omega_f: " << vec(s.formation.omega_f_F) << "  # [rad/s] F\n";
   os << "drones:\n";
   for (const DroneSpec& d : s.drones) {
@@ -448,7 +476,7 @@ std::string scenario_to_yaml(const Scenario& s) {
       os << "    start:\n";
       os << "      position: " << vec(d.initial.rho_W) << "  # [m] W\n";
       os << "      velocity: " << vec(d.initial.v_W) << "  # [m/s] W\n";
-      os << "      attitude_rpy: " << angles(rpy_from_quat(d.initial.q_WB)) << "  # [rad]\n";
+      os << "      " << attitude_line(d.initial.q_WB) << "\n";
       os << "      angular_velocity: " << vec(d.initial.w_B) << "  # [rad/s] B\n";
     }
     os << "    gains: {kp: " << format_number(d.gains.kp) << ", kv: " << format_number(d.gains.kv)

@@ -13,10 +13,9 @@
 // Same case seed -> the same Scenario, bit for bit (pcg32.hpp; no std:: distributions; every draw
 // in its own statement, since the order of evaluation of function arguments is unspecified).
 //
-// Attitudes (formation and starts) stay the identity unless GeneratorOptions::attitudes: the
-// scenario file writes an attitude as roll/pitch/yaw recovered from the quaternion, with 15
-// significant digits, which does not give back the same quaternion bits for most attitudes
-// (see the hidden test case "[.attitudes]").
+// Attitudes (formation and starts) are random decimal roll/pitch/yaw unless GeneratorOptions::attitudes
+// is off: the scenario file must give the processes the same quaternion bits (attitude_q when the
+// angles would not).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -34,7 +33,7 @@
 namespace swarmsim::test {
 
 struct GeneratorOptions {
-  bool attitudes = false;  // random formation and start attitudes (decimal roll/pitch/yaw)
+  bool attitudes = true;  // random formation and start attitudes (decimal roll/pitch/yaw)
 };
 
 namespace gen {

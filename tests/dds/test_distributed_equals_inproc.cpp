@@ -10,7 +10,6 @@
 // (b) "[.processes]" (hidden; run with the tag, or ctest test_distributed_equals_inproc_processes): a few
 //     of those cases as files through `swarm run --backend inproc` and `--backend dds` over Cyclone,
 //     Fast DDS and mixed vendors, real processes. Domains 90..98 (dds_test_support.hpp lists the others).
-// (c) "[.attitudes]" (hidden): as (a) with random formation and start attitudes (see the generator).
 //
 // A failing case prints its case seed and the first differing line; SWARMSIM_PROP_SEED=<case seed>
 // runs that one case alone. SWARMSIM_PROP_MASTER changes the sequence (default fixed).
@@ -262,6 +261,8 @@ struct Coverage {
     if (s.feedforward == Feedforward::none) ++n["feedforward none"];
     if (s.formation.omega_f_F != Vec3::Zero()) ++n["omega_f"];
     if (bits(s).find("= -0x0p+0") != std::string::npos) ++n["a -0 value"];
+    const std::string yaml = scenario_to_yaml(s);  // attitudes written as angles, and exactly where angles are not
+    if (yaml.find("attitude_q:") != std::string::npos) ++n["attitude_q"];
   }
 };
 
@@ -362,7 +363,7 @@ void run_property(std::uint64_t default_cases, const test::GeneratorOptions& gop
                           "preset thesis-tcp-backlog", "preset thesis-udp", "delay", "drift", "loss", "burst",
                           "startup", "dropouts", "random_dropouts", "service_rate", "backlog", "quantisation",
                           "overrides", "virtual drones", "2 drones", "12 drones", "actuator_limits",
-                          "feedforward none", "omega_f", "a -0 value"}) {
+                          "feedforward none", "omega_f", "a -0 value", "attitude_q"}) {
       INFO("knob " << k);
       CHECK(cov.n[k] > 0);
     }
@@ -374,12 +375,6 @@ void run_property(std::uint64_t default_cases, const test::GeneratorOptions& gop
 
 TEST_CASE("property: lockstep over the memory bus equals inproc for random scenarios", "[dds][property]") {
   run_property(200, {});
-}
-
-TEST_CASE("property with random attitudes (formation and starts)", "[.attitudes][dds][property]") {
-  test::GeneratorOptions o;
-  o.attitudes = true;
-  run_property(200, o);
 }
 
 TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.processes][dds][process]") {

@@ -200,3 +200,38 @@ SCENARIO("validate_scenario checks scenarios built in code", "[scenario]") {
     THEN("it is rejected") { require_key(s, "seed", "2^63 - 1"); }
   }
 }
+
+SCENARIO("an attitude is written so that it loads back to the same quaternion, bit for bit", "[scenario]") {
+  GIVEN("a start attitude whose roll/pitch/yaw at 15 digits give another quaternion (yaw = pi/4)") {
+    Scenario s = load_scenario_string(kEverything, "m");
+    s.drones[0].initial.q_WB = Quat(Eigen::AngleAxisd(0.7853981633974483, Vec3::UnitZ()));
+    const std::string yaml = scenario_to_yaml(s);
+    THEN("it is written as attitude_q and reads back exactly") {
+      CHECK(yaml.find("attitude_q: [") != std::string::npos);
+      const Scenario back = load_scenario_string(yaml, "m");
+      CHECK(back.drones[0].initial.q_WB.coeffs() == s.drones[0].initial.q_WB.coeffs());
+      CHECK(back.formation.q_f0.coeffs() == s.formation.q_f0.coeffs());
+      CHECK(scenario_to_yaml(back) == yaml);
+    }
+  }
+  GIVEN("attitude_q and attitude_rpy together, or a q that is not a unit quaternion") {
+    const std::string both =
+        "name: n\nduration: 3\ndrones:\n  - id: 1\n    reference: [0, 0, -1]\n"
+        "    start: {position: [0, 0, 0], attitude_rpy: [0, 0, 0], attitude_q: [1, 0, 0, 0]}\n";
+    const std::string long_q =
+        "name: n\nduration: 3\ndrones:\n  - id: 1\n    reference: [0, 0, -1]\n"
+        "    start: {position: [0, 0, 0], attitude_q: [1, 0, 0, 0.1]}\n";
+    THEN("each is refused, naming the key") {
+      for (const auto& [yaml, reason] : {std::pair{both, "not both"}, std::pair{long_q, "unit quaternion"}}) {
+        try {
+          load_scenario_string(yaml, "m");
+          FAIL("no error for " << reason);
+        } catch (const ScenarioError& e) {
+          INFO(e.what());
+          CHECK(e.key == "drones[0].start.attitude_q");
+          CHECK(std::string(e.what()).find(reason) != std::string::npos);
+        }
+      }
+    }
+  }
+}
