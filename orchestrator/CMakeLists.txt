@@ -5,6 +5,7 @@
 add_library(swarmsim_results
   results/src/frame.cpp
   results/src/metrics.cpp
+  results/src/sanity.cpp
   results/src/trajectory_csv.cpp
   results/src/results_dir.cpp
   results/src/results.cpp

@@ -26,7 +26,7 @@ EXIT_NO_MATPLOTLIB = 3
 
 # Columns of summary.csv after the swept keys (written by orchestrator/sweep/src/sweep.cpp).
 SUMMARY_COLUMNS = ("runs", "failed", "collided", "p_collision", "p_collision_lo95", "p_collision_hi95",
-                   "min_distance_min", "min_distance_median", "min_distance_max")
+                   "min_distance_min", "min_distance_median", "min_distance_max", "unphysical")
 X_KEYS = ("delay", "loss")
 LINE_KEY = "k_avoid"
 UNITS = {"delay": "s", "loss": "probability", "k_avoid": "m^4/s^2"}

@@ -60,6 +60,8 @@ nlohmann::json Inbox::stats_json() const {
     out.push_back({{"from", in.from},
                    {"to", receiver_},
                    {"preset", in.link->config().preset},
+                   {"mode", std::string(netem::to_string(in.link->config().mode))},
+                   {"stale", std::string(netem::to_string(in.link->config().stale))},
                    {"sent", st.sent},
                    {"delivered", st.delivered},
                    {"lost", st.lost},

@@ -58,7 +58,7 @@ const std::vector<std::string>& preset_names() {
 
 LinkConfig preset(std::string_view name) {
   LinkConfig c;
-  if (name == "ideal") c = LinkConfig{};
+  if (name == "ideal") c = LinkConfig{};  // never stale: no loss, no delay
   else if (name == "thesis-tcp") c = thesis_tcp();
   else if (name == "thesis-tcp-backlog") c = thesis_tcp_backlog();
   else if (name == "thesis-udp") c = thesis_udp();

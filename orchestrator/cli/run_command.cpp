@@ -25,6 +25,7 @@ struct RunArgs {
   std::string feedforward;
   bool no_trajectories = false;
   bool fail_on_collision = false;
+  bool fail_on_unphysical = false;
   bool quiet = false;
   std::int64_t seed = -1;
   std::string vendor = "cyclone";
@@ -99,7 +100,9 @@ int run(const RunArgs& a) {
       out = sim::run_inproc(s, opt);
     }
     out.metrics["results_dir"] = dir.string();
-    out.metrics["run_status"] = "complete";
+    const bool sane = out.metrics["sanity"]["events"].empty();
+    out.metrics["sane"] = sane;
+    out.metrics["run_status"] = sane ? "complete" : "unphysical";
     for (const auto& ev : out.metrics.value("events", nlohmann::json::array()))
       if (ev.value("event", "") == "agent_lost") out.metrics["run_status"] = "agent_lost";
     sim::write_results(dir, s, out);
@@ -108,6 +111,7 @@ int run(const RunArgs& a) {
     return kExitInterrupted;
   } catch (sim::RunFailed& e) {  // keep what was measured, whole, and say it failed
     e.partial.metrics["run_status"] = "failed";
+    e.partial.metrics["sane"] = e.partial.metrics["sanity"]["events"].empty();
     e.partial.metrics["failure"] = e.what();
     e.partial.metrics["results_dir"] = dir.string();
     try {
@@ -125,8 +129,10 @@ int run(const RunArgs& a) {
     std::cerr << "swarm run: " << e.what() << "\n";
     return kExitFailed;
   }
-  if (!a.quiet) std::cout << sim::format_summary(out.metrics) << "results: " << dir.string() << "\n";
+  if (!a.quiet)
+    std::cout << sim::format_summary(out.metrics) << sim::links_summary(s) << "results: " << dir.string() << "\n";
   if (a.fail_on_collision && !out.metrics["collisions"].empty()) return kExitCollision;
+  if (a.fail_on_unphysical && !out.metrics["sane"].get<bool>()) return kExitUnphysical;
   if (out.metrics["run_status"] == "agent_lost") {
     for (const auto& ev : out.metrics["events"])
       if (ev.value("event", "") == "agent_lost") std::cerr << "swarm run: " << ev.value("message", "") << "\n";
@@ -164,6 +170,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Override the scenario's seed")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-trajectories", a->no_trajectories, "Do not write trajectories.csv");
   cmd->add_flag("--fail-on-collision", a->fail_on_collision, "Exit 4 if any pair came closer than 2 r");
+  cmd->add_flag("--fail-on-unphysical", a->fail_on_unphysical,
+                "Exit 7 if the sanity monitor flagged the run (flip, thrust beyond the body, ground strike, ...)");
   cmd->add_flag("--quiet", a->quiet, "No summary on stdout");
   cmd->callback([a]() {
     const int rc = run(*a);

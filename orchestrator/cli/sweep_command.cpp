@@ -163,7 +163,7 @@ int sweep_command(const SweepArgs& a) {
 
   const std::atomic<bool>& g_stop = install_stop_signal();
   sweep::Results results(plan.runs.size());
-  std::size_t done = 0, failed = 0, collided = 0;
+  std::size_t done = 0, failed = 0, collided = 0, unphysical = 0;
   Progress progress(plan.runs.size());
   sweep::PoolOptions pool;
   pool.jobs = jobs;
@@ -178,6 +178,7 @@ int sweep_command(const SweepArgs& a) {
       ++done;
       if (!r.ok) ++failed;
       if (r.ok && r.collided()) ++collided;
+      if (r.ok && !r.sane()) ++unphysical;
       progress.update(done, failed);
     });
     write_file(dir / "summary.csv", sweep::summary_csv(plan, results));
@@ -192,7 +193,7 @@ int sweep_command(const SweepArgs& a) {
     return kExitInterrupted;
   }
   std::cout << plan.runs.size() << " runs (" << plan.points << " grid points x " << a.seeds << " seeds), " << failed
-            << " failed, " << collided << " collided\nresults: " << dir.string() << "\n";
+            << " failed, " << collided << " collided, " << unphysical << " unphysical (sanity monitor)\nresults: " << dir.string() << "\n";
   return 0;
 }
 }  // namespace

@@ -109,8 +109,12 @@ struct SectionDefaults {
 
 // A link given as a map: {preset: NAME, <field overrides>}; fields absent keep `base`'s values
 // (or the preset's, if one is named). The section's stale/initial apply unless set here.
+// Without `preset:`, a map that sets any field is a link of its own: preset "custom" (links.json says so).
 LinkConfig parse_link_map(YamlMap& m, const LinkConfig& base, const SectionDefaults& section) {
   LinkConfig c = m.has("preset") ? netem::preset(m.choice("preset", netem::preset_names())) : base;
+  if (!m.has("preset"))
+    for (const auto& kv : m.self())
+      if (const std::string k = kv.first.Scalar(); k != "from" && k != "to") c.preset = "custom";
   if (m.has("mode"))
     c.mode = *netem::parse_mode(m.choice("mode", kModes));
   c.delay_s = m.number("delay", c.delay_s, 0.0, kInf);
@@ -172,7 +176,9 @@ LinkConfig parse_link_map(YamlMap& m, const LinkConfig& base, const SectionDefau
 LinkConfig parse_default(YamlMap& links, const SectionDefaults& section) {
   if (links.has("default") && links.node("default").IsMap()) {
     YamlMap m(links.node("default"), links.file(), links.key_path("default"));
-    return parse_link_map(m, netem::preset("ideal"), section);
+    LinkConfig custom;  // a plain map: every field from LinkConfig's defaults
+    custom.preset = "custom";
+    return parse_link_map(m, custom, section);
   }
   // A bare preset name (default: ideal).
   LinkConfig c = netem::preset(links.choice("default", netem::preset_names(), std::string("ideal")));

@@ -141,6 +141,7 @@ void check_drone(const Scenario& s, std::size_t i, const Checker& c) {
   if (ka.x() == ka.y() || ka.y() == ka.z() || ka.x() == ka.z())
     c.fail(k + ".attitude.k_att", "components must be pairwise distinct (4.14), got " + vec_text(ka));
   c.positive(k + ".body.mass", d.body.mass_kg, " kg");
+  c.positive(k + ".body.max_thrust_to_weight", d.body.max_thrust_to_weight, "");
   c.finite(k + ".body.inertia", d.body.inertia_diag_kgm2);
   if (!(d.body.inertia_diag_kgm2.minCoeff() > 0.0))
     c.fail(k + ".body.inertia", "components must be > 0 kg m^2, got " + vec_text(d.body.inertia_diag_kgm2));

@@ -65,6 +65,7 @@ TEST_CASE("a retransmitted loss blocks the samples behind it (head-of-line)", "[
   c.delay_s = 0.05;
   c.rto_s = 0.2;
   c.startup = {kTick, 1.0};
+  c.stale = StalePolicy::zero;  // the reads below are zeroed while nothing new comes
   Link link(c, 1, kTick);
   const Trace tr = run(link, 200);
   CHECK(tr.sends[0].transmissions == 2);

@@ -81,7 +81,15 @@ TEST_CASE("links: a preset name, a map with overrides, per-pair overrides", "[ne
     LinkConfig predict = tcp;
     predict.delay_s = 0.3;
     predict.stale = netem::StalePolicy::predict;  // the link's own setting wins
+    predict.preset = "custom";                     // fields without a preset: a link of its own
     CHECK(s.for_link(3, 1) == predict);
+  }
+  SECTION("a plain map (no preset) is a custom link whose stale policy is hold, not a preset's") {
+    const auto s = parse("links:\n  default: {delay: 0.15, loss: 0.05}\n");
+    CHECK(s.default_link.preset == "custom");
+    CHECK(s.default_link.stale == netem::StalePolicy::hold);
+    CHECK(s.default_link.delay_s == 0.15);
+    CHECK(netem::preset("thesis-tcp").stale == netem::StalePolicy::zero);  // measured (4.2.3): kept
   }
 }
 

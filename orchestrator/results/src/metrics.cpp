@@ -11,7 +11,7 @@ nlohmann::json xyz(const std::array<double, 3>& a) { return {{"x", a[0]}, {"y", 
 }  // namespace
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& s)
-    : s_(s), contact_distance_(2.0 * s.collision_radius_m) {
+    : s_(s), contact_distance_(2.0 * s.collision_radius_m), sanity_(s) {
   const std::size_t n = s.drones.size();
   pair_min_.resize(n * n);
   open_collision_.assign(n * n, -1);
@@ -62,6 +62,7 @@ void MetricsAccumulator::add(const TickFrame& f) {
     ++p.status_ticks[static_cast<int>(d.status)];
     ++p.samples;
   }
+  sanity_.add(f);
   ++ticks_;
 }
 
@@ -120,6 +121,7 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
                       {"controller_status_ticks", status}});
   }
   m["drones"] = drones;
+  m["sanity"] = sanity_.json();
   m["wall_time_s"] = wall_time_s;
   m["realtime_factor"] = wall_time_s > 0 ? json(Dt / wall_time_s) : json(nullptr);
   return m;

@@ -25,6 +25,48 @@ std::string num(const nlohmann::json& v, const char* fmt = "%.4f") {
 }
 }  // namespace
 
+std::string links_summary(const Scenario& s) {
+  auto one = [](const netem::LinkConfig& c) {
+    char b[200];
+    std::snprintf(b, sizeof b, "%s (%s, delay %g s, loss %g, stale: %s)", c.preset.c_str(),
+                  std::string(netem::to_string(c.mode)).c_str(), c.delay_s, c.loss,
+                  std::string(netem::to_string(c.stale)).c_str());
+    return std::string(b);
+  };
+  std::string out = "links: default " + one(s.links.default_link);
+  if (!s.links.overrides.empty()) out += "; " + std::to_string(s.links.overrides.size()) + " overrides (links.json)";
+  return out + "\n";
+}
+
+std::string sanity_summary(const nlohmann::json& m) {
+  if (!m.contains("sanity")) return "";
+  const auto& events = m["sanity"]["events"];
+  if (events.empty()) return "physics: sane (no flip, thrust beyond the body, ground strike or contact, arena exit, "
+                             "non-finite state, degraded controller)\n";
+  std::string s = "physics: NOT SANE, " + std::to_string(events.size()) + " episode(s):";
+  for (const auto& [kind, n] : m["sanity"]["counts"].items())
+    if (n.get<long long>() > 0) s += " " + kind + " " + std::to_string(n.get<long long>());
+  s += "\n";
+  std::size_t shown = 0;
+  for (const auto& e : events) {
+    if (++shown > 8) {
+      s += "  ... (every episode in metrics.json, sanity.events)\n";
+      break;
+    }
+    char b[200];
+    std::string what;
+    if (e.contains("max_tilt_deg")) what = "tilt up to " + num(e["max_tilt_deg"], "%.1f") + " deg";
+    else if (e.contains("max_thrust_N")) what = "thrust up to " + num(e["max_thrust_N"], "%.3f") + " N";
+    else if (e.contains("speed_mps")) what = "at " + num(e["speed_mps"], "%.2f") + " m/s";
+    else if (e.contains("max_distance_m")) what = "up to " + num(e["max_distance_m"], "%.2f") + " m outside";
+    else if (e.contains("status")) what = e["status"].get<std::string>();
+    std::snprintf(b, sizeof b, "  %s: drone %d from t = %.3f s for %lld ticks %s\n", e["event"].get<std::string>().c_str(),
+                  e["id"].get<int>(), e["t"].get<double>(), e["ticks"].get<long long>(), what.c_str());
+    s += b;
+  }
+  return s;
+}
+
 std::string format_summary(const nlohmann::json& m) {
   std::string s;
   char b[256];
@@ -88,6 +130,7 @@ std::string format_summary(const nlohmann::json& m) {
       s += b;
     }
   }
+  s += sanity_summary(m);
   s += "drone  rms(4.15) x      y      z    | first reach x     y      z   | final |p_e|  max tilt  thrust [N]\n";
   for (const auto& d : m["drones"]) {
     const auto& r = d["rms_modified"];

@@ -43,7 +43,7 @@ void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_d
 std::string csv_header(const SweepPlan& plan) {
   std::string h;
   for (const Axis& a : plan.axes) h += a.key + ",";
-  h += "seed,status,min_distance,min_distance_t,collided,collisions";
+  h += "seed,status,min_distance,min_distance_t,collided,collisions,unphysical";
   for (DroneId id : plan.flying_ids)
     for (const char* ax : {"x", "y", "z"}) h += ",rms_modified_" + std::to_string(id) + "_" + ax;
   return h + ",max_tilt_deg,wall_time_s,error\n";
@@ -59,6 +59,7 @@ std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r) 
   c.push_back(r.ok ? cell(r.min_distance_t) : "");
   c.push_back(r.ok ? (r.collided() ? "1" : "0") : "");
   c.push_back(r.ok ? std::to_string(r.collisions) : "");
+  c.push_back(r.ok ? std::to_string(r.unphysical) : "");
   for (DroneId id : plan.flying_ids) {
     const auto it = std::find_if(r.rms_modified.begin(), r.rms_modified.end(), [id](const DroneRms& d) { return d.id == id; });
     const bool has = r.ok && it != r.rms_modified.end();
@@ -78,10 +79,10 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
   std::string out;
   for (const Axis& a : plan.axes) out += a.key + ",";
   out += "runs,failed,collided,p_collision,p_collision_lo95,p_collision_hi95,"
-         "min_distance_min,min_distance_median,min_distance_max\n";
+         "min_distance_min,min_distance_median,min_distance_max,unphysical\n";
   const auto grid = expand_grid(plan.axes);
   for (std::size_t p = 0; p < grid.size(); ++p) {
-    std::int64_t runs = 0, failed = 0, collided = 0;
+    std::int64_t runs = 0, failed = 0, collided = 0, unphysical = 0;
     std::vector<double> dmin;
     for (std::size_t i = 0; i < plan.runs.size(); ++i) {
       if (plan.runs[i].point != p || !results.at(i)) continue;
@@ -92,6 +93,7 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
         continue;
       }
       if (r.collided()) ++collided;
+      if (!r.sane()) ++unphysical;
       if (std::isfinite(r.min_distance)) dmin.push_back(r.min_distance);
     }
     out += key_cells(plan, grid[p]) + std::to_string(runs) + "," + std::to_string(failed) + ",";
@@ -107,7 +109,7 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
              cell(*std::max_element(dmin.begin(), dmin.end()));
     else
       out += ",,,";
-    out += "\n";
+    out += "," + (runs > failed ? std::to_string(unphysical) : std::string()) + "\n";
   }
   return out;
 }

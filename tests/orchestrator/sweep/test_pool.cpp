@@ -116,7 +116,7 @@ SCENARIO("children that abort, segfault, throw or hang give failed rows; the res
     std::getline(in, p0);
     std::getline(in, p1);
     CHECK(header == "delay,runs,failed,collided,p_collision,p_collision_lo95,p_collision_hi95,"
-                    "min_distance_min,min_distance_median,min_distance_max");
+                    "min_distance_min,min_distance_median,min_distance_max,unphysical");
     const auto a = cells(p0), b = cells(p1);
     CHECK(a[0] == "0.1");
     CHECK((a[1] == "8" && a[2] == "4" && a[3] == "0" && a[4] == "0"));
@@ -184,11 +184,11 @@ SCENARIO("forked rows equal the rows of the same runs made sequentially in this 
 TEST_CASE("sweep.csv columns: keys, seed, status, figures, per-drone (4.15) per axis, error", "[sweep]") {
   const SweepPlan plan = make_plan(sweep_test::short_tcp_crossing(1.0), {{"k_avoid", {0.5}}, {"loss", {0.1}}}, 1);
   CHECK(csv_header(plan) ==
-        "k_avoid,loss,seed,status,min_distance,min_distance_t,collided,collisions,"
+        "k_avoid,loss,seed,status,min_distance,min_distance_t,collided,collisions,unphysical,"
         "rms_modified_1_x,rms_modified_1_y,rms_modified_1_z,rms_modified_2_x,rms_modified_2_y,rms_modified_2_z,"
         "max_tilt_deg,wall_time_s,error\n");
   RunResult failed;
   failed.error = "signal SIGSEGV (Segmentation fault)";
   failed.wall_time_s = 0.5;
-  CHECK(csv_row(plan, 0, failed) == "0.5,0.1,1,failed,,,,,,,,,,,,0.5,signal SIGSEGV (Segmentation fault)\n");
+  CHECK(csv_row(plan, 0, failed) == "0.5,0.1,1,failed,,,,,,,,,,,,,0.5,signal SIGSEGV (Segmentation fault)\n");
 }

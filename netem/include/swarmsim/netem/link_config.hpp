@@ -87,7 +87,8 @@ struct LinkConfig {
   double backlog_s = 0.0;        // reliable_fifo: seconds of production queued before t = 0
   double rto_s = 0.2;            // reliable_fifo: retransmission timeout
   QuantConfig quant;
-  StalePolicy stale = StalePolicy::zero;
+  StalePolicy stale = StalePolicy::hold;  // no fresh sample: the last one stays (what most stacks do); the
+                                          // thesis presets say what the thesis measured (docs/NETEM.md)
   Initial initial = Initial::preroll;
   bool operator==(const LinkConfig&) const = default;
 };

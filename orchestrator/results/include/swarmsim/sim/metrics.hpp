@@ -8,6 +8,7 @@
 
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/frame.hpp"
+#include "swarmsim/sim/sanity.hpp"
 
 namespace swarmsim::sim {
 
@@ -44,6 +45,7 @@ class MetricsAccumulator {
   std::vector<Collision> collisions_;
   std::vector<int> open_collision_;  // per pair: index into collisions_ or -1
   std::vector<PerDrone> per_drone_;
+  SanityMonitor sanity_;
   std::int64_t ticks_ = 0;
 };
 

@@ -14,5 +14,9 @@ void write_results(const std::filesystem::path& dir, const Scenario& s, const Ru
 
 // One screen: min distance, collisions, per-drone RMS (4.15), first reach, final errors, speed.
 std::string format_summary(const nlohmann::json& metrics);
+// The effective default link (preset, mode, delay, loss, stale policy) and how many overrides.
+std::string links_summary(const Scenario& s);
+// Its physics line(s): "physics: sane ..." or the sanity episodes (metrics.json sanity).
+std::string sanity_summary(const nlohmann::json& metrics);
 
 }  // namespace swarmsim::sim

@@ -26,10 +26,12 @@ struct RunResult {
   double min_distance = std::numeric_limits<double>::quiet_NaN();  // min d_ij over pairs and ticks [m]; NaN: one drone
   double min_distance_t = std::numeric_limits<double>::quiet_NaN(); // when it occurred [s]
   std::int64_t collisions = 0;        // collision episodes (d_ij < 2 r)
+  std::int64_t unphysical = 0;        // sanity episodes (flip, thrust beyond the body, ground strike, ...)
   std::vector<DroneRms> rms_modified; // per flying drone, scenario order
   double max_tilt_deg = 0.0;          // over all flying drones
   double wall_time_s = 0.0;           // launch to result, as measured by the caller
   bool collided() const { return collisions > 0; }
+  bool sane() const { return unphysical == 0; }
 };
 
 // One run of a scenario by some backend. Runs in a child process under run_forked(); may throw
