@@ -28,16 +28,17 @@ TEST_CASE("dds lockstep over Fast DDS TCPv4 equals inproc byte for byte: crossin
   REQUIRE(run_swarm(dir, "inproc", file, {"--quiet"}) == 0);
   const std::string ref = read_file(dir / "results/inproc/trajectories.csv");
   REQUIRE(std::count(ref.begin(), ref.end(), '\n') > 3 * 200);  // a whole run: a row per drone per tick
-  // Fast DDS 2.9's TCP discovery fails in about 1 of 10 runs on a loaded machine ("discovery timed out",
-  // docs/DDS.md 8c, not ours to fix): that one known failure, and only it, gets a second attempt.
+  // Fast DDS 2.9's TCP discovery sometimes never completes ("discovery timed out", docs/DDS.md, not ours
+  // to fix; on this machine 3 of 5 single-drone runs failed so, and 2 of 2 attempts in one suite run):
+  // that one known failure, and only it, is tried again, up to five attempts in all.
   SwarmRun r;
   int rc = -1;
-  for (int attempt = 1; attempt <= 2; ++attempt) {
+  for (int attempt = 1; attempt <= 5; ++attempt) {
     auto args = tcp_args("fast", 125);
     args[std::find(args.begin(), args.end(), "--discovery-timeout") - args.begin() + 1] = "15";
     rc = run_swarm(dir, "tcp" + std::to_string(attempt), file, args, &r);
     if (rc == 0 || read_file(r.stderr_file).find("discovery timed out") == std::string::npos) break;
-    WARN("attempt " << attempt << ": Fast DDS TCP discovery failed (known, docs/DDS.md 8c): " << read_file(r.stderr_file));
+    WARN("attempt " << attempt << ": Fast DDS TCP discovery failed (known, docs/DDS.md): " << read_file(r.stderr_file));
   }
   INFO(read_file(r.stderr_file));
   REQUIRE(rc == 0);
