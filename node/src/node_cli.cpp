@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +23,24 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
 }  // namespace
 
+CLI::Validator seconds_in(double lo, double hi) {
+  auto text = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  return CLI::Validator(
+      [lo, hi, text](std::string& v) -> std::string {
+        char* end = nullptr;
+        const double d = std::strtod(v.c_str(), &end);
+        if (v.empty() || end != v.c_str() + v.size()) return "not a number of seconds: '" + v + "'";
+        if (!std::isfinite(d) || d < lo || d > hi)
+          return "must be finite seconds in [" + text(lo) + ", " + text(hi) + "], got " + v;
+        return "";
+      },
+      "SECONDS in [" + text(lo) + ", " + text(hi) + "]");
+}
+
 void add_node_options(CLI::App& app, NodeArgs& a, bool agent) {
   if (agent)
     app.add_option_function<DroneId>("--id", [&a](const DroneId& id) { a.agent_id = id; }, "Drone id (from the scenario)")
@@ -34,8 +55,8 @@ void add_node_options(CLI::App& app, NodeArgs& a, bool agent) {
       ->check(CLI::IsMember({"loopback", "system"}));
   app.add_option("--fast-transport", a.fast_transport, "Fast DDS transport: udp | udp-shm | tcp (tcp: --vendor fast, loopback)")
       ->check(CLI::IsMember({"udp", "udp-shm", "tcp"}));
-  app.add_option("--discovery-timeout", a.discovery_timeout_s, "Seconds to wait for every peer")->check(CLI::PositiveNumber);
-  app.add_option("--tick-timeout", a.tick_timeout_s, "Lockstep: seconds to wait for one tick's data")->check(CLI::PositiveNumber);
+  app.add_option("--discovery-timeout", a.discovery_timeout_s, "Seconds to wait for every peer")->check(seconds_in(1e-3));
+  app.add_option("--tick-timeout", a.tick_timeout_s, "Lockstep: seconds to wait for one tick's data")->check(seconds_in(1e-3));
   app.add_option("--stats-dir", a.stats_dir, "Agent: write links-<id>.json into this directory at the end");
   app.add_option("--secure", a.secure_dir, "DDS-Security with the files of scripts/make-security.sh in this directory")
       ->check(CLI::ExistingDirectory);

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "swarmsim/node/node_cli.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sweep/grid.hpp"
@@ -139,8 +140,8 @@ void add_margin_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--probe", a->probes, "Evenly spaced interior points evaluated before bisecting (default 3)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::PositiveNumber);
-  cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none)")->check(node::seconds_in(0.0));
   cmd->add_option("--backend", a->backend, "inproc, or dds (once built)")->check(CLI::IsMember({"inproc", "dds"}));
   cmd->callback([a]() {
     const int rc = margin_command(*a);

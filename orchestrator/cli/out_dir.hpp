@@ -10,6 +10,13 @@
 
 namespace swarmsim::cli {
 
+// `--out` as given, without a trailing separator or "/." (results/ts/ is results/ts).
+inline std::filesystem::path normal_out_dir(const std::filesystem::path& given) {
+  std::filesystem::path p = given.lexically_normal();
+  if (p.filename().empty() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
+  return p;
+}
+
 // Why `dir` cannot become a new output directory ("" if it can): it must not exist, and its
 // nearest existing ancestor must be a directory this process can create a directory in (tried
 // with a probe directory, removed at once). Nothing is left behind either way.
@@ -17,6 +24,11 @@ inline std::string out_dir_problem(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(dir, ec)) return "already exists (results are never overwritten)";
+  if (fs::is_symlink(fs::symlink_status(dir, ec))) return "is a symlink (results are never written through one)";
+  if (dir.filename().empty() || dir.filename() == "." || dir.filename() == "..")
+    return "names no new directory (give its name, e.g. results/run1)";
+  if (dir.filename().string().size() > 200)  // the staging name beside it adds ~20 bytes; NAME_MAX is 255
+    return "has a name of " + std::to_string(dir.filename().string().size()) + " bytes (at most 200)";
   fs::path p = fs::absolute(dir, ec).parent_path();
   while (p.has_relative_path() && !fs::exists(p, ec)) p = p.parent_path();
   if (!fs::is_directory(p, ec)) return "cannot be created: '" + p.string() + "' is not a directory";

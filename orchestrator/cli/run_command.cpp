@@ -1,13 +1,18 @@
 // `swarm run FILE`: run a scenario and write results/<run-id>/ (whole or not at all).
+#include <cerrno>
 #include <csignal>
+#include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "out_dir.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/collector.hpp"
 #include "swarmsim/dds/launcher.hpp"
+#include "swarmsim/node/node_cli.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/inproc.hpp"
 #include "swarmsim/sim/results.hpp"
@@ -27,7 +32,7 @@ struct RunArgs {
   bool fail_on_collision = false;
   bool fail_on_unphysical = false;
   bool quiet = false;
-  std::int64_t seed = -1;
+  std::optional<std::uint64_t> seed;
   std::string vendor = "cyclone";
   std::string time_mode = "lockstep";
   int domain = -1;
@@ -36,6 +41,7 @@ struct RunArgs {
   std::string fast_transport = "udp";
   double discovery_timeout_s = 60.0;
   std::string secure_dir;
+  std::string dds_flag_given;  // the first dds-only flag on the command line ("" if none)
 };
 
 dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
@@ -57,8 +63,8 @@ dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
 }
 
 int run(const RunArgs& a) {
-  if (a.backend != "dds" && !a.secure_dir.empty()) {
-    std::cerr << "swarm run: --secure: needs --backend dds (inproc has no DDS)\n";
+  if (a.backend != "dds" && !a.dds_flag_given.empty()) {
+    std::cerr << "swarm run: " << a.dds_flag_given << ": needs --backend dds (inproc has no DDS)\n";
     return kExitUsage;
   }
   if (a.backend == "dds") {
@@ -72,7 +78,7 @@ int run(const RunArgs& a) {
   Scenario s;
   try {
     s = load_scenario_file(a.file);
-    if (a.seed >= 0) s.seed = static_cast<std::uint64_t>(a.seed);
+    if (a.seed) s.seed = *a.seed;
     if (a.feedforward == "full") s.feedforward = Feedforward::full;
     if (a.feedforward == "none") s.feedforward = Feedforward::none;
     if (a.feedforward == "agent") s.feedforward = Feedforward::agent;
@@ -81,11 +87,16 @@ int run(const RunArgs& a) {
     std::cerr << e.what() << "\n";
     return kExitInvalidScenario;
   }
+  if (a.backend == "dds" && s.feedforward == Feedforward::full) {
+    std::cerr << "swarm run: --backend dds: feedforward full needs every drone's true state, which only the "
+                 "inproc backend has (use agent or none)\n";
+    return kExitUsage;
+  }
   const std::string run_id = sim::make_run_id(s.name, a.backend);
   const std::filesystem::path dir =
-      a.out.empty() ? std::filesystem::path(a.results_root) / run_id : std::filesystem::path(a.out);
+      a.out.empty() ? std::filesystem::path(a.results_root) / run_id : normal_out_dir(a.out);
   if (const std::string why = out_dir_problem(dir); !why.empty()) {
-    std::cerr << "swarm run: --out: '" << dir.string() << "' " << why << "\n";
+    std::cerr << "swarm run: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
   const std::atomic<bool>& g_stop = install_stop_signal();
@@ -160,20 +171,34 @@ void add_run_command(CLI::App& app) {
                   "dds, Fast DDS processes: udp | udp-shm (+ shared memory) | tcp (TCPv4; needs --vendor fast)")
       ->check(CLI::IsMember({"udp", "udp-shm", "tcp"}));
   cmd->add_option("--discovery-timeout", a->discovery_timeout_s, "dds: seconds to wait for every process")
-      ->check(CLI::PositiveNumber);
+      ->check(node::seconds_in(1e-3));
   cmd->add_option("--secure", a->secure_dir, "dds: DDS-Security with the files of scripts/make-security.sh DIR N")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<run-id>");
   cmd->add_option("--results-root", a->results_root, "Parent of results/<run-id> when --out is not given");
   cmd->add_option("--feedforward", a->feedforward, "Override the scenario's feedforward: agent | full | none (ablation)")
       ->check(CLI::IsMember({"agent", "full", "none"}));
-  cmd->add_option("--seed", a->seed, "Override the scenario's seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", a->seed, "Override the scenario's seed (0 .. 2^63 - 1, as in a file)")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            errno = 0;
+            char* end = nullptr;
+            const unsigned long long x = std::strtoull(v.c_str(), &end, 10);
+            if (v.empty() || v[0] == '-' || v[0] == '+' || *end || errno == ERANGE ||
+                x > static_cast<unsigned long long>(std::numeric_limits<std::int64_t>::max()))
+              return "must be an integer in [0, 2^63 - 1], got " + v;
+            return "";
+          },
+          "0 .. 2^63-1"));
   cmd->add_flag("--no-trajectories", a->no_trajectories, "Do not write trajectories.csv");
   cmd->add_flag("--fail-on-collision", a->fail_on_collision, "Exit 4 if any pair came closer than 2 r");
   cmd->add_flag("--fail-on-unphysical", a->fail_on_unphysical,
                 "Exit 7 if the sanity monitor flagged the run (flip, thrust beyond the body, ground strike, ...)");
   cmd->add_flag("--quiet", a->quiet, "No summary on stdout");
-  cmd->callback([a]() {
+  cmd->callback([a, cmd]() {
+    for (const char* flag : {"--vendor", "--time", "--domain", "--attach", "--network", "--fast-transport",
+                             "--discovery-timeout", "--secure"})
+      if (a->dds_flag_given.empty() && cmd->get_option(flag)->count() > 0) a->dds_flag_given = flag;
     const int rc = run(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

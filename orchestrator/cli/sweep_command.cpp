@@ -18,6 +18,7 @@
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/sim/results_dir.hpp"
 #include "stop_signal.hpp"
+#include "swarmsim/node/node_cli.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/results_dir.hpp"
 #include "swarmsim/sweep/sweep.hpp"
@@ -130,9 +131,9 @@ int sweep_command(const SweepArgs& a) {
   }
   const std::filesystem::path dir =
       a.out.empty() ? std::filesystem::path(a.results_root) / sim::make_run_id(base.name + "-sweep", a.backend)
-                    : std::filesystem::path(a.out);
+                    : normal_out_dir(a.out);
   if (const std::string why = out_dir_problem(dir); !why.empty()) {
-    std::cerr << "swarm sweep: --out: '" << dir.string() << "' " << why << "\n";
+    std::cerr << "swarm sweep: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
   const int jobs = a.jobs > 0 ? a.jobs : usable_cores();
@@ -207,9 +208,9 @@ void add_sweep_command(CLI::App& app) {
                   "duration, collision_radius, and the link keys of docs/NETEM.md (delay, loss, ...)")
       ->expected(1, -1);
   cmd->add_option("--seeds", a->seeds, "Runs per grid point, seeds = scenario seed + 0..N-1")->check(CLI::PositiveNumber);
-  cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none); a run past it is killed")
-      ->check(CLI::NonNegativeNumber);
+      ->check(node::seconds_in(0.0));
   cmd->add_option("--backend", a->backend, "inproc, or dds (each run a lockstep dds run: slow, equal to inproc)")->check(CLI::IsMember({"inproc", "dds"}));
   cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<scenario>-sweep-<run-id>");
   cmd->add_option("--results-root", a->results_root, "Parent of the default results directory");

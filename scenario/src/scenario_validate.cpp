@@ -68,6 +68,9 @@ bool name_char_ok(char c) {
 
 void check_globals(const Scenario& s, const Checker& c) {
   if (s.name.empty()) c.fail("name", "must not be empty");
+  if (s.name.size() > kMaxScenarioName)
+    c.fail("name", "at most " + std::to_string(kMaxScenarioName) + " characters (it names the results directory), got " +
+                       std::to_string(s.name.size()));
   for (char ch : s.name)
     if (!name_char_ok(ch))
       c.fail("name", "may contain only letters, digits, '.', '_' and '-', got '" + s.name + "'");

@@ -26,4 +26,5 @@ TEST_CASE("the hexagon with stale zero is flagged in inproc and in dds, alike", 
   CHECK(a["sanity"] == b["sanity"]);
   CHECK(a["sanity"]["counts"]["flip"].get<int>() > 0);
   CHECK(read_file(dds.out_dir / "trajectories.csv") == read_file(in.out_dir / "trajectories.csv"));
+  CHECK(dir_entries(dir / "tmp").empty());  // the run's private scratch directory went with it
 }

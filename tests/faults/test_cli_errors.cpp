@@ -56,6 +56,12 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
   const std::string out = (dir / "out").string();
   const std::string under_file = (a_file / "out").string();       // ENOTDIR
   const std::string under_proc = "/proc/swarmsim-faults-cli/out";  // not creatable, even for root
+  const fs::path dangling = dir / "dangling";
+  fs::create_symlink(dir / "nowhere", dangling);
+  const std::string long_name = (dir / "long.yaml").string();
+  write_file(long_name, replace_line(crossing, "name:", "name: " + std::string(129, 'n')));
+  const std::string full = (dir / "full.yaml").string();
+  write_file(full, replace_line(crossing, "feedforward:", "feedforward: full"));
 
   const std::vector<Case> cases{
       {"no subcommand", {kSwarm}, kUsage, "subcommand"},
@@ -72,6 +78,23 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
       {"run: --out not creatable", {kSwarm, "run", F, "--out", under_proc}, kUsage, under_proc},
       {"run: --secure without dds", {kSwarm, "run", F, "--secure", existing.string(), "--out", out}, kUsage,
        "--secure"},
+      {"run: --out a dangling symlink", {kSwarm, "run", F, "--out", dangling.string()}, kUsage, "symlink"},
+      {"run: --out .", {kSwarm, "run", F, "--out", (dir / "existing" / ".").string()}, kUsage, "already exists"},
+      {"run: --seed 2^64", {kSwarm, "run", F, "--seed", "18446744073709551616", "--out", out}, kUsage, "--seed"},
+      {"run: --vendor without dds", {kSwarm, "run", F, "--vendor", "fast", "--out", out}, kUsage, "--vendor: needs --backend dds"},
+      {"run: --attach without dds", {kSwarm, "run", F, "--attach", "--out", out}, kUsage, "--attach: needs --backend dds"},
+      {"run: --time without dds", {kSwarm, "run", F, "--time", "realtime", "--out", out}, kUsage, "--time: needs --backend dds"},
+      {"run: --discovery-timeout 1e10", {kSwarm, "run", F, "--backend", "dds", "--discovery-timeout", "1e10", "--out", out},
+       kUsage, "--discovery-timeout"},
+      {"run: --discovery-timeout nan", {kSwarm, "run", F, "--backend", "dds", "--discovery-timeout", "nan", "--out", out},
+       kUsage, "--discovery-timeout"},
+      {"run: feedforward full on dds", {kSwarm, "run", full, "--backend", "dds", "--out", out}, kUsage, "feedforward full"},
+      {"run: a 129-character name", {kSwarm, "run", long_name, "--out", out}, kInvalidScenario, "at most 128 characters"},
+      {"check: a 129-character name", {kSwarm, "check", long_name}, kInvalidScenario, "at most 128 characters"},
+      {"sweep: --timeout 1e10", {kSwarm, "sweep", F, "--timeout", "1e10", "--out", out}, kUsage, "--timeout"},
+      {"sweep: --timeout nan", {kSwarm, "sweep", F, "--timeout", "nan", "--out", out}, kUsage, "--timeout"},
+      {"sweep: --jobs 0", {kSwarm, "sweep", F, "--jobs", "0", "--out", out}, kUsage, "not in range 1 to 1024"},
+      {"margin: --timeout 1e10", {kSwarm, "margin", F, "--vary", "delay", "--timeout", "1e10"}, kUsage, "--timeout"},
       {"check: unknown flag", {kSwarm, "check", "--bogus", F}, kUsage, "--bogus"},
       {"check: no FILE", {kSwarm, "check"}, kUsage, "FILE"},
       {"check: missing file", {kSwarm, "check", missing}, kInvalidScenario, missing},
@@ -95,6 +118,8 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
       {"agent: unknown flag", cat({kAgent, "--id", "1", "--bogus"}, node_args(F)), kUsage, "--bogus"},
       {"agent: missing file", cat({kAgent, "--id", "1"}, node_args(missing)), kInvalidScenario, missing},
       {"agent: invalid file", cat({kAgent, "--id", "1"}, node_args(bad)), kInvalidScenario, bad_at},
+      {"agent: --discovery-timeout 1e10", cat({kAgent, "--id", "1"}, node_args(F, "57", "1e10")), kUsage,
+       "--discovery-timeout"},
       {"agent: --stats-dir not a directory", cat({kAgent, "--id", "1", "--stats-dir", a_file.string()}, node_args(F)),
        kUsage, a_file.string()},
       {"plant: unknown flag", cat({kPlant, "--bogus"}, node_args(F)), kUsage, "--bogus"},
@@ -125,7 +150,8 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
   }
   auto left = dir_entries(dir.path());
   std::sort(left.begin(), left.end());
-  CHECK(left == std::vector<std::string>{"a-file", "bad.yaml", "case.err", "case.out", "existing"});
+  CHECK(left == std::vector<std::string>{"a-file", "bad.yaml", "case.err", "case.out", "dangling", "existing", "full.yaml",
+                                         "long.yaml"});
   std::cout << "cli errors: " << passed << " of " << cases.size()
             << " bad command lines gave one line naming the culprit, the documented exit code, nothing written\n";
 }
@@ -150,5 +176,21 @@ TEST_CASE("a node alone: its discovery times out with exit code 6 and one line s
     CHECK(read_file(o).empty());
     CHECK(std::count(err.begin(), err.end(), '\n') == 1);
     CHECK(err.find(c.names) != std::string::npos);
+  }
+}
+
+TEST_CASE("--out with a trailing separator or /. names the same directory, and the run lands there",
+          "[faults][cli]") {
+  TempDir dir("outslash");
+  const std::string F = (dir / "short.yaml").string();
+  write_file(F, replace_line(read_file(thesis_scenario("crossing-k5-0.5")), "duration:", "duration: 0.05"));
+  for (const std::string given : {"ts/", "ts3/.", "ts4//"}) {
+    const fs::path o = dir / "case.out", e = dir / "case.err";
+    Process p({kSwarm, "run", F, "--quiet", "--out", (dir / given).string()}, Process::Options{o, e, {}, false});
+    INFO(given << "\nstderr: " << read_file(e));
+    CHECK(p.finish(30s) == 0);
+    const std::string name = given.substr(0, given.find('/'));
+    CHECK(fs::exists(dir / name / "metrics.json"));
+    CHECK(fs::exists(dir / name / "trajectories.csv"));
   }
 }

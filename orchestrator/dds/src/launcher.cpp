@@ -1,5 +1,6 @@
 #include "swarmsim/dds/launcher.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -116,41 +117,35 @@ class Children {
   std::vector<Child> children_;
 };
 
-// The scenario as run, in a file the children read; removed with the run.
-class ScenarioFile {
+// The run's scratch directory, private to it: mkdtemp under the temp directory (mode 0700, a name
+// nobody can plant beforehand), holding the scenario as run (what the children read) and the agents'
+// link statistics (real time). Removed with the run, on every exit path that unwinds.
+class RunScratch {
  public:
-  ScenarioFile(const Scenario& s, const std::string& run_id)
-      : path_(fs::temp_directory_path() / ("swarmsim-" + run_id + ".yaml")) {
-    std::ofstream f(path_);
-    f << scenario_to_yaml(s);
-    if (!f) throw std::runtime_error("cannot write " + path_.string());
+  RunScratch(const Scenario& s, const std::string& run_id) {
+    std::string templ = (fs::temp_directory_path() / ("swarmsim-" + run_id + "-XXXXXX")).string();
+    if (!::mkdtemp(templ.data())) throw std::runtime_error("cannot create a directory " + templ + ": " + std::strerror(errno));
+    dir_ = templ;
+    const fs::path file = dir_ / "scenario.yaml";
+    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    const std::string text = scenario_to_yaml(s);
+    if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()) || ::close(fd) != 0)
+      throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+    fs::create_directory(dir_ / "links");
   }
-  ~ScenarioFile() {
+  ~RunScratch() {
     std::error_code ec;
-    fs::remove(path_, ec);
+    fs::remove_all(dir_, ec);
   }
-  std::string path() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
-
-// A scratch directory for the agents' link statistics (real time); removed with the run.
-class StatsDir {
- public:
-  explicit StatsDir(const std::string& run_id) : path_(fs::temp_directory_path() / ("swarmsim-" + run_id + "-links")) {
-    fs::create_directories(path_);
-  }
-  ~StatsDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string path() const { return path_.string(); }
+  RunScratch(const RunScratch&) = delete;
+  RunScratch& operator=(const RunScratch&) = delete;
+  std::string scenario_path() const { return (dir_ / "scenario.yaml").string(); }
+  std::string stats_path() const { return (dir_ / "links").string(); }
   // Every agent's links-<id>.json, concatenated in drone order.
-  nlohmann::json merged(const Scenario& s) const {
+  nlohmann::json merged_links(const Scenario& s) const {
     nlohmann::json all = nlohmann::json::array();
     for (const DroneSpec& d : s.drones) {
-      std::ifstream f(path_ / ("links-" + std::to_string(d.id) + ".json"));
+      std::ifstream f(dir_ / "links" / ("links-" + std::to_string(d.id) + ".json"));
       if (!f) continue;
       nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
       if (j.is_array())
@@ -160,7 +155,7 @@ class StatsDir {
   }
 
  private:
-  fs::path path_;
+  fs::path dir_;
 };
 
 std::vector<std::string> node_args(const std::string& exe_path, const LaunchOptions& o, const std::string& file,
@@ -216,7 +211,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
   };
-  const ScenarioFile file(s, o.run_id);
+  const RunScratch scratch(s, o.run_id);
   const std::string plant = exe(o.plant_exe, "swarm-plant", SWARMSIM_PLANT_EXE);
   const std::string agent = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE);
   for (const std::string& e : {plant, agent})
@@ -225,18 +220,17 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
     if (o.vendor != "mixed") return o.vendor;
     return k % 2 == 0 ? "fast" : "cyclone";
   };
-  const StatsDir stats(o.run_id);
   Children children;
-  children.spawn("swarm-plant", node_args(plant, o, file.path(), o.vendor == "mixed" ? "cyclone" : o.vendor));
+  children.spawn("swarm-plant", node_args(plant, o, scratch.scenario_path(), o.vendor == "mixed" ? "cyclone" : o.vendor));
   std::size_t k = 0;
   for (const DroneSpec& d : s.drones) {
     if (d.kind != DroneKind::flying) continue;
     if (o.attach) {
-      log("waiting for agent " + std::to_string(d.id) + ": " + agent_command(o, file.path(), d.id));
+      log("waiting for agent " + std::to_string(d.id) + ": " + agent_command(o, scratch.scenario_path(), d.id));
       continue;
     }
-    auto args = node_args(agent, o, file.path(), vendor_of(k++));
-    args.insert(args.begin() + 1, {"--id", std::to_string(d.id), "--stats-dir", stats.path()});
+    auto args = node_args(agent, o, scratch.scenario_path(), vendor_of(k++));
+    args.insert(args.begin() + 1, {"--id", std::to_string(d.id), "--stats-dir", scratch.stats_path()});
     children.spawn("swarm-agent " + std::to_string(d.id), args);
   }
   bus::BusConfig cfg;
@@ -294,7 +288,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
     exits.push_back({{"process", c.name}, {"pid", c.pid}, {"exit", describe(c)}, {"cpu_s", c.cpu_s},
                      {"ok", c.reaped && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0}});
   out.metrics["processes"] = exits;
-  if (o.time_mode == bus::TimeMode::realtime) out.links = stats.merged(s);  // lockstep: replayed, identical
+  if (o.time_mode == bus::TimeMode::realtime) out.links = scratch.merged_links(s);  // lockstep: replayed, identical
   out.metrics["domain_id"] = domain_of(o);
   out.metrics["partition"] = partition_of(o.run_id);
   out.metrics["vendor"] = o.vendor;

@@ -70,7 +70,7 @@ std::string sanity_summary(const nlohmann::json& m) {
 std::string format_summary(const nlohmann::json& m) {
   std::string s;
   char b[256];
-  std::snprintf(b, sizeof b, "scenario %s  backend %s  seed %llu  %.3f s sim in %.3f s wall (%.0fx real time)\n",
+  std::snprintf(b, sizeof b, "scenario %s  backend %s  seed %llu  %.3f s sim in %.3f s wall (%.3gx real time)\n",
                 m.value("scenario", "?").c_str(), m.value("backend", "?").c_str(),
                 static_cast<unsigned long long>(m.value("seed", 0ULL)), m.value("duration_s", 0.0),
                 m.value("wall_time_s", 0.0), m["realtime_factor"].is_null() ? 0.0 : m["realtime_factor"].get<double>());

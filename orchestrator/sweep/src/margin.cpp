@@ -118,8 +118,12 @@ MarginResult find_margin(const Scenario& base, const MarginOptions& opt, const R
   // 2. Bisect every seed's first bracket, all seeds' midpoints in one batch per step.
   while (true) {
     std::vector<std::size_t> open;
-    for (std::size_t s : active)
-      if (res.per_seed[s].collides - res.per_seed[s].safe > opt.tol) open.push_back(s);
+    for (std::size_t s : active) {
+      const SeedMargin& m = res.per_seed[s];
+      const double mid = 0.5 * (m.safe + m.collides);
+      // Open while wider than tol and while a midpoint lies strictly inside (a bracket one ulp wide has none).
+      if (m.collides - m.safe > opt.tol && mid > m.safe && mid < m.collides) open.push_back(s);
+    }
     if (open.empty()) break;
     qs.clear();
     for (std::size_t s : open) qs.push_back({0.5 * (res.per_seed[s].safe + res.per_seed[s].collides), s});

@@ -64,6 +64,15 @@ SCENARIO("margin finds the threshold of a monotone RunOne within tol", "[sweep]"
       CHECK(m.runs == 2 * (std::size_t(probes) + 2 + steps));
     }
   }
+  GIVEN("a tol below one ulp of the bracket (1e-300): the bisection ends when the bracket has no midpoint") {
+    const RunOne run = [](const Scenario& s) { return collides_if(s.links.default_link.delay_s > 0.137); };
+    const MarginResult m = find_margin(base, delay_options(0.0, 1.0, 1e-300, 1), in_process(run));
+    REQUIRE(m.kind == MarginKind::found);
+    CHECK(std::nextafter(m.safe, 1.0) == m.collides);  // adjacent doubles around the threshold
+    CHECK(m.safe <= 0.137);
+    CHECK(m.collides > 0.137);
+    CHECK(m.runs < 100);  // 2 ends + about 55 halvings (53-bit mantissa below 1)
+  }
   GIVEN("a threshold that differs per seed: seed s collides iff delay > 0.1 + 0.05 (s - 1)") {
     const RunOne run = [](const Scenario& s) {
       return collides_if(s.links.default_link.delay_s > 0.1 + 0.05 * double(s.seed - 1));

@@ -32,6 +32,11 @@ struct NodeArgs {
   std::string secure_dir;  // "": unsecured; else DDS-Security (scripts/make-security.sh)
 };
 
+// A duration option [s]: a finite number in [lo, hi]. Refuses NaN, and values a clock cannot hold
+// (a timeout of 1e10 s would wrap to the past). kMaxSeconds: about 11.6 days.
+inline constexpr double kMaxSeconds = 1e6;
+CLI::Validator seconds_in(double lo, double hi = kMaxSeconds);
+
 // The options of both processes; with `agent` also --id (required).
 void add_node_options(CLI::App& app, NodeArgs& a, bool agent);
 

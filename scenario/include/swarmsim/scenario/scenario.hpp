@@ -43,6 +43,10 @@ struct FaultPolicy {
   double command_hold_s = 0.1;  // plant: hold a lost agent's last command this long, then motors off [s, sim]
 };
 
+// A scenario's name names its results directories (results/<name>-<backend>-<time>-<pid>, and a
+// staging name beside it): kept well inside the file systems' 255-byte limit.
+inline constexpr std::size_t kMaxScenarioName = 128;
+
 struct Scenario {
   std::string name;
   std::string source_file;          // where it was read from ("" if built in code)
