@@ -1,6 +1,7 @@
 // swarm-agent in real time: on each new state of its drone it publishes its error state (3.81), takes
 // every neighbour sample that has arrived into its links (delivery decided in wall time since t0) and
 // answers with the law's command.
+#include <algorithm>
 #include <map>
 
 #include "agent_loops.hpp"
@@ -24,7 +25,7 @@ int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunContro
   std::vector<bus::ErrorStateMsg> errs;
   std::vector<bus::RunControlMsg> ctl_msgs;
   std::vector<double> age_us;  // age of each neighbour sample when this agent first used it
-  age_us.reserve(static_cast<std::size_t>(K) * step.senders().size());
+  age_us.reserve(std::min<std::size_t>(std::size_t{1} << 20, static_cast<std::size_t>(K) * step.senders().size()));
   std::int64_t last_k = -1;
   bus::NodeReportMsg report;
   node::Edge edge(s);

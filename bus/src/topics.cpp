@@ -58,8 +58,8 @@ void validate(const BusConfig& c) {
   // RTPS ports are 7400 + 250 * domain + ...: domains above 232 overflow 16 bits.
   if (c.domain_id < 0 || c.domain_id > 230)
     throw std::invalid_argument("BusConfig.domain_id: must be in 0..230, got " + std::to_string(c.domain_id));
-  if (c.max_participants < 1 || c.max_participants > 120)
-    throw std::invalid_argument("BusConfig.max_participants: must be in 1..120, got " +
+  if (c.max_participants < 1 || c.max_participants > kMaxParticipants)
+    throw std::invalid_argument("BusConfig.max_participants: must be in 1.." + std::to_string(kMaxParticipants) + ", got " +
                                 std::to_string(c.max_participants));
   if (c.partition.size() > kMaxStringLength)
     throw std::invalid_argument("BusConfig.partition: longer than " + std::to_string(kMaxStringLength));

@@ -6,20 +6,31 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/scenario/load.hpp"
 
 namespace swarmsim::cli {
 
 void add_check_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
+  auto backend = std::make_shared<std::string>("inproc");
   CLI::App* cmd = app.add_subcommand("check", "Validate scenario files without running them");
   cmd->add_option("FILE", *files, "Scenario files (YAML, docs/SCENARIO.md)")->required();
-  cmd->callback([files] {
+  cmd->add_option("--backend", *backend, "Also check what this backend needs: inproc | dds (drone limit, feedforward)")
+      ->check(CLI::IsMember({"inproc", "dds"}));
+  cmd->callback([files, backend] {
     std::cout.precision(15);  // durations as written (27.995, 26.49), not rounded to 6 digits
     bool all_ok = true;
     for (const std::string& file : *files) {
       try {
         const Scenario s = load_scenario_file(file);
+        if (*backend == "dds") {
+          try {
+            dds::validate_dds_scenario(s);
+          } catch (const std::invalid_argument& e) {
+            throw ScenarioError(file, 0, 0, "", std::string("--backend dds: ") + e.what());
+          }
+        }
         const auto flying = std::count_if(s.drones.begin(), s.drones.end(),
                                           [](const DroneSpec& d) { return d.kind == DroneKind::flying; });
         std::cout << "OK " << file << ": " << s.name << ", " << s.drones.size() << " drones (" << flying

@@ -87,10 +87,13 @@ int run(const RunArgs& a) {
     std::cerr << e.what() << "\n";
     return kExitInvalidScenario;
   }
-  if (a.backend == "dds" && s.feedforward == Feedforward::full) {
-    std::cerr << "swarm run: --backend dds: feedforward full needs every drone's true state, which only the "
-                 "inproc backend has (use agent or none)\n";
-    return kExitUsage;
+  if (a.backend == "dds") {
+    try {
+      dds::validate_dds_scenario(s);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "swarm run: --backend dds: " << e.what() << "\n";
+      return kExitUsage;
+    }
   }
   const std::string run_id = sim::make_run_id(s.name, a.backend);
   const std::filesystem::path dir =

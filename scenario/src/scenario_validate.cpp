@@ -99,6 +99,10 @@ void check_globals(const Scenario& s, const Checker& c) {
     c.fail("seed", "must be at most 2^63 - 1");
   if (!(s.faults.lease_s > 0 && s.faults.lease_s <= 60))
     c.fail("faults.lease", "must be in (0, 60] s, got " + format_number(s.faults.lease_s));
+  if (s.control_rate_hz > 0 && s.faults.lease_s < 4.0 / s.control_rate_hz)  // an agent's deadline is half a lease
+    c.fail("faults.lease", "must be at least 4 control periods (" + format_number(4.0 / s.control_rate_hz) +
+                               " s at " + format_number(s.control_rate_hz) + " Hz): half a lease must span two ticks, got " +
+                               format_number(s.faults.lease_s));
   c.non_negative("faults.command_hold", s.faults.command_hold_s, " s");
   if (s.limits.enabled) {
     c.non_negative("actuator_limits.f_min", s.limits.f_min_N, " N");

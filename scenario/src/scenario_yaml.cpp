@@ -1,4 +1,8 @@
 // Scenario files (docs/SCENARIO.md) -> Scenario and back. Positions NED [m]: altitude h is z = -h.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -432,15 +436,32 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& name_f
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ScenarioError(path, 0, 0, "", "cannot read scenario file: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "", std::string("cannot read scenario file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read scenario file: read error");
-  return load_scenario_string(text.str(), path);
+  // Opened without blocking (a FIFO would wait for a writer), then checked on the open file itself.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ScenarioError(path, 0, 0, "", std::string("cannot read scenario file: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw ScenarioError(path, 0, 0, "", std::string("cannot read scenario file: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw ScenarioError(path, 0, 0, "", "cannot read scenario file: is a directory");
+  if (!S_ISREG(st.st_mode))
+    throw ScenarioError(path, 0, 0, "", "cannot read scenario file: not a regular file (a device, FIFO or socket is never read)");
+  if (st.st_size > static_cast<off_t>(kMaxScenarioFileBytes))
+    throw ScenarioError(path, 0, 0, "", "cannot read scenario file: " + std::to_string(st.st_size) + " bytes; a scenario file is at most " +
+                                            std::to_string(kMaxScenarioFileBytes >> 20) + " MiB");
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw ScenarioError(path, 0, 0, "", std::string("cannot read scenario file: ") + std::strerror(errno));
+    if (n == 0) break;  // shrank while read: what is there
+    got += static_cast<std::size_t>(n);
+  }
+  text.resize(got);
+  return load_scenario_string(text, path);
 }
 
 std::string scenario_to_yaml(const Scenario& s) {

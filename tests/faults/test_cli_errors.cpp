@@ -6,6 +6,8 @@
 // the lone nodes (domains 55 and 56), which must time out.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <iostream>
 
 #include "dds_test_support.hpp"
@@ -60,6 +62,18 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
   fs::create_symlink(dir / "nowhere", dangling);
   const std::string long_name = (dir / "long.yaml").string();
   write_file(long_name, replace_line(crossing, "name:", "name: " + std::string(129, 'n')));
+  const std::string fifo = (dir / "fifo.yaml").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string huge = (dir / "huge.yaml").string();
+  write_file(huge, crossing + "# " + std::string(9u << 20, 'x') + "\n");
+  const std::string many = (dir / "many.yaml").string();  // 113 virtual drones and one flying: 114 participants
+  {
+    std::string text = replace_line(crossing, "duration:", "duration: 1");
+    text = text.substr(0, text.find("\ndrones:") + 1) + "drones:\n  - {id: 0, reference: [0, 0, 0], start: {position: [0, 0, 0]}}\n";
+    for (int i = 1; i <= 112; ++i)
+      text += "  - {id: " + std::to_string(i) + ", kind: virtual, reference: [" + std::to_string(i) + ", 0, 0]}\n";
+    write_file(many, text);
+  }
   const std::string full = (dir / "full.yaml").string();
   write_file(full, replace_line(crossing, "feedforward:", "feedforward: full"));
 
@@ -95,6 +109,11 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
       {"sweep: --timeout nan", {kSwarm, "sweep", F, "--timeout", "nan", "--out", out}, kUsage, "--timeout"},
       {"sweep: --jobs 0", {kSwarm, "sweep", F, "--jobs", "0", "--out", out}, kUsage, "not in range 1 to 1024"},
       {"margin: --timeout 1e10", {kSwarm, "margin", F, "--vary", "delay", "--timeout", "1e10"}, kUsage, "--timeout"},
+      {"check: a device", {kSwarm, "check", "/dev/zero"}, kInvalidScenario, "not a regular file"},
+      {"check --backend dds: 113 drones", {kSwarm, "check", "--backend", "dds", many}, kInvalidScenario, "at most 112"},
+      {"run --backend dds: 113 drones", {kSwarm, "run", many, "--backend", "dds", "--out", out}, kUsage, "at most 112"},
+      {"check: a FIFO", {kSwarm, "check", fifo}, kInvalidScenario, "not a regular file"},
+      {"check: a 9 MiB file", {kSwarm, "check", huge}, kInvalidScenario, "at most 8 MiB"},
       {"check: unknown flag", {kSwarm, "check", "--bogus", F}, kUsage, "--bogus"},
       {"check: no FILE", {kSwarm, "check"}, kUsage, "FILE"},
       {"check: missing file", {kSwarm, "check", missing}, kInvalidScenario, missing},
@@ -150,8 +169,8 @@ TEST_CASE("command-line errors: one line naming the culprit, the documented exit
   }
   auto left = dir_entries(dir.path());
   std::sort(left.begin(), left.end());
-  CHECK(left == std::vector<std::string>{"a-file", "bad.yaml", "case.err", "case.out", "dangling", "existing", "full.yaml",
-                                         "long.yaml"});
+  CHECK(left == std::vector<std::string>{"a-file", "bad.yaml", "case.err", "case.out", "dangling", "existing", "fifo.yaml",
+                                         "full.yaml", "huge.yaml", "long.yaml", "many.yaml"});
   std::cout << "cli errors: " << passed << " of " << cases.size()
             << " bad command lines gave one line naming the culprit, the documented exit code, nothing written\n";
 }
@@ -193,4 +212,27 @@ TEST_CASE("--out with a trailing separator or /. names the same directory, and t
     CHECK(fs::exists(dir / name / "metrics.json"));
     CHECK(fs::exists(dir / name / "trajectories.csv"));
   }
+}
+
+TEST_CASE("an agent that exits 0 before t = 0 ends the run at once, named, not after the discovery timeout",
+          "[faults][cli]") {
+  TempDir dir("early-exit");
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  fs::create_symlink(kPlant, bin / "swarm-plant");
+  write_file(bin / "swarm-agent", "#!/bin/sh\nexit 0\n");  // an agent that quits cleanly at once
+  fs::permissions(bin / "swarm-agent", fs::perms::owner_all);
+  const fs::path o = dir / "case.out", e = dir / "case.err";
+  const auto t0 = std::chrono::steady_clock::now();
+  Process p({kSwarm, "run", thesis_scenario("crossing-k5-0.5"), "--backend", "dds", "--domain", "54",
+             "--discovery-timeout", "60", "--quiet", "--out", (dir / "out").string()},
+            Process::Options{o, e, {"SWARMSIM_BIN_DIR=" + bin.string(), "TMPDIR=" + dir.path().string()}, false});
+  const int rc = p.finish(90s);
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string err = read_file(e);
+  INFO("stderr: " << err);
+  CHECK(rc == 1);
+  CHECK(err.find("exited with code 0") != std::string::npos);
+  CHECK(waited < 30.0);  // the 60 s discovery timeout was not waited out
+  CHECK_FALSE(fs::exists(dir / "out"));
 }

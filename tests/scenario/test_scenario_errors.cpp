@@ -216,6 +216,10 @@ TEST_CASE("duration, rates and collision radius must be > 0; plant_rate a multip
           "[scenario][errors]") {
   const std::string tail = "drones:\n  - id: 1\n    reference: [1, 0, -1]\n    start: {position: [0, 0, 0]}\n";
   require_error("name: t\nduration: 0\n" + tail, "duration", 2, "must be > 0 s");
+  // 1 Hz control, 0.5 s lease: an agent's deadline (0.25 s) would pass every tick.
+  require_error("name: t\nduration: 5\ncontrol_rate: 1\nplant_rate: 1000\n" + tail, "faults.lease", 1,
+                "must be at least 4 control periods (4 s at 1 Hz)");
+  CHECK_NOTHROW(load_scenario_string("name: t\nduration: 5\ncontrol_rate: 1\nplant_rate: 1000\nfaults: {lease: 4}\n" + tail, kFile));
   require_error("name: t\nduration: -1\n" + tail, "duration", 2, "must be > 0 s");
   require_error("name: t\nduration: 1\ncontrol_rate: 0\n" + tail, "control_rate", 3, "must be > 0 Hz");
   require_error("name: t\nduration: 1\nplant_rate: -5\n" + tail, "plant_rate", 3, "must be > 0 Hz");

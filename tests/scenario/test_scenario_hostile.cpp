@@ -68,7 +68,8 @@ TEST_CASE("plant_rate / control_rate must fit the int substep count", "[scenario
   CHECK(e.key == "plant_rate");
   CHECK(e.line == 3);
   CHECK(std::string(e.what()).find("more than 2^31 - 1 RK4 substeps") != std::string::npos);
-  CHECK_NOTHROW(load_scenario_string("name: t\nduration: 1\ncontrol_rate: 1\nplant_rate: 2147483647\n" + kDrones, kFile));
+  CHECK_NOTHROW(load_scenario_string(
+      "name: t\nduration: 1\ncontrol_rate: 1\nplant_rate: 2147483647\nfaults: {lease: 4}\n" + kDrones, kFile));
 }
 
 TEST_CASE("an error message is one line: control bytes escaped, long keys and values cut", "[scenario][errors][hostile]") {

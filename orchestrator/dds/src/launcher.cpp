@@ -21,6 +21,7 @@
 #include "swarmsim/dds/collector.hpp"
 #include "swarmsim/node/node.hpp"
 #include "swarmsim/scenario/load.hpp"
+#include "swarmsim/scenario/setup.hpp"
 
 namespace swarmsim::dds {
 
@@ -80,12 +81,13 @@ class Children {
       }
     }
   }
-  // Reaps, then hands out each child that ended badly (non-zero or a signal) once.
-  std::vector<const Child*> ended_badly() {
+  // Reaps, then hands out once each child that ended badly (non-zero or a signal) or, with `any`,
+  // that ended at all (before the run starts, even a clean exit means the run cannot go on).
+  std::vector<const Child*> ended(bool any) {
     poll();
     std::vector<const Child*> out;
     for (Child& c : children_)
-      if (c.reaped && !c.reported && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) {
+      if (c.reaped && !c.reported && (any || !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0))) {
         c.reported = true;
         out.push_back(&c);
       }
@@ -197,6 +199,18 @@ void validate_launch(const LaunchOptions& o) {
         "DDS-Security handshake with each other (docs/SECURITY.md); use --vendor fast or --vendor cyclone");
 }
 
+void validate_dds_scenario(const Scenario& s) {
+  if (s.feedforward == Feedforward::full)
+    throw std::invalid_argument("feedforward full needs every drone's true state, which only the inproc backend has "
+                                "(use agent or none)");
+  const int most = std::min<int>(bus::kMaxParticipants - (node::bus_capacity(s) - static_cast<int>(s.drones.size())),
+                                 static_cast<int>(bus::kMaxSwarmDrones));
+  if (node::bus_capacity(s) > bus::kMaxParticipants || flying_count(s) > static_cast<int>(bus::kMaxSwarmDrones))
+    throw std::invalid_argument(std::to_string(s.drones.size()) + " drones: the dds backend carries at most " +
+                                std::to_string(most) + " (" + std::to_string(bus::kMaxParticipants) +
+                                " DDS participants per domain; docs/DDS.md)");
+}
+
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id) {
   std::string cmd = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE) + " --id " + std::to_string(id);
   auto args = node_args("", o, scenario_file, o.vendor == "fast" ? "fast" : "cyclone");
@@ -205,8 +219,7 @@ std::string agent_command(const LaunchOptions& o, const std::string& scenario_fi
 }
 
 sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::atomic<bool>& stop) {
-  if (s.feedforward == Feedforward::full)
-    throw std::runtime_error("feedforward: full needs every drone's true state: only the inproc backend has it");
+  validate_dds_scenario(s);
   validate_launch(o);
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
@@ -254,7 +267,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   std::string death;
   nlohmann::json deaths = nlohmann::json::array();
   co.peers_alive = [&](bool running) -> std::string {
-    for (const Child* c : children.ended_badly()) {
+    for (const Child* c : children.ended(!running)) {
       log(describe(*c));
       deaths.push_back({{"event", "process_died"}, {"process", c->name}, {"pid", c->pid}, {"message", describe(*c)},
                         {"t_wall_ns", bus::wall_clock_ns()}});

@@ -1,5 +1,6 @@
 #include "swarmsim/sim/inproc.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 
@@ -59,7 +60,8 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   MetricsAccumulator metrics(s);
   RunOutput out;
   if (opt.record_trajectories) {
-    out.trajectories_csv.reserve(static_cast<std::size_t>(K) * n * 260);
+    constexpr std::size_t kRowBytes = 260, kMaxReserve = std::size_t{256} << 20;  // grows past it as needed
+    out.trajectories_csv.reserve(std::min(kMaxReserve, static_cast<std::size_t>(K) * n * kRowBytes));
     out.trajectories_csv = trajectory_csv_header();
   }
   const bool full = s.feedforward == Feedforward::full;

@@ -46,6 +46,8 @@ struct DroneStateMsg {
 
 // Writer::write refuses a SwarmStateMsg with more drones than this (the IDL's sequence bound).
 inline constexpr std::size_t kMaxSwarmDrones = 128;
+// BusConfig::max_participants is at most this (participant ids above it run out of RTPS ports).
+inline constexpr int kMaxParticipants = 120;
 
 // Plant -> agents, once per control tick: every flying drone's state. Keyless.
 struct SwarmStateMsg {

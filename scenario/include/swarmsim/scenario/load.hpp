@@ -1,6 +1,7 @@
 #pragma once
 // Scenario files (docs/SCENARIO.md) <-> swarmsim::Scenario, with strict validation.
 // Positions are NED in metres: an altitude h is z = -h.
+#include <cstddef>
 #include <string>
 
 #include "swarmsim/scenario/scenario.hpp"
@@ -8,8 +9,13 @@
 
 namespace swarmsim {
 
+// A scenario file larger than this is refused before parsing (a drone takes about 400 bytes, so
+// 20 000 drones fit; YAML parsing costs about 100 times the file's size in memory).
+inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{8} << 20;
+
 // Reads, parses and validates a scenario file. Throws ScenarioError naming file, line and key path
-// for every problem, including an unreadable file (line 0) and a YAML syntax error.
+// for every problem, including an unreadable, non-regular or too large file (line 0) and a YAML
+// syntax error.
 Scenario load_scenario_file(const std::string& path);
 
 // Same for YAML text in memory; `name_for_errors` stands for the file name in messages and is

@@ -35,6 +35,12 @@ int domain_of(const LaunchOptions& o);
 // together (tcp needs every process on Fast DDS and the loopback network: Cyclone speaks UDP only).
 void validate_launch(const LaunchOptions& o);
 
+// Throws std::invalid_argument saying why the dds backend cannot run `s`, before any process starts:
+// feedforward full (only inproc has every drone's true state), more drones than the bus carries
+// (one participant per agent plus the plant and the orchestrator, at most bus::kMaxParticipants with
+// node::bus_capacity's margin; at most bus::kMaxSwarmDrones in a SwarmState).
+void validate_dds_scenario(const Scenario& s);
+
 // The command that starts agent `id` by hand for an --attach run.
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id);
 
