@@ -78,6 +78,7 @@ TEST_CASE("sanity: thrust beyond max_thrust_to_weight m g, per episode", "[sanit
   const auto e = events_of(m);
   REQUIRE(e.size() == 2);
   CHECK(e[0]["max_thrust_N"].get<double>() == f_max * 1.01);
+  CHECK(e[0]["limit_N"].get<double>() == f_max);
   CHECK(e[1]["t"].get<double>() == 0.015);
 }
 

@@ -56,7 +56,9 @@ std::string sanity_summary(const nlohmann::json& m) {
     char b[200];
     std::string what;
     if (e.contains("max_tilt_deg")) what = "tilt up to " + num(e["max_tilt_deg"], "%.1f") + " deg";
-    else if (e.contains("max_thrust_N")) what = "thrust up to " + num(e["max_thrust_N"], "%.3f") + " N";
+    else if (e.contains("max_thrust_N"))
+      what = "thrust up to " + num(e["max_thrust_N"], "%.3f") + " N, above " + num(e["limit_N"], "%.3f") +
+             " N (body.max_thrust_to_weight x m g; the default 2 is assumed)";
     else if (e.contains("speed_mps")) what = "at " + num(e["speed_mps"], "%.2f") + " m/s";
     else if (e.contains("max_distance_m")) what = "up to " + num(e["max_distance_m"], "%.2f") + " m outside";
     else if (e.contains("status")) what = e["status"].get<std::string>();

@@ -67,6 +67,8 @@ void SanityMonitor::add(const TickFrame& f) {
             std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * kRadToDeg);
     const double f_max = s_.drones[i].body.max_thrust_to_weight * s_.drones[i].body.mass_kg * kGravity;
     episode(i, Sanity::thrust_beyond_body, d.u.f_N > f_max, f.t, d.u.f_N);
+    if (const int e = p.open[static_cast<std::size_t>(Sanity::thrust_beyond_body)]; e >= 0)
+      events_[static_cast<std::size_t>(e)].limit = f_max;
     // The ground is z = 0 (NED): a drone on it has z >= 0 (the plant puts it at 0 on landing).
     const bool on_ground = x.rho_W.z() >= 0.0;
     const bool landed_now = on_ground && !p.on_ground;
@@ -95,7 +97,10 @@ nlohmann::json SanityMonitor::json() const {
     json j = {{"event", to_string(e.kind)}, {"id", e.id}, {"t", e.t}};
     switch (e.kind) {
       case Sanity::flip: j["max_tilt_deg"] = e.value; break;
-      case Sanity::thrust_beyond_body: j["max_thrust_N"] = e.value; break;
+      case Sanity::thrust_beyond_body:
+        j["max_thrust_N"] = e.value;
+        j["limit_N"] = e.limit;
+        break;
       case Sanity::ground_strike: j["speed_mps"] = e.value; break;
       case Sanity::left_arena: j["max_distance_m"] = e.value; break;
       case Sanity::controller_degraded: j["status"] = e.detail; break;

@@ -38,6 +38,7 @@ class SanityMonitor {
     double t, value;   // start, extreme value (deg, N, m/s, m; controller_degraded: its first status)
     std::int64_t ticks;
     std::string detail;
+    double limit = 0.0;  // thrust_beyond_body: the body's largest thrust [N]
   };
   struct PerDrone {
     bool airborne = false;
