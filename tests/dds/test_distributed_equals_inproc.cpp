@@ -28,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dds_test_support.hpp"
+#include "memory_run.hpp"
 #include "scenario_generator.hpp"
 #include "swarmsim/agent/agent_node.hpp"
 #include "swarmsim/core/exit_codes.hpp"
@@ -185,49 +186,6 @@ std::string metrics_difference(const nlohmann::json& inproc, const nlohmann::jso
   return first_difference(want, got);
 }
 
-// The lockstep nodes over the memory bus, in threads. `collector_s` is what the orchestrator runs
-// (run_dds's argument), `nodes_s` what the plant and the agents run (the scenario file they read).
-sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario& nodes_s, const std::string& partition,
-                              std::vector<int>& rc) {
-  bus::BusConfig cfg;
-  cfg.vendor = bus::Vendor::memory;
-  cfg.domain_id = kMemoryDomain;
-  cfg.partition = partition;
-  cfg.max_participants = node::bus_capacity(collector_s);
-  node::NodeOptions opt;
-  opt.run_id = partition;
-  opt.discovery_timeout = std::chrono::seconds(30);
-  opt.tick_timeout = std::chrono::seconds(30);
-  std::atomic<bool> stop{false};
-  std::vector<std::thread> threads;
-  rc.assign(static_cast<std::size_t>(swarmsim::flying_count(nodes_s)) + 1, -1);  // plant, then the agents
-  auto plant_p = bus::make_participant(cfg);
-  std::vector<std::unique_ptr<bus::Participant>> agents;
-  for (const DroneSpec& d : nodes_s.drones)
-    if (d.kind == DroneKind::flying) agents.push_back(bus::make_participant(cfg));
-  auto coll_p = bus::make_participant(cfg);
-  threads.emplace_back([&] { rc[0] = plant::run_plant_node(nodes_s, *plant_p, opt, stop); });
-  std::size_t a = 0;
-  for (const DroneSpec& d : nodes_s.drones) {
-    if (d.kind != DroneKind::flying) continue;
-    bus::Participant* p = agents[a].get();
-    threads.emplace_back([&, p, id = d.id, slot = a + 1] { rc[slot] = agent::run_agent_node(nodes_s, id, *p, opt, stop); });
-    ++a;
-  }
-  dds::CollectorOptions co;
-  co.node = opt;
-  sim::RunOutput out;
-  try {
-    out = dds::run_collector(collector_s, *coll_p, co, stop);
-  } catch (...) {
-    stop = true;
-    for (auto& t : threads) t.join();
-    throw;
-  }
-  for (auto& t : threads) t.join();
-  return out;
-}
-
 // What the generator drew, over all cases: each knob must have been exercised.
 struct Coverage {
   std::map<std::string, int> n;
@@ -303,7 +261,7 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
   std::vector<int> rc;
   sim::RunOutput got;
   try {
-    got = run_memory_bus(s, loaded, "prop-" + std::to_string(seed), rc);
+    got = dds::test::run_memory_bus(s, loaded, "prop-" + std::to_string(seed), kMemoryDomain, rc);
   } catch (const std::exception& e) {
     fail(std::string("lockstep run over the memory bus failed: ") + e.what());
     return res;
