@@ -2,3 +2,9 @@
 swarmsim_add_test(test_inproc SOURCES test_inproc.cpp test_thesis_scenarios.cpp test_results_dir.cpp test_sanity.cpp
                   LIBS swarmsim_inproc swarmsim_agent_step swarmsim_plant_step LABELS sim)
 add_subdirectory(sweep)
+# `swarm run` (inproc) as a process: metrics.json recomputed from trajectories.csv (docs/RESULTS.md).
+swarmsim_add_test(test_metrics_from_trajectories SOURCES test_metrics_from_trajectories.cpp
+                  LIBS nlohmann_json::nlohmann_json LABELS sim)
+target_compile_definitions(test_metrics_from_trajectories PRIVATE SWARMSIM_SWARM_EXE="$<TARGET_FILE:swarm>"
+                           SWARMSIM_PLANT_EXE="$<TARGET_FILE:swarm_plant>" SWARMSIM_AGENT_EXE="$<TARGET_FILE:swarm_agent>")
+add_dependencies(test_metrics_from_trajectories swarm)
