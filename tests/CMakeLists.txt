@@ -18,8 +18,8 @@ function(swarmsim_add_test name)
   endif()
 endfunction()
 
-# One folder per component (netem/ .. orchestrator/), then the suites that run the executables (dds, faults,
+# One folder per component (core/, netem/ .. orchestrator/), then the suites that run the executables (dds, faults,
 # security, scripts).
-foreach(component netem scenario agent plant bus node orchestrator dds faults security scripts)
+foreach(component core netem scenario agent plant bus node orchestrator dds faults security scripts)
   add_subdirectory(${component})
 endforeach()
