@@ -26,6 +26,8 @@ inline void require_equal(const swarmsim::Scenario& a, const swarmsim::Scenario&
     CHECK(a.limits.f_max_N == b.limits.f_max_N);
     CHECK(a.limits.tau_max_Nm == b.limits.tau_max_Nm);
   }
+  CHECK(a.faults.lease_s == b.faults.lease_s);
+  CHECK(a.faults.command_hold_s == b.faults.command_hold_s);
   CHECK(a.formation.rho_f_W == b.formation.rho_f_W);
   require_same_rotation(a.formation.q_f0, b.formation.q_f0);
   CHECK(a.formation.omega_f_F == b.formation.omega_f_F);

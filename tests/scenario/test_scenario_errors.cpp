@@ -3,7 +3,9 @@
 // the full key path and the reason.
 #include <catch2/catch.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -232,6 +234,55 @@ TEST_CASE("duration, rates and collision radius must be > 0; plant_rate a multip
   require_error("name: t\nduration: 1\ncollision_radius: 0\n" + tail, "collision_radius", 3, "must be > 0 m");
   const auto s = load_scenario_string("name: t\nduration: 1\ncontrol_rate: 250\nplant_rate: 750\n" + tail, kFile);
   CHECK(s.plant_rate_hz == 750.0);
+}
+
+// docs/SCENARIO.md: faults.lease in (0, 60] s and at least 4 control periods; faults.command_hold >= 0 s and
+// finite. Each bound from both sides: the value on it loads, the next double beyond it is refused at its line.
+TEST_CASE("faults.lease and faults.command_hold bounds, each from both sides", "[scenario][errors]") {
+  const std::string tail = "drones:\n  - id: 1\n    reference: [1, 0, -1]\n    start: {position: [0, 0, 0]}\n";
+  const auto text = [](double v) {  // shortest decimal that reads back as v
+    char buf[64];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+  };
+  // `faults:` is line 5 of these files.
+  const auto at = [&](double rate, const std::string& faults) {
+    return "name: t\nduration: 5\ncontrol_rate: " + text(rate) + "\nplant_rate: " + text(rate * 5) +
+           "\nfaults: " + faults + "\n" + tail;
+  };
+  const auto lease = [&](double rate, double l) { return at(rate, "{lease: " + text(l) + "}"); };
+  const auto hold = [&](double h) { return at(200, "{command_hold: " + text(h) + "}"); };
+  const double inf = std::numeric_limits<double>::infinity();
+
+  SECTION("lease: at least 4 control periods (4 / rate), at 1, 200 and 250 Hz") {
+    for (double rate : {1.0, 200.0, 250.0}) {
+      const double min = 4.0 / rate;  // half a lease, an agent's deadline, spans two ticks
+      INFO(rate << " Hz, minimum lease " << min << " s");
+      const auto ok = load_scenario_string(lease(rate, min), kFile);
+      CHECK(ok.faults.lease_s == min);
+      require_error(lease(rate, std::nextafter(min, 0.0)), "faults.lease", 5,
+                    "must be at least 4 control periods (" + text(min) + " s at " + text(rate) + " Hz)");
+    }
+  }
+  SECTION("lease: in (0, 60] s") {
+    CHECK(load_scenario_string(lease(200, 60.0), kFile).faults.lease_s == 60.0);
+    require_error(lease(200, std::nextafter(60.0, inf)), "faults.lease", 5,
+                  "must be in (0, 60] s, got " + text(std::nextafter(60.0, inf)));
+    require_error(lease(200, 0.0), "faults.lease", 5, "must be in (0, 60] s, got 0");
+    require_error(lease(200, -0.5), "faults.lease", 5, "must be in (0, 60] s, got -0.5");
+    // Just above 0 the period rule refuses it: at 1e6 Hz (plant 5e6 Hz) the minimum is 4e-6 s.
+    CHECK(load_scenario_string(lease(1e6, 4e-6), kFile).faults.lease_s == 4e-6);
+  }
+  SECTION("command_hold: >= 0 s and finite") {
+    CHECK(load_scenario_string(hold(0.0), kFile).faults.command_hold_s == 0.0);
+    CHECK(load_scenario_string(hold(1e300), kFile).faults.command_hold_s == 1e300);
+    require_error(hold(-std::numeric_limits<double>::denorm_min()), "faults.command_hold", 5,
+                  "must be >= 0 s, got " + text(-std::numeric_limits<double>::denorm_min()));
+    require_error(hold(-0.1), "faults.command_hold", 5, "must be >= 0 s, got -0.1");
+    require_error(at(200, "{command_hold: .inf}"), "faults.command_hold", 5, "must be finite");
+  }
+  SECTION("an unknown faults key is refused, not ignored") {
+    require_error(at(200, "{lease: 1, hold: 0.2}"), "faults.hold", 5, "unknown key");
+  }
 }
 
 TEST_CASE("an empty drones list, or not a list, is rejected", "[scenario][errors]") {

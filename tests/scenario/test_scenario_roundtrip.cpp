@@ -24,6 +24,7 @@ collision_radius: 0.1
 seed: 9223372036854775807
 feedforward: full
 actuator_limits: {f_min: 0.05, f_max: 1.2, tau_max: 0.004}
+faults: {lease: 0.3, command_hold: 0.07}
 formation:
   rho_f: [0.25, -0.5, -2]
   attitude_rpy: [0.1, -0.2, 2.5]
@@ -69,6 +70,8 @@ SCENARIO("defaults apply in order: built-in, then defaults:, then the drone's ow
       CHECK(s.seed == 1u);
       CHECK(s.feedforward == Feedforward::agent);
       CHECK_FALSE(s.limits.enabled);
+      CHECK(s.faults.lease_s == 0.5);  // docs/SCENARIO.md: lease 0.5 s, hold 0.1 s
+      CHECK(s.faults.command_hold_s == 0.1);
       CHECK(s.formation.rho_f_W == Vec3::Zero());
       CHECK(s.formation.q_f0.coeffs() == Quat::Identity().coeffs());
       const DroneSpec& d = s.drones[0];
@@ -98,6 +101,8 @@ SCENARIO("defaults apply in order: built-in, then defaults:, then the drone's ow
       CHECK(s.drones[1].body.inertia_diag_kgm2 == Vec3(3e-4, 2e-4, 1e-4));
       CHECK(s.drones[2].body.inertia_diag_kgm2 == Vec3(1e-4, 2e-4, 3e-4));
       CHECK(s.limits.enabled);
+      CHECK(s.faults.lease_s == 0.3);
+      CHECK(s.faults.command_hold_s == 0.07);
       CHECK(s.feedforward == Feedforward::full);
       CHECK(s.seed == std::uint64_t(std::numeric_limits<std::int64_t>::max()));
     }
@@ -194,6 +199,18 @@ SCENARIO("validate_scenario checks scenarios built in code", "[scenario]") {
   WHEN("a virtual drone's unused initial state is garbage") {
     s.drones[1].initial.rho_W = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     THEN("it does not matter: a virtual drone sits at its reference") { CHECK_NOTHROW(validate_scenario(s)); }
+  }
+  WHEN("the lease is NaN") {
+    s.faults.lease_s = std::numeric_limits<double>::quiet_NaN();
+    THEN("it is named (NaN is not in (0, 60])") { require_key(s, "faults.lease", "must be in (0, 60] s"); }
+  }
+  WHEN("the lease is shorter than 4 control periods (4 / 250 Hz = 0.016 s)") {
+    s.faults.lease_s = 0.015;
+    THEN("it is named") { require_key(s, "faults.lease", "at least 4 control periods (0.016 s at 250 Hz)"); }
+  }
+  WHEN("the command hold is infinite") {
+    s.faults.command_hold_s = std::numeric_limits<double>::infinity();
+    THEN("it is named") { require_key(s, "faults.command_hold", "must be finite"); }
   }
   WHEN("the seed does not fit a file's integer") {
     s.seed = std::uint64_t(std::numeric_limits<std::int64_t>::max()) + 1u;
