@@ -18,7 +18,7 @@ set_tests_properties(test_dds_faults PROPERTIES LABELS "dds;faults")
 # Fast DDS 2.9 TCP discovery fails more often on a loaded machine (docs/DDS.md): run it alone.
 set_tests_properties(test_dds_tcp PROPERTIES RUN_SERIAL TRUE)
 add_executable(rogue_writer rogue_writer.cpp)  # a hostile participant (test_dds_faults)
-target_link_libraries(rogue_writer PRIVATE swarmsim_bus)
+target_link_libraries(rogue_writer PRIVATE swarmsim_bus swarmsim_scenario)
 add_dependencies(test_dds_faults rogue_writer)
 target_compile_definitions(test_dds_faults PRIVATE SWARMSIM_ROGUE_EXE="$<TARGET_FILE:rogue_writer>")
 
@@ -42,3 +42,11 @@ add_dependencies(test_distributed_equals_inproc swarm swarm_plant swarm_agent)
 set_tests_properties(test_distributed_equals_inproc PROPERTIES TIMEOUT 300)
 add_test(NAME test_distributed_equals_inproc_processes COMMAND test_distributed_equals_inproc "[processes]")
 set_tests_properties(test_distributed_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
+
+# Documented behaviours checked as processes (domains 211..222, dds_test_support.hpp): Fast DDS udp-shm.
+foreach(t fast_shm)
+  swarmsim_add_test(test_dds_${t} SOURCES test_dds_${t}.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
+  target_compile_definitions(test_dds_${t} PRIVATE ${SWARMSIM_DDS_EXES})
+  add_dependencies(test_dds_${t} swarm swarm_plant swarm_agent)
+  set_tests_properties(test_dds_${t} PROPERTIES TIMEOUT 240)
+endforeach()
