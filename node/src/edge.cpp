@@ -11,11 +11,8 @@ bool finite(const std::array<double, N>& a) {
     if (!std::isfinite(v)) return false;
   return true;
 }
-template <std::size_t N>
-bool sane(const std::array<double, N>& a) {
-  for (double v : a)
-    if (std::abs(v) > kAbsurd) return false;
-  return true;
+bool unit(const std::array<double, 4>& q) {
+  return std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1.0) <= kUnitQuatTolerance;
 }
 }  // namespace
 
@@ -41,6 +38,15 @@ bool Edge::flying(std::int32_t id) const {
   return false;
 }
 
+bool Edge::within_limits(const bus::ActuationMsg& a) const {
+  const ActuatorLimits& l = s_.limits;
+  if (!l.enabled || (a.f == 0.0 && a.tau == std::array<double, 3>{})) return true;
+  if (a.f < l.f_min_N || a.f > l.f_max_N) return false;
+  for (double t : a.tau)
+    if (std::abs(t) > l.tau_max_Nm) return false;
+  return true;
+}
+
 bool Edge::tick_ok(std::int64_t tick, std::int64_t k, std::int64_t ahead) {
   if (tick < k) return reject(Reject::stale);
   if (tick > k + ahead) return reject(Reject::future);
@@ -50,14 +56,13 @@ bool Edge::tick_ok(std::int64_t tick, std::int64_t k, std::int64_t ahead) {
 bool Edge::pass(const bus::ErrorStateMsg& m, std::int64_t k, std::int64_t ahead) {
   if (!std::isfinite(m.t_send) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
   if (!flying(m.id)) return reject(Reject::unknown_id);
-  if (!sane(m.p_e) || !sane(m.v_e) || std::abs(m.t_send) > kAbsurd) return reject(Reject::absurd);
+  if (!at_tick(m.t_send, m.seq)) return reject(Reject::absurd);  // an agent sends tick_time(seq)
   return tick_ok(m.seq, k, ahead);
 }
 
 bool Edge::pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead) {
   if (!std::isfinite(m.f) || !finite(m.tau) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
   if (!flying(m.id)) return reject(Reject::unknown_id);
-  if (std::abs(m.f) > kAbsurd || !sane(m.tau) || !sane(m.p_e) || !sane(m.v_e)) return reject(Reject::absurd);
   return tick_ok(m.tick, k, ahead);
 }
 
@@ -65,14 +70,16 @@ bool Edge::pass_drones(const std::vector<bus::DroneStateMsg>& drones) {
   for (const auto& d : drones) {
     if (!finite(d.rho) || !finite(d.v) || !finite(d.q) || !finite(d.w)) return reject(Reject::non_finite);
     if (!flying(d.id)) return reject(Reject::unknown_id);
-    if (!sane(d.rho) || !sane(d.v) || !sane(d.w) || !sane(d.q)) return reject(Reject::absurd);
+    if (!unit(d.q)) return reject(Reject::absurd);
   }
   return true;
 }
 
 bool Edge::pass(const bus::SwarmStateMsg& m, std::int64_t k, std::int64_t ahead) {
   if (!std::isfinite(m.t)) return reject(Reject::non_finite);
-  return pass_drones(m.drones) && tick_ok(m.tick, k, ahead);
+  if (!pass_drones(m.drones)) return false;
+  if (!at_tick(m.t, m.tick)) return reject(Reject::absurd);
+  return tick_ok(m.tick, k, ahead);
 }
 
 bool Edge::pass(const bus::TickRecordMsg& m, std::int64_t k, std::int64_t ahead) {
@@ -83,14 +90,15 @@ bool Edge::pass(const bus::TickRecordMsg& m, std::int64_t k, std::int64_t ahead)
   for (const auto& a : m.applied) {
     if (!std::isfinite(a.f) || !finite(a.tau)) return reject(Reject::non_finite);
     if (!flying(a.id)) return reject(Reject::unknown_id);
-    if (std::abs(a.f) > kAbsurd || !sane(a.tau)) return reject(Reject::absurd);
+    if (!within_limits(a)) return reject(Reject::absurd);
   }
+  if (!at_tick(m.t, m.tick)) return reject(Reject::absurd);
   return tick_ok(m.tick, k, ahead);
 }
 
 bool Edge::pass(const bus::ClockMsg& m, std::int64_t k) {
   if (!std::isfinite(m.t)) return reject(Reject::non_finite);
-  if (m.tick < -1) return reject(Reject::absurd);
+  if (m.tick < -1 || !at_tick(m.t, m.tick)) return reject(Reject::absurd);
   if (m.tick > k) return reject(Reject::future);
   return true;
 }

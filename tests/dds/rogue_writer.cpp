@@ -1,7 +1,8 @@
 // A hostile participant for test_dds_faults: joins a run's domain and partition and, every 5 ms until
 // killed, writes on every topic samples the nodes' edge must reject (node/include/swarmsim/node/edge.hpp):
-// NaN and inf, ids no drone has, absurd magnitudes, stale (replayed) and future ticks.
-//   rogue_writer VENDOR DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS
+// NaN and inf, ids no drone has, absurd samples (a time that is not its tick's, a non-unit attitude),
+// stale (replayed) and future ticks. Its times are the scenario's, so each sample fails one check only.
+//   rogue_writer VENDOR DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS SCENARIO
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -9,12 +10,14 @@
 #include <thread>
 
 #include "swarmsim/bus/bus.hpp"
+#include "swarmsim/scenario/load.hpp"
+#include "swarmsim/scenario/setup.hpp"
 
 using namespace swarmsim::bus;
 
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    std::fprintf(stderr, "usage: rogue_writer fast|cyclone DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS\n");
+  if (argc != 7) {
+    std::fprintf(stderr, "usage: rogue_writer fast|cyclone DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS SCENARIO\n");
     return 3;
   }
   BusConfig c;
@@ -23,6 +26,8 @@ int main(int argc, char** argv) {
   c.partition = argv[3];
   c.max_participants = std::stoi(argv[5]);
   const std::string run_id = argv[4];
+  const swarmsim::Scenario scenario = swarmsim::load_scenario_file(argv[6]);
+  const auto at = [&](std::int64_t tick) { return swarmsim::tick_time(scenario, tick); };
   auto p = make_participant(c);
   // Offering a deadline and a lease at least as strict as the nodes request (faults.lease), so the nodes'
   // readers match these writers and the samples reach their edge.
@@ -44,41 +49,41 @@ int main(int argc, char** argv) {
     e = {.id = 99, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
     err_w->write(e);                                      // unknown_id
     e = {.id = 1, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {1e300, 0, 0}, .v_e = {}};
-    err_w->write(e);                                      // absurd
+    err_w->write(e);                                      // absurd: tick 1 is not sent at t = 0
     e = {.id = 2, .seq = 0, .t_send = 0, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
     err_w->write(e);                                      // stale (a replay of tick 0)
     e.seq = far;
+    e.t_send = at(far);
     err_w->write(e);                                      // future
     CommandMsg m{.id = 1, .tick = 1, .f = nan, .tau = {}, .status = 0, .stamp_wall_ns = 0};
     cmd_w->write(m);                                      // non_finite
     m = {.id = 77, .tick = 1, .f = 0.5, .tau = {}, .status = 0, .stamp_wall_ns = 0};
     cmd_w->write(m);                                      // unknown_id
-    m = {.id = 2, .tick = 1, .f = 1e300, .tau = {}, .status = 0, .stamp_wall_ns = 0};
-    cmd_w->write(m);                                      // absurd
     m = {.id = 1, .tick = 0, .f = 0.5, .tau = {}, .status = 0, .stamp_wall_ns = 0};
     cmd_w->write(m);                                      // stale
     m.tick = far;
     cmd_w->write(m);                                      // future
     // Keyless topics share one KEEP_LAST history per reader: one sample each per round, the kinds in turn.
     SwarmStateMsg s{.tick = 0, .t = 0, .drones = {DroneStateMsg{.id = 1}, DroneStateMsg{.id = 2}}};
-    switch (n % 4) {
-      case 0: s.tick = far; break;                            // future
+    switch (n % 5) {
+      case 0: s.tick = far, s.t = at(far); break;             // future
       case 1: break;                                          // stale (a replay of tick 0)
       case 2: s.drones[0].rho = {0, 0, nan}; break;           // non_finite
+      case 3: s.drones[1].q = {2, 0, 0, 0}; break;            // absurd: not a unit quaternion
       default: s.drones[0] = DroneStateMsg{.id = 55}; break;  // unknown_id
     }
     state_w->write(s);
-    TickRecordMsg r{.tick = 1, .t = 0, .drones = {DroneStateMsg{.id = 1}, DroneStateMsg{.id = 2}},
+    TickRecordMsg r{.tick = 1, .t = at(1), .drones = {DroneStateMsg{.id = 1}, DroneStateMsg{.id = 2}},
                     .commands = {CommandMsg{.id = 1, .tick = 1}}, .applied = {ActuationMsg{.id = 1}}};
     switch (n % 4) {
-      case 0: r.tick = r.commands[0].tick = far; break;          // future
+      case 0: r.tick = r.commands[0].tick = far, r.t = at(far); break;  // future
       case 1: r.tick = r.commands[0].tick = 0; break;            // stale (a replay of tick 0)
       case 2: r.commands[0].p_e = {inf, 0, 0}; break;            // non_finite (the command's error state)
       default: r.drones[1] = DroneStateMsg{.id = 44}; break;     // unknown_id
     }
     record_w->write(r);
     if (n % 2 == 0)
-      clock_w->write(ClockMsg{.tick = far, .t = 0});  // future: would defeat the plant's flow control
+      clock_w->write(ClockMsg{.tick = far, .t = at(far)});  // future: would defeat the plant's flow control
     else
       clock_w->write(ClockMsg{.tick = 1, .t = nan});  // non_finite
     StatusMsg st{.kind = ProcessKind::agent, .id = 99, .run_id = run_id, .pid = 1, .vendor = c.vendor,

@@ -1,6 +1,6 @@
 // `swarm run --backend dds` (real processes over Fast DDS, Cyclone DDS, or both) writes the same
 // trajectories.csv and links.json as `swarm run --backend inproc`, byte for byte (docs/ARCHITECTURE.md: a
-// lockstep run is deterministic and equals inproc to the bit). Domains 100..108.
+// lockstep run is deterministic and equals inproc to the bit). Domains 100..108, 190..191.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -76,4 +76,32 @@ TEST_CASE("dds lockstep equals inproc byte for byte: crossing through thesis-tcp
     CHECK(l["latency_s"]["min"].get<double>() >= 0.25);  // the preset's 0.25 s delay
   }
   check_equal({"crossing-k5-0.5", 4.0, "thesis-tcp", 106});
+}
+
+// The edge bounds no magnitude (docs/FAULTS.md): dds runs what inproc runs, however far from physics.
+TEST_CASE("dds lockstep equals inproc byte for byte: drones 1e-8 m apart, and 2e12 m out", "[dds][process]") {
+  TempDir dir("equal-extreme");
+  const fs::path base = scenario_copy(dir, "crossing-k5-0.5", 0.5);
+  const struct {
+    const char* name;
+    const char* x1;  // start position of drone 1 (drone 2 at its mirror)
+    const char* x2;
+    int domain;
+  } cases[] = {{"tiny-gap", "[0.5e-8, 0, 0]", "[-0.5e-8, 0, 0]", 190}, {"far-off", "[2e12, 0, 0]", "[-2e12, 0, 0]", 191}};
+  for (const auto& c : cases) {
+    std::string text = read_file(base);
+    text = replace_line(text, "      position: [0.1375, -0.010, 0]", std::string("      position: ") + c.x1);
+    text = replace_line(text, "      position: [-0.1375, 0.010, 0]", std::string("      position: ") + c.x2);
+    const fs::path file = dir / (std::string(c.name) + ".yaml");
+    write_file(file, text);
+    SwarmRun ref, dds;
+    REQUIRE(run_swarm(dir, std::string(c.name) + "-inproc", file, {"--quiet"}, &ref) == 0);
+    const int rc = run_swarm(dir, std::string(c.name) + "-dds", file, dds_args("cyclone", c.domain), &dds);
+    INFO(c.name << "\n" << read_file(dds.stderr_file));
+    REQUIRE(rc == 0);
+    CHECK(read_file(dds.out_dir / "trajectories.csv") == read_file(ref.out_dir / "trajectories.csv"));
+    const auto m = nlohmann::json::parse(read_file(dds.out_dir / "metrics.json"));
+    for (const auto& [who, counts] : m.at("rejected_at_edge").items())
+      for (const auto& [reason, n] : counts.items()) CHECK(n == 0);
+  }
 }

@@ -215,7 +215,7 @@ TEST_CASE("rogue writers on every topic of a running swarm: all rejected at the 
   std::vector<std::unique_ptr<Process>> rogues;
   for (const char* vendor : {"cyclone", "fast"})
     rogues.push_back(std::make_unique<Process>(
-        std::vector<std::string>{SWARMSIM_ROGUE_EXE, vendor, "127", partition, partition.substr(9), "48"},
+        std::vector<std::string>{SWARMSIM_ROGUE_EXE, vendor, "127", partition, partition.substr(9), "48", file.string()},
         Process::Options{{}, dir / (std::string("rogue-") + vendor + ".err"), {}, false}));
   const int rc = run.process->finish(120s);
   INFO(read_file(run.stderr_file));

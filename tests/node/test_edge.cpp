@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "swarmsim/node/edge.hpp"
@@ -48,7 +49,7 @@ TEST_CASE("edge: a tick record passes whole, or is refused for the first thing w
   CHECK(edge.count(Reject::non_finite) == 1);
 
   r = record(7);
-  r.commands[0].p_e[0] = 2e12;
+  r.t = 0.005 * 6;  // not tick 7's time: no plant sends it
   CHECK_FALSE(edge.pass(r, 7));
   CHECK(edge.count(Reject::absurd) == 1);
 
@@ -94,8 +95,67 @@ TEST_CASE("edge: what the plant says it applied is checked like a command", "[dd
   CHECK_FALSE(edge.pass(r, 3));
   CHECK(edge.count(Reject::unknown_id) == 1);
   r = record(3);
-  r.applied[0].f = 1e13;
-  CHECK_FALSE(edge.pass(r, 3));
-  CHECK(edge.count(Reject::absurd) == 1);
+  r.applied[0].f = 1e13;  // no actuator limits in this scenario: the plant applies what it was commanded
+  CHECK(edge.pass(r, 3));
   CHECK(edge.pass(record(3), 3));
+}
+
+TEST_CASE("edge: any finite magnitude passes, as the in-process run would use it", "[dds][edge]") {
+  const Scenario s = crossing();
+  Edge edge(s);
+  auto r = record(3);
+  r.drones[0].rho = {2e12, -1e300, 0};  // far off, but a state the integrator can reach
+  r.drones[0].v = {1e200, 0, 0};
+  r.commands[1].f = 1e16;  // the unsaturated (3.132) near a collision
+  r.commands[1].p_e = {-1e250, 0, 0};
+  r.applied[1].f = 1e16;
+  CHECK(edge.pass(r, 3));
+  bus::ErrorStateMsg e{.id = 2, .seq = 3, .t_send = 0.005 * 3, .stamp_wall_ns = 0, .p_e = {1e300, 0, 0}, .v_e = {0, -1e300, 0}};
+  CHECK(edge.pass(e, 3));
+  CHECK(edge.total() == 0);
+}
+
+TEST_CASE("edge: absurd is what no correct node sends: a time not its tick's, a non-unit attitude", "[dds][edge]") {
+  const Scenario s = crossing();
+  Edge edge(s);
+  bus::ErrorStateMsg e{.id = 1, .seq = 3, .t_send = 0.005 * 3, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
+  CHECK(edge.pass(e, 3));
+  e.t_send = std::nextafter(e.t_send, 1.0);  // one ulp off tick_time(3)
+  CHECK_FALSE(edge.pass(e, 3));
+  CHECK(edge.count(Reject::absurd) == 1);
+
+  auto r = record(3);
+  r.drones[1].q = {1.0 + 2e-6, 0, 0, 0};  // beyond the tolerance of a renormalised q_WB
+  CHECK_FALSE(edge.pass(r, 3));
+  CHECK(edge.count(Reject::absurd) == 2);
+  r.drones[1].q = {std::sqrt(0.5), 0, 0, std::sqrt(0.5) * (1 + 1e-12)};  // rounding of a unit q passes
+  CHECK(edge.pass(r, 3));
+
+  bus::SwarmStateMsg st{.tick = 4, .t = 0.005 * 4, .drones = record(4).drones};
+  CHECK(edge.pass(st, 4));
+  st.t = 0.0;
+  CHECK_FALSE(edge.pass(st, 4));
+  CHECK(edge.count(Reject::absurd) == 3);
+
+  CHECK(edge.pass(bus::ClockMsg{.tick = -1, .t = -0.005}, 0));  // "nothing recorded yet"
+  CHECK_FALSE(edge.pass(bus::ClockMsg{.tick = 2, .t = 0.0}, 5));
+  CHECK_FALSE(edge.pass(bus::ClockMsg{.tick = -2, .t = -0.01}, 5));
+  CHECK(edge.count(Reject::absurd) == 5);
+}
+
+TEST_CASE("edge: with actuator limits, an actuation the plant cannot apply is absurd; motors off is not", "[dds][edge]") {
+  Scenario s = crossing();
+  s.limits = ActuatorLimits{.enabled = true, .f_min_N = 0.1, .f_max_N = 1.2, .tau_max_Nm = 0.01};
+  Edge edge(s);
+  auto r = record(3);
+  r.applied[0] = bus::ActuationMsg{.id = 1, .f = 1.2, .tau = {-0.01, 0.01, 0}};  // at the limits: saturate()'s output
+  r.applied[1] = bus::ActuationMsg{.id = 2, .f = 0.0, .tau = {}};                // motors off after the hold
+  CHECK(edge.pass(r, 3));
+  r.applied[0].f = std::nextafter(1.2, 2.0);
+  CHECK_FALSE(edge.pass(r, 3));
+  r.applied[0].f = 0.05;  // below f_min and not motors off
+  CHECK_FALSE(edge.pass(r, 3));
+  r.applied[0] = bus::ActuationMsg{.id = 1, .f = 1.0, .tau = {0, 0, -0.0100001}};
+  CHECK_FALSE(edge.pass(r, 3));
+  CHECK(edge.count(Reject::absurd) == 3);
 }

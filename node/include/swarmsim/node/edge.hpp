@@ -9,6 +9,7 @@
 
 #include "swarmsim/bus/messages.hpp"
 #include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/scenario/setup.hpp"
 
 namespace swarmsim::node {
 
@@ -16,9 +17,10 @@ enum class Reject { non_finite, unknown_id, absurd, stale, future };
 inline constexpr std::size_t kRejectKinds = 5;
 const char* to_string(Reject r);
 
-// Beyond this any SI quantity on the wire is absurd (the law's own outputs stay far below it except
-// within ~1e-7 m of a collision, where the unsaturated law (3.132) itself diverges).
-inline constexpr double kAbsurd = 1e12;
+// Absurd: a sample no correct node can send, whatever the swarm does (any finite magnitude can be
+// legal, so none is bounded): a time that is not its tick's, a non-unit attitude, an actuation
+// outside the scenario's actuator limits, a tick before the first.
+inline constexpr double kUnitQuatTolerance = 1e-6;  // the plant renormalises q_WB every RK4 substep
 
 class Edge {
  public:
@@ -39,6 +41,8 @@ class Edge {
   bool reject(Reject r);
   bool flying(std::int32_t id) const;
   bool pass_drones(const std::vector<bus::DroneStateMsg>& drones);
+  bool within_limits(const bus::ActuationMsg& a) const;  // what PlantStep can apply: limited, or motors off
+  bool at_tick(double t, std::int64_t tick) const { return t == tick_time(s_, tick); }  // same scenario, same double
   bool tick_ok(std::int64_t tick, std::int64_t k, std::int64_t ahead);
   const Scenario& s_;
   std::array<std::uint64_t, kRejectKinds> counts_{};
