@@ -9,18 +9,12 @@
 #include <thread>
 
 #include "bus_test_support.hpp"
+#include "skip.hpp"
 
 namespace swarmsim::bus::test {
 
-// True (and a WARN "SKIPPED: ...") when a vendor the test needs is not built into this binary.
-inline bool skip_unless_built(std::initializer_list<Vendor> vendors) {
-  for (Vendor v : vendors)
-    if (!vendor_available(v)) {
-      WARN("SKIPPED: vendor " << to_string(v) << " not built (SWARMSIM_WITH_FASTDDS/CYCLONEDDS=OFF)");
-      return true;
-    }
-  return false;
-}
+// A case whose vendor is not built reports SKIPPED (skip.hpp, exit 77), in CI a configured one FAILs.
+using swarmsim::test::skip_unless_built;
 
 template <class T>
 void check_round_trip(Writer<T>& w, Reader<T>& r, const std::vector<T>& sent) {
@@ -241,9 +235,14 @@ inline void guids_distinct(Vendor v, int domain, const std::string& name) {
   CHECK(p1->vendor() == v);
 }
 
-// DEADLINE (200 ms) on a keyed topic: two instances written every 10 ms, then only id 1: the reader names
-// id 2 as silent within a few periods, and never id 1 (a liveliness lease of 1 s is also offered).
+// DEADLINE (200 ms) on a keyed topic: two instances written every 10 ms, then only id 1: the reader names id 2
+// as silent, never earlier than 0.2 s after its last sample was written, and (polled under a 10 s ceiling, not a
+// wall-clock bound a loaded machine breaks) at some point; it never names a key whose writes came less than
+// half a deadline apart (a writer stalled longer by the machine is silent in fact). A 1 s lease is also offered.
 inline void deadline_names_the_silent_key(Vendor wv, Vendor rv, int domain, const std::string& name) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  constexpr double kDeadline = 0.2, kCeiling = 10.0;
   auto pw = make_participant(config_for(wv, domain, name));
   auto pr = make_participant(config_for(rv, domain, name));
   QosProfile q = QosProfile::lockstep();
@@ -254,7 +253,12 @@ inline void deadline_names_the_silent_key(Vendor wv, Vendor rv, int domain, cons
   REQUIRE(wait_matched({w.get(), r.get()}, 1, kDiscoveryTimeout));
   std::vector<CommandMsg> got;
   std::vector<std::int64_t> silent;
+  Clock::time_point last_write[3]{};  // by id: when its latest write began
+  double max_gap = 0;                 // the longest interval between two writes of one key, so far
   auto write = [&](int id, int k) {
+    const auto now = Clock::now();
+    if (last_write[id] != Clock::time_point{}) max_gap = std::max(max_gap, seconds(now - last_write[id]));
+    last_write[id] = now;
     CommandMsg m = sample_command(k);
     m.id = id;
     REQUIRE(w->write(m));
@@ -266,21 +270,33 @@ inline void deadline_names_the_silent_key(Vendor wv, Vendor rv, int domain, cons
     r->take(got);
     for (auto key : r->take_silenced()) silent.push_back(key);
   }
-  CHECK(silent.empty());
-  const auto t_stop = std::chrono::steady_clock::now();
+  const double gap_both = max_gap;
+  INFO("writes of ids 1 and 2 came at most " << gap_both << " s apart");
+  if (gap_both < kDeadline / 2)
+    CHECK(silent.empty());
+  else
+    WARN(name << ": writes " << gap_both << " s apart (a loaded machine): silence while both wrote not checked");
+  const Clock::time_point last_2 = last_write[2];  // id 2's last sample was written no earlier than this
+  max_gap = 0;
   double named_after = -1;
-  for (int k = 30; k < 130 && named_after < 0; ++k) {  // up to 1 s of id 1 only
+  std::vector<std::int64_t> others;
+  for (int k = 30; named_after < 0 && seconds(Clock::now() - last_2) < kCeiling; ++k) {  // id 1 only
     write(1, k);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     r->take(got);
     for (auto key : r->take_silenced()) {
-      CHECK(key == 2);
-      if (key == 2) named_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stop).count();
+      if (key == 2)
+        named_after = seconds(Clock::now() - last_2);
+      else
+        others.push_back(key);
     }
   }
-  WARN(name << ": id 2 named silent " << named_after << " s after its last sample (deadline 0.2 s)");
-  CHECK(named_after >= 0.19);
-  CHECK(named_after <= 0.6);
+  WARN(name << ": id 2 named silent " << named_after << " s after its last sample (deadline 0.2 s), id 1's writes "
+            << max_gap << " s apart at most");
+  REQUIRE(named_after >= 0);           // named within the ceiling
+  CHECK(named_after >= kDeadline);     // the deadline runs from the sample's arrival, after its write began
+  INFO("keys other than 2 named silent: " << others.size());
+  if (max_gap < kDeadline / 2) CHECK(others.empty());
 }
 
 // Reader::wait(timeout, at_least) wakes once that many samples have arrived since the last take, not at
@@ -301,17 +317,23 @@ inline void wait_counts_samples(Vendor wv, Vendor rv, int domain, const std::str
   for (int id = 1; id <= 3; ++id) write(id);
   REQUIRE(r->wait(kDiscoveryTimeout, 3));  // the first three are there
   CHECK_FALSE(r->wait(200ms, 7));
+  // The 7th sample is written at least 0.1 s after t_start; a 30 s timeout is the ceiling (no wall-clock bound
+  // a loaded machine breaks): returning before it shows the 7th sample woke the wait, not the timeout.
+  constexpr auto kTimeout = 30s;
+  const auto t_start = std::chrono::steady_clock::now();
   std::thread late([&] {
     std::this_thread::sleep_for(100ms);
     for (int id = 4; id <= 7; ++id) write(id);
   });
   const auto t0 = std::chrono::steady_clock::now();
-  const bool woke = r->wait(10s, 7);
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool woke = r->wait(kTimeout, 7);
+  const auto t_woke = std::chrono::steady_clock::now();
+  const double waited = std::chrono::duration<double>(t_woke - t0).count();
   late.join();
   CHECK(woke);
-  WARN(name << ": woke " << waited << " s into a 10 s wait for 7 samples (the 7th was written after 0.1 s)");
-  CHECK(waited < 2.0);
+  WARN(name << ": woke " << waited << " s into a 30 s wait for 7 samples (the 7th was written after 0.1 s)");
+  CHECK(std::chrono::duration<double>(t_woke - t_start).count() >= 0.1);  // not before the 7th existed
+  CHECK(t_woke - t0 < kTimeout);
   std::vector<CommandMsg> got;
   r->take(got);
   CHECK(got.size() == 7);

@@ -48,11 +48,12 @@ TEST_CASE("cyclone: participant GUIDs are 32 hex digits and distinct", "[bus][cy
   guids_distinct(kV, 167, "cyclone_guid");
 }
 
-TEST_CASE("cyclone: the deadline names the key that fell silent, and only it", "[bus][cyclone]") {
+TEST_CASE("cyclone: the deadline names the key that fell silent, and only it", "[bus][cyclone][timing]") {
+  if (skip_unless_built({kV})) return;
   deadline_names_the_silent_key(kV, kV, 168, "cyclone_deadline");
 }
 
-TEST_CASE("cyclone: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][cyclone]") {
+TEST_CASE("cyclone: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][cyclone][timing]") {
   if (skip_unless_built({kV})) return;
   wait_counts_samples(kV, kV, 169, "cyclone_wait_count");
 }

@@ -48,7 +48,8 @@ TEST_CASE("fast: participant GUIDs are 32 hex digits and distinct", "[bus][fast]
   guids_distinct(kV, 157, "fast_guid");
 }
 
-TEST_CASE("fast: the deadline names the key that fell silent, and only it", "[bus][fast]") {
+TEST_CASE("fast: the deadline names the key that fell silent, and only it", "[bus][fast][timing]") {
+  if (skip_unless_built({kV})) return;
   deadline_names_the_silent_key(kV, kV, 158, "fast_deadline");
 }
 
@@ -60,10 +61,18 @@ TEST_CASE("fast over TCPv4: a second TCP participant in one process is refused",
   CHECK_THROWS_WITH(make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp)),
                     Catch::Contains("second TCP participant in one process"));
   first.reset();  // the index is free again
-  CHECK_NOTHROW(make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp)));
+  std::unique_ptr<Participant> again;
+  CHECK_NOTHROW(again = make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp)));
+  REQUIRE(again);
+  CHECK(again->vendor() == kV);
+  CHECK(again->config().fast_transport == FastTransport::tcp);
+  CHECK(again->guid().size() == 32);
+  // ... and taken again: while it lives, another TCP participant is refused as before.
+  CHECK_THROWS_WITH(make_participant(config_for(kV, 184, "fast_tcp_one", 4, FastTransport::tcp)),
+                    Catch::Contains("second TCP participant in one process"));
 }
 
-TEST_CASE("fast: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][fast]") {
+TEST_CASE("fast: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][fast][timing]") {
   if (skip_unless_built({kV})) return;
   wait_counts_samples(kV, kV, 159, "fast_wait_count");
 }

@@ -48,11 +48,12 @@ TEST_CASE("memory: participant GUIDs are 32 hex digits and distinct", "[bus][mem
   guids_distinct(kV, 147, "memory_guid");
 }
 
-TEST_CASE("memory: the deadline names the key that fell silent, and only it", "[bus][memory]") {
+TEST_CASE("memory: the deadline names the key that fell silent, and only it", "[bus][memory][timing]") {
+  if (skip_unless_built({kV})) return;
   deadline_names_the_silent_key(kV, kV, 148, "memory_deadline");
 }
 
-TEST_CASE("memory: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][memory]") {
+TEST_CASE("memory: wait(timeout, n) wakes once n samples are there, not at the first", "[bus][memory][timing]") {
   if (skip_unless_built({kV})) return;
   wait_counts_samples(kV, kV, 149, "memory_wait_count");
 }

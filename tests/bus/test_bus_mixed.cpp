@@ -37,7 +37,7 @@ TEST_CASE("mixed: transient-local control reaches a late reader of the other ven
   SECTION("Cyclone -> Fast DDS") { late_joiner_gets_control(kC, kF, 177, "mixed_late_c2f"); }
 }
 
-TEST_CASE("mixed: wait(timeout, n) counts samples from the other vendor", "[bus][mixed]") {
+TEST_CASE("mixed: wait(timeout, n) counts samples from the other vendor", "[bus][mixed][timing]") {
   if (skip_unless_built({kF, kC})) return;
   SECTION("Fast DDS -> Cyclone") { wait_counts_samples(kF, kC, 178, "mixed_wait_f2c"); }
   SECTION("Cyclone -> Fast DDS") { wait_counts_samples(kC, kF, 179, "mixed_wait_c2f"); }
