@@ -264,10 +264,32 @@ SCENARIO("The Jacobian (3.107) of the projected loop has the eigenvalues (3.108)
   for (int trial = 0; trial < 40; ++trial) {
     const double k1 = rng.uniform(0.1, 6.0), k2 = rng.uniform(0.1, 6.0);
     const Vec3 w_f = rng.unit() * rng.uniform(0.05, 3.0);
+    const Vec3 p_r = rng.vec(-2.0, 2.0), p0 = rng.vec(-1.0, 1.0), v0 = rng.vec(-1.0, 1.0);  // drawn outside the sections
     GIVEN("k1 = " << k1 << ", k2 = " << k2 << ", |w_f| = " << w_f.norm()) {
-      Eigen::Matrix<double, 6, 6> A;
+      Eigen::Matrix<double, 6, 6> A;  // (3.107) as written in the thesis
       A << -skew(w_f), Mat3::Identity(), -k1 * Mat3::Identity(), -skew(w_f) - k2 * Mat3::Identity();
-      const Eigen::Matrix<std::complex<double>, 6, 1> lam = Eigen::EigenSolver<decltype(A)>(A).eigenvalues();
+      // The product's loop: (3.131) of one agent closed with position_law (kp = k1, kv = k2, no avoidance), its
+      // Jacobian column by column by a central difference at a random state (exact up to rounding: the law is
+      // linear in (p_e, v_e) there, so the difference of step 1 has error ~ eps |f|).
+      test::Network net;
+      net.p_r = {p_r};
+      net.gains = {PositionGains{.kp = k1, .kv = k2, .k_avoid = 0.0}};
+      net.omega_f = w_f;
+      const auto loop = [&](const Eigen::Matrix<double, 6, 1>& x) {
+        const Vec3 p = x.head<3>(), v = x.tail<3>();
+        Eigen::Matrix<double, 6, 1> dx;
+        dx << -skew(w_f) * p + v, -skew(w_f) * v + net.inputs({p}, {v})[0];  // (3.131a-b)
+        return dx;
+      };
+      Eigen::Matrix<double, 6, 1> x0;
+      x0 << p0, v0;
+      Eigen::Matrix<double, 6, 6> J;
+      for (int k = 0; k < 6; ++k) {
+        const Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Unit(k);
+        J.col(k) = (loop(x0 + e) - loop(x0 - e)) / 2.0;
+      }
+      // The eigenvalues are those of the product's loop; (3.107) must be that Jacobian.
+      const Eigen::Matrix<std::complex<double>, 6, 1> lam = Eigen::EigenSolver<decltype(J)>(J).eigenvalues();
       // (3.108) evaluated in complex arithmetic (principal square roots): for 4 k1 > k2^2 the inner
       // root is real; otherwise it is imaginary and (3.108b-c) swap roles, giving the same set.
       using C = std::complex<double>;
@@ -301,6 +323,10 @@ SCENARIO("The Jacobian (3.107) of the projected loop has the eigenvalues (3.108)
       THEN("all real parts are negative") {
         for (int i = 0; i < 6; ++i) CHECK(lam[i].real() < 0.0);
         for (int i = 0; i < 6; ++i) CHECK(lam[i].real() <= -k2 / 2.0 + 0.5 * std::sqrt(std::max(disc, 0.0)) + 1e-6);
+      }
+      THEN("(3.107) is the Jacobian of the loop closed with the product's position_law") {
+        // Entries of magnitude <= 6 + 3, a few roundings each.
+        CHECK((J - A).cwiseAbs().maxCoeff() <= 1e-13);
       }
       THEN("they are our derivation and (3.108)") {
         CHECK(same_set(derived));
