@@ -13,9 +13,18 @@ add_test(NAME scripts_plot
                  --swarm $<TARGET_FILE:swarm> --plot ${PROJECT_SOURCE_DIR}/scripts/plot.py)
 set_tests_properties(scripts_plot PROPERTIES LABELS scripts SKIP_RETURN_CODE 77)
 
-# validation.py runs every thesis scenario and exits non-zero if a run fails or a value it
-# computes from trajectories.csv disagrees with metrics.json; the report goes to the build tree.
+# validation.py regenerates docs/VALIDATION.md into the build tree; the test fails if a run fails,
+# a value computed from trajectories.csv disagrees with metrics.json, a verdict or a fact the page
+# states no longer holds, or the committed page differs from the regenerated one (about 20 s).
 add_test(NAME scripts_validation
-         COMMAND ${SWARMSIM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/validation.py
-                 --swarm $<TARGET_FILE:swarm> --out ${CMAKE_CURRENT_BINARY_DIR}/VALIDATION.md)
-set_tests_properties(scripts_validation PROPERTIES LABELS scripts)
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_validation.py
+                 --swarm $<TARGET_FILE:swarm> --script ${PROJECT_SOURCE_DIR}/scripts/validation.py
+                 --doc ${PROJECT_SOURCE_DIR}/docs/VALIDATION.md --out ${CMAKE_CURRENT_BINARY_DIR}/validation)
+set_tests_properties(scripts_validation PROPERTIES LABELS scripts TIMEOUT 600)
+
+# The tables and conclusions of docs/STRESS.md section 3 (sweeps, margins as sweep points, the
+# initial approach from trajectories.csv): about 450 runs of the crossing, under a minute on 2 cores.
+add_test(NAME scripts_stress
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_stress.py
+                 --swarm $<TARGET_FILE:swarm> --scenarios ${PROJECT_SOURCE_DIR}/scenarios)
+set_tests_properties(scripts_stress PROPERTIES LABELS scripts TIMEOUT 600)
