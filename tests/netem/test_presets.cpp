@@ -1,6 +1,7 @@
 // The presets behave as the thesis's measurements they are built from (docs/NETEM.md).
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <cmath>
 
 #include "harness.hpp"
 #include "swarmsim/netem/presets.hpp"
@@ -59,7 +60,17 @@ TEST_CASE("thesis-udp: time-varying delay, reordering, stretching", "[netem][pre
   const Trace tr = run(link, 6000);
   const LinkStats s = link.stats();
   CHECK(s.late > 0);                          // reordered
-  CHECK(s.latency_max_s > s.latency_min_s + 1.0);  // 0.1 drift over 30 s adds up to 3 s
+  // Latency = 0.05 + lognormal jitter (median 0.02) + 0.1 t_send. The sample read last, sent at T (about
+  // 29.95 / 1.1 = 27.2 s), was delivered with latency >= 0.05 + 0.1 T; among the first 20 samples (t_send <= 0.1 s)
+  // one has jitter below the median (all above: 2^-20), so the minimum is at most 0.05 + 0.02 + 0.01.
+  const double T = t_of(tr.reads.back().seq);
+  CHECK(s.latency_min_s >= 0.05);
+  CHECK(s.latency_min_s <= 0.08);
+  CHECK(s.latency_max_s >= 0.05 + 0.1 * T);
+  // A delivered sample has t_send + latency <= 30 s, so latency <= (0.05 + J + 0.1 * 30) / 1.1 with J below
+  // 0.02 e^5 (5 sigma; 6000 samples exceed it with probability 2e-3).
+  CHECK(s.latency_max_s <= (0.05 + 0.02 * std::exp(5.0) + 3.0) / 1.1);
+  CHECK(s.latency_max_s - s.latency_min_s >= 0.1 * T - 0.03);  // the stretch: about 2.7 s of the drift's 3 s
   CHECK(s.lost > 0);
   // The receiver at 30 s is about 30 / 1.1 s into the sender's stream.
   CHECK(t_of(tr.reads.back().seq) == Approx((30.0 - 0.05) / 1.1).margin(0.5));
