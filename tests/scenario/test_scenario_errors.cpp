@@ -174,7 +174,8 @@ TEST_CASE("coincident references (d_ij,r < 1e-9 m) are rejected at the later ent
   require_error_all(edit(two_drones(), "[-1, 0, -1]", "[1, 0, -1]"), "drones[1].reference", 8, {"coincides with the reference of id 1", "d_ij,r = 0 m", "(see drones[0].reference at line 5)"});
   // 5e-10 m apart is still coincident; 2e-9 m apart is not (the bound is 1e-9 m).
   require_error(edit(two_drones(), "[-1, 0, -1]", "[1, 5e-10, -1]"), "drones[1].reference", 8, "d_ij,r = 5e-10 m");
-  CHECK_NOTHROW(load_scenario_string(edit(two_drones(), "[-1, 0, -1]", "[1, 2e-9, -1]"), kFile));
+  const auto apart = load_scenario_string(edit(two_drones(), "[-1, 0, -1]", "[1, 2e-9, -1]"), kFile);
+  CHECK((apart.drones[1].p_r_F - apart.drones[0].p_r_F).norm() == 2e-9);  // [1, 2e-9, -1] - [1, 0, -1], exact
 }
 
 TEST_CASE("coincident starts (d_ij(0) < 1e-9 m) are rejected, a virtual drone being at its reference",
@@ -209,7 +210,8 @@ TEST_CASE("references and starts below the ground (NED z > 0) are rejected", "[s
   require_error(two_drones("formation: {attitude_rpy: [3.141592653589793, 0, 0]}\n"), "drones[0].reference", 6,
                 "is below the ground");
   // Rz(pi/2) keeps z: the same references are fine.
-  CHECK_NOTHROW(load_scenario_string(two_drones("formation: {attitude_rpy: [0, 0, 1.5707963267948966]}\n"), kFile));
+  const auto yawed = load_scenario_string(two_drones("formation: {attitude_rpy: [0, 0, 1.5707963267948966]}\n"), kFile);
+  for (const auto& d : yawed.drones) CHECK((yawed.formation.q_f0 * d.p_r_F).z() == Approx(-1.0).margin(1e-15));
   require_error(edit(two_drones(), "[0.5, 0, 0]", "[0.5, 0, 0.01]"),
                 "drones[1].start.position", 9, "is below the ground: z = 0.01 > 0");
 }
@@ -221,7 +223,8 @@ TEST_CASE("duration, rates and collision radius must be > 0; plant_rate a multip
   // 1 Hz control, 0.5 s lease: an agent's deadline (0.25 s) would pass every tick.
   require_error("name: t\nduration: 5\ncontrol_rate: 1\nplant_rate: 1000\n" + tail, "faults.lease", 1,
                 "must be at least 4 control periods (4 s at 1 Hz)");
-  CHECK_NOTHROW(load_scenario_string("name: t\nduration: 5\ncontrol_rate: 1\nplant_rate: 1000\nfaults: {lease: 4}\n" + tail, kFile));
+  CHECK(load_scenario_string("name: t\nduration: 5\ncontrol_rate: 1\nplant_rate: 1000\nfaults: {lease: 4}\n" + tail, kFile)
+            .faults.lease_s == 4.0);
   require_error("name: t\nduration: -1\n" + tail, "duration", 2, "must be > 0 s");
   require_error("name: t\nduration: 1\ncontrol_rate: 0\n" + tail, "control_rate", 3, "must be > 0 Hz");
   require_error("name: t\nduration: 1\nplant_rate: -5\n" + tail, "plant_rate", 3, "must be > 0 Hz");

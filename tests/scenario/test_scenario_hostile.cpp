@@ -57,8 +57,8 @@ TEST_CASE("duration must cover at least one control tick and at most 2^53 of the
   CHECK(long_run.key == "duration");
   CHECK(std::string(long_run.what()).find("more than 2^53 control ticks") != std::string::npos);
   // 2^53 / 200 Hz = 4.5e13 s is the longest; 4e13 s loads.
-  CHECK_NOTHROW(load_scenario_string("name: t\nduration: 4e13\n" + kDrones, kFile));
-  CHECK_NOTHROW(load_scenario_string("name: t\nduration: 0.005\n" + kDrones, kFile));  // exactly one tick
+  CHECK(load_scenario_string("name: t\nduration: 4e13\n" + kDrones, kFile).duration_s == 4e13);
+  CHECK(load_scenario_string("name: t\nduration: 0.005\n" + kDrones, kFile).duration_s == 0.005);  // exactly one tick
 }
 
 TEST_CASE("plant_rate / control_rate must fit the int substep count", "[scenario][errors][hostile]") {
@@ -68,8 +68,9 @@ TEST_CASE("plant_rate / control_rate must fit the int substep count", "[scenario
   CHECK(e.key == "plant_rate");
   CHECK(e.line == 3);
   CHECK(std::string(e.what()).find("more than 2^31 - 1 RK4 substeps") != std::string::npos);
-  CHECK_NOTHROW(load_scenario_string(
-      "name: t\nduration: 1\ncontrol_rate: 1\nplant_rate: 2147483647\nfaults: {lease: 4}\n" + kDrones, kFile));
+  const auto widest = load_scenario_string(
+      "name: t\nduration: 1\ncontrol_rate: 1\nplant_rate: 2147483647\nfaults: {lease: 4}\n" + kDrones, kFile);
+  CHECK(widest.plant_rate_hz / widest.control_rate_hz == 2147483647.0);  // 2^31 - 1 substeps, the largest
 }
 
 TEST_CASE("an error message is one line: control bytes escaped, long keys and values cut", "[scenario][errors][hostile]") {
