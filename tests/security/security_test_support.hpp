@@ -1,7 +1,7 @@
 #pragma once
 // Helpers of the DDS-Security tests (on top of tests/dds's processes and temp dirs): scripts/make-security.sh,
 // hostile variants of its files (another CA, forged and expired permissions) made with openssl, secured configs.
-// Domains of these tests: test_security_run 130..132, test_security_hostile 133..134,
+// Domains of these tests: test_security_run 130..132 and 200, test_security_hostile 133..134,
 // test_security_wire 135..138.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../dds/dds_test_support.hpp"
+#include "skip.hpp"
 #include "swarmsim/bus/bus.hpp"
 
 namespace swarmsim::security::test {
@@ -25,6 +26,15 @@ inline std::string sh_quote(const fs::path& p) { return "'" + p.string() + "'"; 
 inline void shell(const std::string& cmd) {
   const int st = std::system((cmd + " >/dev/null 2>&1").c_str());
   if (st == -1 || !WIFEXITED(st) || WEXITSTATUS(st) != 0) throw std::runtime_error("failed: " + cmd);
+}
+
+// True (SKIPPED; a FAIL in CI for a configured vendor) unless every vendor is built and openssl, which
+// make-security.sh and sign() run, is on the PATH.
+inline bool skip_unless_ready(std::initializer_list<bus::Vendor> vendors) {
+  if (swarmsim::test::skip_unless_built(vendors)) return true;
+  if (std::system("openssl version >/dev/null 2>&1") != 0)
+    return swarmsim::test::missing("openssl not found (make-security.sh needs it)", true);
+  return false;
 }
 
 // scripts/make-security.sh DIR N (plant, orchestrator, agent-1..agent-N).

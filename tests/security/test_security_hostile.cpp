@@ -153,10 +153,12 @@ void hostile_run(bus::Vendor v, int domain) {
 }
 
 }  // namespace
-TEST_CASE("security: hostile participants get nothing in and nothing accepted (Fast DDS)", "[security]") {
+TEST_CASE("security: hostile participants get nothing in and nothing accepted (Fast DDS)", "[security][fast]") {
+  if (skip_unless_ready({bus::Vendor::fast})) return;
   hostile_run(bus::Vendor::fast, 133);
 }
 
-TEST_CASE("security: hostile participants get nothing in and nothing accepted (Cyclone DDS)", "[security]") {
+TEST_CASE("security: hostile participants get nothing in and nothing accepted (Cyclone DDS)", "[security][cyclone]") {
+  if (skip_unless_ready({bus::Vendor::cyclone})) return;
   hostile_run(bus::Vendor::cyclone, 134);
 }

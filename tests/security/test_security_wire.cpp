@@ -142,12 +142,11 @@ Capture exchange(bus::Vendor v, int domain, const fs::path* secure, const TempDi
 }
 
 void check_wire(bus::Vendor v, int first_domain) {
+  if (skip_unless_ready({v})) return;
   {
     LoopbackCapture probe;
-    if (!probe.open()) {
-      WARN("SKIPPED: needs root for a raw capture of lo (" << probe.why() << ")");
-      return;
-    }
+    // Root is no build option: without it the case reports SKIPPED, in CI too.
+    if (!probe.open() && swarmsim::test::skip("needs root for a raw capture of lo (" + probe.why() + ")")) return;
   }
   TempDir root("sec-wire");
   const fs::path sec = root / "sec";
@@ -166,8 +165,8 @@ void check_wire(bus::Vendor v, int first_domain) {
 
 }  // namespace
 
-TEST_CASE("security: the payload is not readable on the wire (Fast DDS)", "[security][root]") { check_wire(bus::Vendor::fast, 135); }
+TEST_CASE("security: the payload is not readable on the wire (Fast DDS)", "[security][root][fast]") { check_wire(bus::Vendor::fast, 135); }
 
-TEST_CASE("security: the payload is not readable on the wire (Cyclone DDS)", "[security][root]") {
+TEST_CASE("security: the payload is not readable on the wire (Cyclone DDS)", "[security][root][cyclone]") {
   check_wire(bus::Vendor::cyclone, 137);
 }
