@@ -79,8 +79,11 @@ BENCHMARK(BM_PlantStep);
 
 void run_scenario(benchmark::State& st, const Scenario& s, bool record) {
   sim::InprocOptions opt;
-  opt.record_trajectories = record;
-  for (auto _ : st) benchmark::DoNotOptimize(sim::run_inproc(s, opt));
+  for (auto _ : st) {
+    sim::TrajectorySink traj;  // in memory, as the CLI's file sink buffers before each write
+    opt.trajectories = record ? &traj : nullptr;
+    benchmark::DoNotOptimize(sim::run_inproc(s, opt));
+  }
   st.counters["rtf"] = benchmark::Counter(s.duration_s * st.iterations(), benchmark::Counter::kIsRate);
   st.counters["drones"] = static_cast<double>(s.drones.size());
 }

@@ -1,5 +1,6 @@
 // `swarm check FILE...`: one line per valid file on stdout, each ScenarioError on stderr.
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -8,6 +9,7 @@
 #include "commands.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/scenario/load.hpp"
+#include "swarmsim/scenario/setup.hpp"
 
 namespace swarmsim::cli {
 
@@ -34,7 +36,11 @@ void add_check_command(CLI::App& app) {
         const auto flying = std::count_if(s.drones.begin(), s.drones.end(),
                                           [](const DroneSpec& d) { return d.kind == DroneKind::flying; });
         std::cout << "OK " << file << ": " << s.name << ", " << s.drones.size() << " drones (" << flying
-                  << " flying), " << s.duration_s << " s\n";
+                  << " flying), " << s.duration_s << " s";
+        const double ran = tick_time(s, tick_count(s));
+        if (std::abs(ran - s.duration_s) > 1e-9 * s.duration_s)
+          std::cout << " (not a whole number of control ticks: runs " << ran << " s)";
+        std::cout << "\n";
       } catch (const ScenarioError& e) {
         std::cerr << e.what() << "\n";
         all_ok = false;

@@ -30,6 +30,7 @@ inline std::string out_dir_problem(const std::filesystem::path& dir) {
   if (dir.filename().string().size() > 200)  // the staging name beside it adds ~20 bytes; NAME_MAX is 255
     return "has a name of " + std::to_string(dir.filename().string().size()) + " bytes (at most 200)";
   fs::path p = fs::absolute(dir, ec).parent_path();
+  if (ec) return "cannot be resolved: " + ec.message() + " (was the working directory deleted?)";
   while (p.has_relative_path() && !fs::exists(p, ec)) p = p.parent_path();
   if (!fs::is_directory(p, ec)) return "cannot be created: '" + p.string() + "' is not a directory";
   std::string probe = (p / ".swarm-probe-XXXXXX").string();

@@ -8,12 +8,14 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "fits.hpp"
 #include "out_dir.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/collector.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/node/node_cli.hpp"
 #include "swarmsim/scenario/load.hpp"
+#include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/inproc.hpp"
 #include "swarmsim/sim/results.hpp"
 #include "swarmsim/sim/results_dir.hpp"
@@ -53,7 +55,6 @@ dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
   opt.attach = a.attach;
   opt.network = a.network;
   opt.fast_transport = a.fast_transport;
-  opt.record_trajectories = !a.no_trajectories;
   opt.discovery_timeout_s = a.discovery_timeout_s;
   opt.secure_dir = a.secure_dir;
   opt.log = [&a](const std::string& line) {
@@ -102,14 +103,25 @@ int run(const RunArgs& a) {
     std::cerr << "swarm run: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
+  if (const std::string why = cannot_fit(s, dir, a.no_trajectories, a.backend); !why.empty()) {
+    std::cerr << "swarm run: " << why << "\n";
+    return kExitFailed;
+  }
   const std::atomic<bool>& g_stop = install_stop_signal();
   sim::RunOutput out;
+  std::optional<sim::ResultsDir> rd;          // first: trajectories.csv streams into its staging directory
+  std::optional<sim::TrajectorySink> traj;
   try {
+    rd.emplace(dir);
+    if (!a.no_trajectories) traj.emplace(rd->staged("trajectories.csv"));
+    sim::TrajectorySink* sink = traj ? &*traj : nullptr;
     if (a.backend == "dds") {
-      out = dds::run_dds(s, launch_options(a, run_id), g_stop);
+      dds::LaunchOptions opt = launch_options(a, run_id);
+      opt.trajectories = sink;
+      out = dds::run_dds(s, opt, g_stop);
     } else {
       sim::InprocOptions opt;
-      opt.record_trajectories = !a.no_trajectories;
+      opt.trajectories = sink;
       opt.stop = &g_stop;
       out = sim::run_inproc(s, opt);
     }
@@ -119,7 +131,7 @@ int run(const RunArgs& a) {
     out.metrics["run_status"] = sane ? "complete" : "unphysical";
     for (const auto& ev : out.metrics.value("events", nlohmann::json::array()))
       if (ev.value("event", "") == "agent_lost") out.metrics["run_status"] = "agent_lost";
-    sim::write_results(dir, s, out);
+    sim::write_results(*rd, s, out, sink);
   } catch (const sim::Interrupted&) {
     std::cerr << "swarm run: interrupted; no results written\n";
     return kExitInterrupted;
@@ -129,7 +141,7 @@ int run(const RunArgs& a) {
     e.partial.metrics["failure"] = e.what();
     e.partial.metrics["results_dir"] = dir.string();
     try {
-      sim::write_results(dir, s, e.partial);
+      sim::write_results(*rd, s, e.partial, traj ? &*traj : nullptr);
       std::cerr << "swarm run: " << e.what() << "; the " << e.partial.metrics.value("ticks_recorded", 0)
                 << " ticks recorded are in " << dir.string() << " (run_status: failed)\n";
     } catch (const std::exception& w) {
@@ -139,6 +151,10 @@ int run(const RunArgs& a) {
   } catch (const dds::DiscoveryTimeout& e) {
     std::cerr << "swarm run: " << e.what() << "\n";
     return kExitDiscoveryTimeout;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "swarm run: out of memory (" << s.drones.size() << " drones, " << s.duration_s
+              << " s); nothing written\n";
+    return kExitFailed;
   } catch (const std::exception& e) {
     std::cerr << "swarm run: " << e.what() << "\n";
     return kExitFailed;

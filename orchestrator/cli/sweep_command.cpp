@@ -98,7 +98,6 @@ void register_dds_backend() {
     static const std::atomic<bool> never{false};
     dds::LaunchOptions o;
     o.run_id = sim::make_run_id(s.name, "dds") + "-s" + std::to_string(s.seed);
-    o.record_trajectories = false;
     sweep::RunResult r = sweep::result_from_metrics(dds::run_dds(s, o, never).metrics);
     r.ok = true;
     return r;

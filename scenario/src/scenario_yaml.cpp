@@ -291,8 +291,8 @@ class Parser {
   void inherit_origins(const std::string& drone_path) {
     const std::string prefix = "defaults.";
     std::map<std::string, Origin> inherited;
-    for (const auto& [k, o] : origins_)
-      if (k.compare(0, prefix.size(), prefix) == 0) inherited[drone_path + "." + k.substr(prefix.size())] = o;
+    for (auto it = origins_.lower_bound(prefix); it != origins_.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it)
+      inherited[drone_path + "." + it->first.substr(prefix.size())] = it->second;  // the defaults' range only: O(log n)
     for (auto& [k, o] : inherited) origins_.emplace(k, o);  // emplace keeps the drone's own entries
   }
 

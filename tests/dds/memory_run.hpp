@@ -2,7 +2,7 @@
 // A lockstep dds run over the in-memory bus: the plant, every agent and the collector as threads of
 // this process. `collector_s` is what the orchestrator runs, `nodes_s` what the plant and the agents
 // run (launcher.cpp hands them the scenario file it writes; tests may pass the same scenario twice).
-// rc: the exit codes of the plant, then of each agent in scenario order.
+// rc: the exit codes of the plant, then of each agent in scenario order. traj: the collector's rows.
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -18,7 +18,7 @@
 namespace swarmsim::dds::test {
 
 inline sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario& nodes_s, const std::string& partition,
-                                     int domain, std::vector<int>& rc) {
+                                     int domain, std::vector<int>& rc, sim::TrajectorySink* traj = nullptr) {
   bus::BusConfig cfg;
   cfg.vendor = bus::Vendor::memory;
   cfg.domain_id = domain;
@@ -46,6 +46,7 @@ inline sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario
   }
   CollectorOptions co;
   co.node = opt;
+  co.trajectories = traj;
   sim::RunOutput out;
   try {
     out = run_collector(collector_s, *coll_p, co, stop);

@@ -256,12 +256,13 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::RunOutput ref = sim::run_inproc(s);
+  sim::TrajectorySink ref_traj, got_traj;
+  const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj});
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<int> rc;
   sim::RunOutput got;
   try {
-    got = dds::test::run_memory_bus(s, loaded, "prop-" + std::to_string(seed), kMemoryDomain, rc);
+    got = dds::test::run_memory_bus(s, loaded, "prop-" + std::to_string(seed), kMemoryDomain, rc, &got_traj);
   } catch (const std::exception& e) {
     fail(std::string("lockstep run over the memory bus failed: ") + e.what());
     return res;
@@ -271,7 +272,7 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
   res.memory_s = std::chrono::duration<double>(t2 - t1).count();
   for (std::size_t i = 0; i < rc.size(); ++i)
     if (rc[i] != kExitOk) fail("node " + std::to_string(i) + " (0 = plant) exited " + std::to_string(rc[i]));
-  if (const std::string d = first_difference(ref.trajectories_csv, got.trajectories_csv); !d.empty())
+  if (const std::string d = first_difference(ref_traj.text(), got_traj.text()); !d.empty())
     fail("trajectories.csv differs at " + d);
   if (const std::string d = first_difference(ref.links.dump(2), got.links.dump(2)); !d.empty())
     fail("links.json differs at " + d);

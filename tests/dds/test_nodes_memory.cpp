@@ -14,9 +14,9 @@ Scenario thesis(const std::string& name) {
   return load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/" + name + ".yaml");
 }
 
-sim::RunOutput run_threads(const Scenario& s, const std::string& partition) {
+sim::RunOutput run_threads(const Scenario& s, const std::string& partition, sim::TrajectorySink& traj) {
   std::vector<int> rc;
-  sim::RunOutput out = dds::test::run_memory_bus(s, s, partition, 150, rc);
+  sim::RunOutput out = dds::test::run_memory_bus(s, s, partition, 150, rc, &traj);
   for (int r : rc) CHECK(r == kExitOk);
   return out;
 }
@@ -27,10 +27,12 @@ TEST_CASE("lockstep over the memory bus equals inproc to the bit", "[dds]") {
   for (const char* name : {"crossing-k5-0.5", "virtual-k5-1", "swap8-kavoid"}) {
     Scenario s = thesis(name);
     s.duration_s = 2.0;
-    const sim::RunOutput ref = sim::run_inproc(s);
-    const sim::RunOutput got = run_threads(s, std::string("mem-") + name);
+    sim::TrajectorySink ref_traj, got_traj;
+    const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj});
+    const sim::RunOutput got = run_threads(s, std::string("mem-") + name, got_traj);
     INFO(name);
-    CHECK(got.trajectories_csv == ref.trajectories_csv);
+    REQUIRE(ref_traj.text().size() > std::string(sim::trajectory_csv_header()).size());
+    CHECK(got_traj.text() == ref_traj.text());
     CHECK(got.links.dump() == ref.links.dump());
     CHECK(got.metrics["min_distance"].dump() == ref.metrics["min_distance"].dump());
   }

@@ -18,10 +18,11 @@ Scenario thesis(const std::string& name) {
 TEST_CASE("two runs of one scenario and seed are byte-identical", "[sim]") {
   Scenario s = thesis("crossing-k5-0.5");
   s.duration_s = 5.0;
-  const sim::RunOutput a = sim::run_inproc(s);
-  const sim::RunOutput b = sim::run_inproc(s);
-  REQUIRE(a.trajectories_csv.size() > 1000);
-  CHECK(a.trajectories_csv == b.trajectories_csv);
+  sim::TrajectorySink ta, tb;
+  const sim::RunOutput a = sim::run_inproc(s, {.trajectories = &ta});
+  const sim::RunOutput b = sim::run_inproc(s, {.trajectories = &tb});
+  REQUIRE(ta.text().size() > 1000);
+  CHECK(ta.text() == tb.text());
   nlohmann::json ma = a.metrics, mb = b.metrics;
   for (auto* m : {&ma, &mb}) {
     m->erase("wall_time_s");
@@ -35,7 +36,8 @@ TEST_CASE("an ideal-link inproc run equals a loop that hands every agent the tru
   // The independent loop: no Inbox, no netem; neighbours' p_je, v_je straight from the truth.
   Scenario s = thesis("crossing-k5-0.5");
   s.duration_s = 3.0;
-  const sim::RunOutput run = sim::run_inproc(s);
+  sim::TrajectorySink traj;
+  const sim::RunOutput run = sim::run_inproc(s, {.trajectories = &traj});
 
   std::vector<agent::Controller> ctl;
   std::vector<DroneState> x;
@@ -70,7 +72,7 @@ TEST_CASE("an ideal-link inproc run equals a loop that hands every agent the tru
       for (int m = 0; m < swarmsim::substeps_per_tick(s); ++m)
         x[i] = plant::rk4_step(x[i], f.drones[i].u, swarmsim::tick_s(s) / swarmsim::substeps_per_tick(s), s.drones[i].body);
   }
-  CHECK(run.trajectories_csv == csv);
+  CHECK(traj.text() == csv);
 }
 
 TEST_CASE("the agent's feedforward converges to the full-information one as the tick shrinks", "[sim]") {

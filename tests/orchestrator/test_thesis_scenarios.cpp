@@ -11,7 +11,6 @@ nlohmann::json run(const std::string& name) {
   const Scenario s =
       load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/" + name + ".yaml");
   sim::InprocOptions opt;
-  opt.record_trajectories = false;
   return sim::run_inproc(s, opt).metrics;
 }
 }  // namespace

@@ -160,7 +160,6 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   sim::MetricsAccumulator metrics(s);
   sim::RunOutput out;
   const std::int64_t K = tick_count(s);
-  if (o.record_trajectories) out.trajectories_csv = sim::trajectory_csv_header();
   std::map<std::int64_t, bus::TickRecordMsg> partial;  // records taken, not yet complete (their first copy)
   // A tick is complete with every flying drone's state, and the command (which carries the error state) of
   // every agent not lost by then (a lost agent's drone is still integrated by the plant).
@@ -259,7 +258,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
             if (i != j) inboxes[i]->deliver(frame.drones[j].id, frame.drones[j].e, next, t);
       for (std::size_t i : flying) inboxes[i]->read(t);
       metrics.add(frame);
-      if (o.record_trajectories) sim::append_trajectory_rows(frame, out.trajectories_csv);
+      if (o.trajectories) o.trajectories->add(frame);
       partial.erase(it);
       ++next;
       progressed = true;

@@ -97,7 +97,6 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   // Frames: the plant's states; each agent's command and error state of that tick, or its newest earlier one.
   sim::MetricsAccumulator metrics(s);
   sim::RunOutput out;
-  if (o.record_trajectories) out.trajectories_csv = sim::trajectory_csv_header();
   sim::TickFrame frame = sim::empty_frame(s);
   std::int64_t frames_missing = 0;
   for (std::int64_t k = 0; k < K; ++k) {
@@ -131,7 +130,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
     frame.k = k;
     frame.t = t;
     metrics.add(frame);
-    if (o.record_trajectories) sim::append_trajectory_rows(frame, out.trajectories_csv);
+    if (o.trajectories) o.trajectories->add(frame);
   }
   out.metrics = metrics.finish(run_s);
   out.metrics["backend"] = "dds";

@@ -260,7 +260,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   co.node.run_id = o.run_id;
   co.node.time_mode = o.time_mode;
   co.node.discovery_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(o.discovery_timeout_s * 1e9));
-  co.record_trajectories = o.record_trajectories;
+  co.trajectories = o.trajectories;
   co.log = o.log;
   // Before t = 0 any death is fatal; once running, only the plant's: a dead agent's drone falls under
   // the plant's policy while the others fly on (docs/FAULTS.md), and the death is an event.
@@ -276,10 +276,20 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
     }
     return death;
   };
-  sim::RunOutput out;
+  // What every run's metrics say of its processes, a failed run's too: the deaths, how each process ended.
   auto annotate = [&](sim::RunOutput& r) {
     for (auto& d : deaths) r.metrics["events"].push_back(d);
+    nlohmann::json exits = nlohmann::json::array();
+    for (const Child& c : children.all())
+      exits.push_back({{"process", c.name}, {"pid", c.pid}, {"exit", describe(c)}, {"cpu_s", c.cpu_s},
+                       {"ok", c.reaped && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0}});
+    r.metrics["processes"] = exits;
+    r.metrics["domain_id"] = domain_of(o);
+    r.metrics["partition"] = partition_of(o.run_id);
+    r.metrics["vendor"] = o.vendor;
+    r.metrics["fast_transport"] = o.fast_transport;
   };
+  sim::RunOutput out;
   try {
     out = run_collector(s, *participant, co, stop);
   } catch (sim::RunFailed& e) {
@@ -292,20 +302,10 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
       throw std::runtime_error(std::string(e.what()) + ": " + death);
     throw;
   }
-  annotate(out);
   // The nodes end by themselves after the last tick; give them a bounded grace.
-  const bool clean = children.wait_all(std::chrono::seconds(10));
-  if (!clean) children.terminate(std::chrono::seconds(3));
-  nlohmann::json exits = nlohmann::json::array();
-  for (const Child& c : children.all())
-    exits.push_back({{"process", c.name}, {"pid", c.pid}, {"exit", describe(c)}, {"cpu_s", c.cpu_s},
-                     {"ok", c.reaped && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0}});
-  out.metrics["processes"] = exits;
+  if (!children.wait_all(std::chrono::seconds(10))) children.terminate(std::chrono::seconds(3));
+  annotate(out);
   if (o.time_mode == bus::TimeMode::realtime) out.links = scratch.merged_links(s);  // lockstep: replayed, identical
-  out.metrics["domain_id"] = domain_of(o);
-  out.metrics["partition"] = partition_of(o.run_id);
-  out.metrics["vendor"] = o.vendor;
-  out.metrics["fast_transport"] = o.fast_transport;
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "swarmsim/sim/inproc.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <optional>
@@ -10,7 +12,6 @@
 #include "swarmsim/plant/plant_step.hpp"
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/metrics.hpp"
-#include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::sim {
 
@@ -59,11 +60,6 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
 
   MetricsAccumulator metrics(s);
   RunOutput out;
-  if (opt.record_trajectories) {
-    constexpr std::size_t kRowBytes = 260, kMaxReserve = std::size_t{256} << 20;  // grows past it as needed
-    out.trajectories_csv.reserve(std::min(kMaxReserve, static_cast<std::size_t>(K) * n * kRowBytes));
-    out.trajectories_csv = trajectory_csv_header();
-  }
   const bool full = s.feedforward == Feedforward::full;
   std::vector<double> thrust(n, 0.0);
   std::vector<agent::NeighbourView> views;
@@ -105,7 +101,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
     plant.step(t, answers);
     for (std::size_t i : flying) frame.drones[i].u = plant.applied(i);
     metrics.add(frame);
-    if (opt.record_trajectories) append_trajectory_rows(frame, out.trajectories_csv);
+    if (opt.trajectories) opt.trajectories->add(frame);
     if (opt.on_frame) opt.on_frame(frame);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -115,6 +111,38 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   for (std::size_t i : flying)
     for (auto& l : agents[i]->link_stats()) out.links.push_back(l);
   return out;
+}
+
+namespace {
+std::uint64_t heap_in_use() {
+  const struct mallinfo2 m = ::mallinfo2();  // glibc: every arena, plus mmapped blocks
+  return m.uordblks + m.hblkhd;
+}
+
+// Peak heap growth while running the first m flying drones of s for at most 400 ticks.
+double heap_of_first_flying(const Scenario& s, std::size_t m) {
+  Scenario sub = s;
+  sub.drones.clear();
+  for (const DroneSpec& d : s.drones)
+    if (d.kind == DroneKind::flying && sub.drones.size() < m) sub.drones.push_back(d);
+  sub.duration_s = std::min<double>(static_cast<double>(tick_count(s)), 400.0) * tick_s(s);
+  const std::uint64_t before = heap_in_use();
+  std::uint64_t peak = before;
+  InprocOptions o;
+  o.on_frame = [&](const TickFrame&) { peak = std::max(peak, heap_in_use()); };
+  run_inproc(sub, o);
+  return static_cast<double>(peak - before);
+}
+}  // namespace
+
+std::uint64_t inproc_memory_estimate(const Scenario& s) {
+  if (s.drones.size() <= 64) return 0;
+  const double n = flying_count(s);
+  const double h4 = heap_of_first_flying(s, 4), h8 = heap_of_first_flying(s, 8);
+  const double a = std::max(0.0, (h8 - 2 * h4) / 32.0);  // h(m) = a m (m - 1) + b m: h8 - 2 h4 = 32 a
+  const double b = std::max(0.0, (h4 - 12 * a) / 4.0);
+  const double total = n * (n - 1) * a + static_cast<double>(s.drones.size()) * b;
+  return static_cast<std::uint64_t>(std::min(total, 1.8e19));
 }
 
 }  // namespace swarmsim::sim

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "swarmsim/scenario/setup.hpp"
+
 namespace swarmsim::sim {
 
 namespace {
@@ -75,6 +77,7 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
   m["seed"] = s_.seed;
   m["duration_s"] = Dt;
   m["ticks"] = ticks_;
+  m["simulated_s"] = tick_time(s_, tick_count(s_));  // the duration in whole control ticks (what a whole run covers)
   m["collision_distance_m"] = contact_distance_;
   if (std::isfinite(overall_.d)) {
     m["min_distance"] = {{"value", overall_.d}, {"pair", {overall_.a, overall_.b}}, {"t", overall_.t}};

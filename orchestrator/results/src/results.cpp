@@ -1,16 +1,15 @@
 #include "swarmsim/sim/results.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "swarmsim/scenario/load.hpp"
-#include "swarmsim/sim/results_dir.hpp"
 
 namespace swarmsim::sim {
 
-void write_results(const std::filesystem::path& dir, const Scenario& s, const RunOutput& out) {
-  ResultsDir rd(dir);
+void write_results(ResultsDir& rd, const Scenario& s, const RunOutput& out, TrajectorySink* trajectories) {
+  if (trajectories) trajectories->finish();
   rd.write("scenario.yaml", scenario_to_yaml(s));
-  if (!out.trajectories_csv.empty()) rd.write("trajectories.csv", out.trajectories_csv);
   rd.write("metrics.json", out.metrics.dump(2) + "\n");
   rd.write("links.json", out.links.dump(2) + "\n");
   rd.commit();
@@ -77,6 +76,11 @@ std::string format_summary(const nlohmann::json& m) {
                 static_cast<unsigned long long>(m.value("seed", 0ULL)), m.value("duration_s", 0.0),
                 m.value("wall_time_s", 0.0), m["realtime_factor"].is_null() ? 0.0 : m["realtime_factor"].get<double>());
   s += b;
+  const double Dt = m.value("duration_s", 0.0), ran = m.value("simulated_s", Dt);
+  if (std::abs(ran - Dt) > 1e-9 * Dt) {
+    std::snprintf(b, sizeof b, "duration %.9g s is not a whole number of control ticks: %.9g s simulated\n", Dt, ran);
+    s += b;
+  }
   if (m.contains("vendor")) {
     const std::string transport = m.value("vendor", "?") == "cyclone" ? "" : " over " + m.value("fast_transport", "udp");
     std::snprintf(b, sizeof b, "dds: vendor %s%s, %s, discovery %.3f s\n", m.value("vendor", "?").c_str(),

@@ -1,9 +1,12 @@
 #include "swarmsim/sim/results_dir.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
@@ -12,12 +15,37 @@ namespace swarmsim::sim {
 
 namespace fs = std::filesystem;
 
+namespace {
+// ".NAME.partial-PID" of a process that no longer runs, owned by this user: a killed run's staging.
+bool abandoned_staging(const fs::directory_entry& e) {
+  const std::string name = e.path().filename().string();
+  const auto at = name.rfind(".partial-");
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at + 9 >= name.size()) return false;
+  const std::string digits = name.substr(at + 9);
+  if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  const pid_t pid = static_cast<pid_t>(std::stol(digits));
+  struct stat st {};
+  if (::lstat(e.path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid()) return false;
+  return pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;
+}
+
+void remove_abandoned_staging(const fs::path& parent) {
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec))
+    if (abandoned_staging(*it)) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
+    }
+}
+}  // namespace
+
 ResultsDir::ResultsDir(fs::path final_dir) : final_(std::move(final_dir)) {
   if (fs::exists(final_)) throw std::runtime_error("results directory '" + final_.string() + "' already exists");
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create '" + parent.string() + "': " + ec.message());
+  remove_abandoned_staging(parent);
   staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec) || ec)

@@ -44,7 +44,6 @@ RunResult result_from_metrics(const json& m) {
 
 RunResult run_inproc_one(const Scenario& s) {
   sim::InprocOptions opt;
-  opt.record_trajectories = false;
   RunResult r = result_from_metrics(sim::run_inproc(s, opt).metrics);
   r.ok = true;
   return r;

@@ -79,7 +79,6 @@ SCENARIO("link keys reach the default link and every override", "[sweep]") {
       }
       AND_THEN("every link of a run is at least 0.4 s late") {
         sim::InprocOptions opt;
-        opt.record_trajectories = false;
         const auto links = sim::run_inproc(s, opt).links;
         REQUIRE(links.size() == 6);
         for (const auto& l : links) {

@@ -10,6 +10,7 @@
 #include "swarmsim/node/node.hpp"
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/run_output.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::dds {
 
@@ -17,7 +18,7 @@ namespace swarmsim::dds {
 // t = 0 it aborts with std::runtime_error; once running, the ticks recorded so far are thrown as sim::RunFailed.
 struct CollectorOptions {
   node::NodeOptions node;
-  bool record_trajectories = true;
+  sim::TrajectorySink* trajectories = nullptr;  // null: not recorded
   std::function<std::string(bool running)> peers_alive;
   std::function<void(const std::string&)> log;  // progress lines (discovery time, ...)
 };

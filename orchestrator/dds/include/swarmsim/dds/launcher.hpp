@@ -9,6 +9,7 @@
 #include "swarmsim/bus/messages.hpp"
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/run_output.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::dds {
 
@@ -20,7 +21,7 @@ struct LaunchOptions {
   bool attach = false;                   // agents are started by hand: spawn only the plant
   std::string network = "loopback";      // loopback (this host) | system (every interface, other hosts)
   std::string fast_transport = "udp";    // Fast DDS: udp | udp-shm | tcp (tcp: vendor fast, loopback only)
-  bool record_trajectories = true;
+  sim::TrajectorySink* trajectories = nullptr;  // null: not recorded
   double discovery_timeout_s = 60.0;
   std::string secure_dir;                // "": unsecured; else DDS-Security with these files (docs/SECURITY.md)
   std::string plant_exe, agent_exe;      // default: the build's, or $SWARMSIM_BIN_DIR/swarm-{plant,agent}

@@ -8,15 +8,22 @@
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/frame.hpp"
 #include "swarmsim/sim/run_output.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::sim {
 
 struct InprocOptions {
-  bool record_trajectories = true;
+  TrajectorySink* trajectories = nullptr;          // null: trajectories not recorded
   const std::atomic<bool>* stop = nullptr;        // set by a signal handler: the run throws Interrupted
   std::function<void(const TickFrame&)> on_frame;  // optional observer (tests, progress)
 };
 
 RunOutput run_inproc(const Scenario& s, const InprocOptions& opt = {});
+
+// Heap bytes run_inproc would hold for `s` (without trajectories): measured by running its first 4
+// and first 8 flying drones (with its links, for 400 ticks so that delayed samples are in flight)
+// and extrapolated as a n (n - 1) + b n in the number n of flying drones, since every agent keeps a
+// link per neighbour. 0 for swarms of at most 64 drones (tens of MB at most, not worth asking).
+std::uint64_t inproc_memory_estimate(const Scenario& s);
 
 }  // namespace swarmsim::sim

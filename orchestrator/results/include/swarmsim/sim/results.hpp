@@ -4,13 +4,16 @@
 #include <string>
 
 #include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/results_dir.hpp"
 #include "swarmsim/sim/run_output.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::sim {
 
-// Writes scenario.yaml (as run), trajectories.csv (if recorded), metrics.json, links.json into
-// `dir` atomically. Throws std::runtime_error naming the file on failure (nothing is left then).
-void write_results(const std::filesystem::path& dir, const Scenario& s, const RunOutput& out);
+// Writes scenario.yaml (as run), metrics.json and links.json beside the trajectories.csv streamed
+// into it (if recorded, finished first), and commits `dir`. Throws std::runtime_error naming the
+// file on failure (nothing is left then).
+void write_results(ResultsDir& dir, const Scenario& s, const RunOutput& out, TrajectorySink* trajectories);
 
 // One screen: min distance, collisions, per-drone RMS (4.15), first reach, final errors, speed.
 std::string format_summary(const nlohmann::json& metrics);

@@ -1,7 +1,8 @@
 #pragma once
 // A results directory that appears whole or not at all: files are written into a staging
-// directory beside the target, which is renamed into place by commit(). Destroying an
-// uncommitted ResultsDir removes the staging directory.
+// directory beside the target (.NAME.partial-PID), which is renamed into place by commit().
+// Destroying an uncommitted ResultsDir removes the staging directory; one left by a process that
+// was killed (its pid no longer runs) is removed by the next ResultsDir in the same parent.
 #include <filesystem>
 #include <string>
 
@@ -17,6 +18,7 @@ class ResultsDir {
 
   // Writes (and fsyncs) one file into the staging directory; throws naming the file on failure.
   void write(const std::string& name, const std::string& content);
+  std::filesystem::path staged(const std::string& name) const { return staging_ / name; }  // to stream into
   void commit();  // atomic rename staging -> final
   const std::filesystem::path& final_dir() const { return final_; }
 

@@ -7,8 +7,8 @@
 
 namespace swarmsim::sim {
 
+// trajectories.csv is not here: it is streamed into a TrajectorySink as the run goes (trajectory_csv.hpp).
 struct RunOutput {
-  std::string trajectories_csv;  // empty unless recorded
   nlohmann::json metrics;
   nlohmann::json links;          // links.json
 };

@@ -1,0 +1,80 @@
+#pragma once
+// Does a run fit this machine? Checked before anything runs, so that a run that cannot finish is
+// refused in milliseconds with what it needs, instead of failing with std::bad_alloc or a full disk.
+#include <sys/statvfs.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/scenario/setup.hpp"
+#include "swarmsim/sim/inproc.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
+
+namespace swarmsim::cli {
+
+// Bytes free to this user on the file system that will hold `dir` (its nearest existing ancestor);
+// nullopt if that cannot be asked.
+inline std::optional<std::uint64_t> free_bytes_for(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec);
+  if (ec) return std::nullopt;
+  while (p.has_relative_path() && !fs::exists(p, ec)) p = p.parent_path();
+  struct statvfs v {};
+  if (::statvfs(p.c_str(), &v) != 0) return std::nullopt;
+  return static_cast<std::uint64_t>(v.f_bavail) * v.f_frsize;
+}
+
+// What can be allocated now without swapping: MemAvailable of /proc/meminfo, or less if this
+// process's cgroup (v2) has a memory.max; 0 if unknown.
+inline std::uint64_t available_memory_bytes() {
+  std::uint64_t avail = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string line; std::getline(meminfo, line);) {
+    unsigned long long kb = 0;
+    if (std::sscanf(line.c_str(), "MemAvailable: %llu kB", &kb) == 1) avail = kb * 1024;
+  }
+  std::ifstream max_f("/sys/fs/cgroup/memory.max"), cur_f("/sys/fs/cgroup/memory.current");
+  unsigned long long max = 0, cur = 0;
+  if (max_f >> max && cur_f >> cur && max > cur && (avail == 0 || max - cur < avail)) avail = max - cur;  // "max": no limit
+  return avail;
+}
+
+inline std::string bytes_text(double b) {
+  char t[32];
+  const char* unit[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};
+  int u = 0;
+  while (b >= 1000 && u < 6) b /= 1000, ++u;
+  std::snprintf(t, sizeof t, "%.3g %s", b, unit[u]);
+  return t;
+}
+
+// Why this run cannot fit this machine ("" if it can): its trajectories in the free disk space, its
+// swarm (inproc) in the memory available now. Refused before anything runs, saying how much it needs.
+inline std::string cannot_fit(const Scenario& s, const std::filesystem::path& dir, bool no_trajectories, const std::string& backend) {
+  if (!no_trajectories) {
+    const std::uint64_t need = sim::trajectory_bytes_estimate(s);
+    const auto free = free_bytes_for(dir);
+    if (free && need > *free)
+      return "trajectories.csv would take about " + bytes_text(static_cast<double>(need)) + " (" +
+             std::to_string(tick_count(s)) + " ticks x " + std::to_string(s.drones.size()) + " drones x about " +
+             std::to_string(sim::kTypicalRowBytes) + " bytes) and " + bytes_text(static_cast<double>(*free)) +
+             " are free there: give --no-trajectories, a shorter duration or another --out";
+  }
+  if (backend == "inproc") {
+    const std::uint64_t need = sim::inproc_memory_estimate(s);
+    const std::uint64_t avail = available_memory_bytes();
+    if (need > 0 && avail > 0 && need > avail)
+      return "the swarm needs about " + bytes_text(static_cast<double>(need)) + " of memory (" +
+             std::to_string(flying_count(s)) + " flying drones, a link per neighbour; measured on 8 of them) and " +
+             bytes_text(static_cast<double>(avail)) + " are available: use fewer drones";
+  }
+  return "";
+}
+
+}  // namespace swarmsim::cli

@@ -1,0 +1,152 @@
+// Runs that cannot fit, and what a killed run left behind: a run whose trajectories exceed the disk or
+// whose swarm exceeds the memory is refused before it starts, saying how much it needs; a write that
+// fails mid-run names the file and the reason and leaves nothing; the staging directory of a killed
+// run is removed by the next run; a deleted working directory and a duration that is not a whole
+// number of ticks are said. inproc only: no DDS.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "dds_test_support.hpp"
+
+using namespace swarmsim::dds::test;
+
+namespace {
+
+constexpr int kRunFailed = 1;  // core/exit_codes.hpp
+constexpr int kUsage = 3;
+
+struct Result {
+  int rc;
+  std::string out, err;
+};
+
+Result run(const TempDir& dir, const std::vector<std::string>& argv) {
+  const fs::path o = dir / "case.out", e = dir / "case.err";
+  Process p(argv, Process::Options{o, e, {}, false});
+  const int rc = p.finish(120s);
+  return {rc, read_file(o), read_file(e)};
+}
+
+std::string crossing_with(const std::string& duration) {
+  return replace_line(read_file(thesis_scenario("crossing-k5-0.5")), "duration:", "duration: " + duration);
+}
+
+// A swarm scenario of n flying drones on a circle of radius n/4 m (no two start within 2 r).
+std::string circle(int n) {
+  std::string y = "name: circle" + std::to_string(n) + "\nduration: 1\nformation: {rho_f: [0, 0, -1.5]}\ndrones:\n";
+  const double r = n / 4.0;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    const std::string x = std::to_string(r * std::cos(a)), yy = std::to_string(r * std::sin(a));
+    y += "  - id: " + std::to_string(i) + "\n    reference: [" + x + ", " + yy + ", 0]\n    start: {position: [" + x + ", " +
+         yy + ", 0]}\n";
+  }
+  return y;
+}
+
+}  // namespace
+
+TEST_CASE("trajectories that cannot fit the disk are refused before the run, with the size they need",
+          "[faults][resources]") {
+  TempDir dir("disk");
+  const fs::path f = dir / "forever.yaml";
+  write_file(f, crossing_with("1e12"));  // 2e14 ticks x 2 drones x ~500 B = 2e17 B: no disk holds it
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--out", (dir / "out").string()});
+  INFO(r.err);
+  CHECK(r.rc == kRunFailed);
+  CHECK(r.err.find("trajectories.csv would take about 200 PB (200000000000000 ticks x 2 drones x about 500 bytes)") !=
+        std::string::npos);
+  CHECK(r.err.find("--no-trajectories") != std::string::npos);
+  CHECK(std::chrono::steady_clock::now() - t0 < 30s);  // refused, not run
+  CHECK(dir_entries(dir.path()).size() == 3);         // forever.yaml, case.out, case.err
+}
+
+TEST_CASE("a swarm that cannot fit the memory is refused before the run, with what it needs", "[faults][resources]") {
+  TempDir dir("memory");
+  const fs::path f = dir / "big.yaml";
+  write_file(f, circle(10000));  // 1e8 links: far beyond any machine's memory at the measured cost per link
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--no-trajectories", "--out", (dir / "out").string()});
+  INFO(r.err);
+  CHECK(r.rc == kRunFailed);
+  CHECK(r.err.find("the swarm needs about ") != std::string::npos);
+  CHECK(r.err.find("(10000 flying drones, a link per neighbour; measured on 8 of them)") != std::string::npos);
+  CHECK(r.err.find(" are available: use fewer drones") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("a write that fails mid-run (file size limit) names the file and the reason and leaves nothing",
+          "[faults][resources]") {
+  TempDir dir("efbig");
+  const fs::path f = dir / "long.yaml";
+  write_file(f, crossing_with("60"));  // 24000 rows, about 12 MB: past the 1 MiB limit at its first 4 MiB write
+  // SIGXFSZ ignored (kept across exec), so write() fails with EFBIG as on a full disk.
+  const Result r = run(dir, {"/bin/sh", "-c", "trap '' XFSZ; ulimit -f 2048; exec \"$0\" run \"$1\" --out \"$2\"",
+                             kSwarm, f.string(), (dir / "res/out").string()});
+  INFO(r.err);
+  CHECK(r.rc == kRunFailed);
+  CHECK(r.err.find("trajectories.csv': File too large") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(dir_entries(dir / "res").empty());  // neither the results nor the staging directory
+}
+
+TEST_CASE("the staging directory of a killed run is removed by the next run in the same parent",
+          "[faults][resources]") {
+  TempDir dir("staging");
+  const fs::path f = dir / "short.yaml";
+  write_file(f, crossing_with("0.05"));
+  const pid_t gone = ::fork();  // a pid that ran and no longer runs
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const fs::path res = dir / "res";
+  const fs::path killed = res / (".crossing-inproc-x.partial-" + std::to_string(gone));
+  const fs::path live = res / (".other.partial-" + std::to_string(::getpid()));  // a run still writing
+  fs::create_directories(killed);
+  write_file(killed / "trajectories.csv", "t,id\n");
+  fs::create_directories(live);
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--quiet", "--out", (res / "next").string()});
+  INFO(r.err);
+  CHECK(r.rc == 0);
+  CHECK_FALSE(fs::exists(killed));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(res / "next/metrics.json"));
+}
+
+TEST_CASE("a deleted working directory is named as the reason --out cannot be made", "[faults][resources]") {
+  TempDir dir("cwd");
+  const fs::path f = dir / "short.yaml";
+  write_file(f, crossing_with("0.05"));
+  const Result r = run(dir, {"/bin/sh", "-c", "mkdir \"$2\" && cd \"$2\" && rmdir \"$2\" && exec \"$0\" run \"$1\" --out rel",
+                             kSwarm, f.string(), (dir / "gone").string()});
+  INFO(r.err);
+  CHECK(r.rc == kUsage);
+  CHECK(r.err.find("--out: 'rel' cannot be resolved: ") != std::string::npos);
+  CHECK(r.err.find("working directory") != std::string::npos);
+}
+
+TEST_CASE("a duration that is not a whole number of control ticks: check, the summary and metrics say what ran",
+          "[faults][resources]") {
+  TempDir dir("ticks");
+  const fs::path f = dir / "odd.yaml";
+  write_file(f, crossing_with("0.0074"));  // 1.48 ticks at 200 Hz: llround gives 1 tick, 0.005 s
+  const Result c = run(dir, {kSwarm, "check", f.string()});
+  CHECK(c.rc == 0);
+  CHECK(c.out.find("0.0074 s (not a whole number of control ticks: runs 0.005 s)") != std::string::npos);
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--out", (dir / "out").string()});
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.find("duration 0.0074 s is not a whole number of control ticks: 0.005 s simulated") != std::string::npos);
+  const auto m = nlohmann::json::parse(read_file(dir / "out/metrics.json"));
+  CHECK(m.at("duration_s") == 0.0074);
+  CHECK(m.at("simulated_s") == 0.005);
+  CHECK(m.at("ticks") == 1);
+  const Result whole = run(dir, {kSwarm, "run", thesis_scenario("crossing-k5-0.5"), "--out", (dir / "whole").string()});
+  CHECK(whole.out.find("not a whole number") == std::string::npos);  // 26.49 s is 5298 ticks
+}
