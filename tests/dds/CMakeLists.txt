@@ -44,10 +44,10 @@ add_test(NAME test_distributed_equals_inproc_processes COMMAND test_distributed_
 set_tests_properties(test_distributed_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
 
 # Documented behaviours checked as processes (domains 211..222, dds_test_support.hpp): Fast DDS udp-shm.
-foreach(t fast_shm realtime_links)
+foreach(t fast_shm realtime_links agent_back)
   swarmsim_add_test(test_dds_${t} SOURCES test_dds_${t}.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
   target_compile_definitions(test_dds_${t} PRIVATE ${SWARMSIM_DDS_EXES})
   add_dependencies(test_dds_${t} swarm swarm_plant swarm_agent)
   set_tests_properties(test_dds_${t} PROPERTIES TIMEOUT 240)
 endforeach()
-set_tests_properties(test_dds_realtime_links PROPERTIES RUN_SERIAL TRUE)  # wall clock
+set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_SERIAL TRUE)  # wall clock

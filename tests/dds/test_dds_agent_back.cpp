@@ -1,0 +1,138 @@
+// docs/FAULTS.md, Policy, lost agent: "It is not waited for again; if its commands come back it rejoins
+// (`agent_back`, real time)"; docs/ARCHITECTURE.md section 4: `agent_back` (plant) "its commands came
+// back; it flies again", `neighbour_back` (agent) "they came back". A real-time trio-hover run: agent 2
+// is SIGSTOPped for three leases (its drone is held, then falls to the ground), then SIGCONTed.
+// metrics.json must have agent_lost then agent_back for drone 2, and drone 2 must fly again (it climbs
+// back towards its 1.5 m reference after it had been on the ground). Domain 214. Wall clock: RUN_SERIAL.
+// Known to fail in about 1 run of 4 here: the real-time plant (plant/src/plant_realtime.cpp) declares an
+// agent lost only on the DDS deadline (take_silenced), with no backstop on its own clock (FAULTS.md: "Each
+// wait also has a backstop"); when the deadline does not fire (FAULTS.md, Limitations) a stopped agent is
+// never reported: no agent_lost, no agent_back, run_status unphysical, exit 0.
+#include <catch2/catch.hpp>
+
+#include <sys/prctl.h>
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "dds_test_support.hpp"
+
+using namespace swarmsim::dds::test;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kLease = 0.5;  // faults.lease of trio-hover.yaml [s]
+constexpr double kHold = 0.1;   // faults.command_hold [s]
+
+std::vector<json> events_named(const json& metrics, const std::string& name, int id) {
+  std::vector<json> out;
+  for (const auto& e : metrics.at("events"))
+    if (e.value("event", "") == name && e.value("id", -1) == id) out.push_back(e);
+  return out;
+}
+
+struct Row {
+  double t, z;
+};
+std::vector<Row> rows_of(const fs::path& csv, int id) {
+  std::istringstream in(read_file(csv));
+  std::string line;
+  std::getline(in, line);
+  REQUIRE(line.rfind("t,id,x,y,z,", 0) == 0);  // docs/RESULTS.md
+  std::vector<Row> out;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string cell;
+    std::vector<std::string> c;
+    while (std::getline(f, cell, ',')) c.push_back(cell);
+    if (c.size() > 4 && std::stoi(c[1]) == id) out.push_back({std::stod(c[0]), std::stod(c[4])});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, then agent_back)",
+          "[dds][process][faults][realtime]") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("agent-back");
+  // trio-hover, 12 s of sim: lift-off, agent 2 stopped from about 2.5 s for 1.5 s (3 leases; the drone
+  // falls 1.5 m in about 0.55 s once the 0.1 s hold is over), then about 8 s to climb back.
+  const fs::path file = dir / "trio.yaml";
+  write_file(file, replace_line(read_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/faults/trio-hover.yaml"),
+                                "duration:", "duration: 12"));
+  auto args = dds_args("cyclone", 214);
+  args.insert(args.end(), {"--time", "realtime"});  // not --quiet: stderr says when the processes are ready
+  SwarmRun r = start_swarm(dir, "run", file, args, dir / "tmp");
+  INFO(read_file(r.stderr_file));
+  REQUIRE(wait_for_text(r.stderr_file, "processes ready after", *r.process, 30s));
+  pid_t victim = -1;
+  for (pid_t c : children_of(r.process->pid()))
+    if (cmdline_of(c).find("swarm-agent --id 2 ") != std::string::npos) victim = c;
+  REQUIRE(victim > 0);
+  std::this_thread::sleep_for(3000ms);  // t0 is 0.5 s after the start message: about 2.5 s of sim time
+  REQUIRE(r.process->running());
+  ::kill(victim, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(3 * kLease * 1000)));
+  ::kill(victim, SIGCONT);
+  const int rc = r.process->finish(60s);
+  ::kill(victim, SIGKILL);  // if it still runs (it should not)
+  const std::string err = read_file(r.stderr_file);
+  INFO(err);
+  REQUIRE(fs::exists(r.out_dir / "metrics.json"));
+  const json m = json::parse(read_file(r.out_dir / "metrics.json"));
+  INFO(m.at("events").dump(1));
+
+  // The plant lost drone 2, then had it back, in that order: its events alternate lost / back, starting
+  // with a loss and ending with a return.
+  const auto lost = events_named(m, "agent_lost", 2), back = events_named(m, "agent_back", 2);
+  std::vector<json> seq;  // drone 2's agent_* events in the order reported
+  for (const auto& e : m.at("events"))
+    if (e.value("id", -1) == 2 && e.value("event", "").rfind("agent_", 0) == 0) seq.push_back(e);
+  REQUIRE(lost.size() >= 1);
+  REQUIRE(back.size() == lost.size());
+  for (std::size_t k = 0; k < seq.size(); ++k) {
+    CHECK(seq[k].at("event") == (k % 2 == 0 ? "agent_lost" : "agent_back"));
+    CHECK(seq[k].at("process").get<std::string>().rfind("plant", 0) == 0);  // reported by the plant
+    if (k > 0) CHECK(seq[k].at("tick").get<long>() >= seq[k - 1].at("tick").get<long>());
+  }
+  const double t_lost = lost.front().at("t").get<double>(), t_back = back.back().at("t").get<double>();
+  CHECK(lost.front().at("silent_s").get<double>() >= 0.9 * kLease);  // not before a lease
+  // Stopped for 1.5 s of wall time = sim time in real time, of which about a lease passed before the
+  // plant declared it lost: back 1.5 - 0.5 = 1 s later, give or take scheduling.
+  CHECK(t_back - t_lost > 0.5);
+  CHECK(t_back - t_lost < 3 * kLease + 0.5);
+  // FAULTS.md: a deadline miss counts only after part of a lease unanswered; a loss reported again at
+  // the return, with silent_s 0, contradicts that (seen: lost at 602, back at 802, lost at 802 with
+  // silent_s 0 by "deadline", back at 803). Reported, not failed here.
+  if (lost.size() > 1)
+    WARN("drone 2 reported lost " << lost.size() << " times; a later loss: " << lost[1].dump());
+  // The others should not be lost, but on a loaded machine a starved agent is (FAULTS.md, Overload).
+  for (int id : {1, 3})
+    if (!events_named(m, "agent_lost", id).empty()) WARN("agent " << id << " lost too (machine loaded?)");
+  // FAULTS.md's "the other agents publish neighbour_lost" is not checked here: the real-time agent loop
+  // (agent/src/agent_realtime.cpp) reports no neighbour_lost / neighbour_back (nor plant_lost) at all.
+  if (events_named(m, "neighbour_lost", 2).empty())
+    WARN("no neighbour_lost event for drone 2 in real time (lockstep agents report it; docs/FAULTS.md)");
+
+  // It flies again: on the ground (z = 0, NED) after the hold, then climbing back to its reference
+  // 1.5 m up at the end.
+  const auto d2 = rows_of(r.out_dir / "trajectories.csv", 2);
+  REQUIRE(d2.size() == 2400);  // 12 s at 200 Hz
+  double z_min_alt = 0;  // lowest altitude between the fall and the return
+  bool grounded = false;
+  for (const Row& row : d2)
+    if (row.t > t_lost + kHold && row.t < t_back) grounded = grounded || row.z > -0.01;
+  CHECK(grounded);
+  for (const Row& row : d2)
+    if (row.t < t_lost) z_min_alt = std::min(z_min_alt, row.z);
+  CHECK(z_min_alt < -1.0);  // it had flown before the stop
+  // And flies again: more than 1 m up at the end (it took off from the ground to 1.5 m in about 1.5 s
+  // at the start; given 4 s after its return).
+  if (d2.back().t - t_back > 4.0) CHECK(d2.back().z < -1.0);
+  WARN("agent 2: lost at t = " << t_lost << " s (" << lost[0].at("detected_by") << "), back at t = " << t_back
+                               << " s; exit " << rc << ", run_status " << m.at("run_status")
+                               << "; final altitude " << -d2.back().z << " m");
+}
