@@ -98,7 +98,7 @@ TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, th
     CHECK(seq[k].at("process").get<std::string>().rfind("plant", 0) == 0);  // reported by the plant
     if (k > 0) CHECK(seq[k].at("tick").get<long>() >= seq[k - 1].at("tick").get<long>());
   }
-  const double t_lost = lost.front().at("t").get<double>(), t_back = back.back().at("t").get<double>();
+  const double t_lost = lost.front().at("t").get<double>(), t_back = back.front().at("t").get<double>();
   CHECK(lost.front().at("silent_s").get<double>() >= 0.9 * kLease);  // not before a lease
   // Stopped for 1.5 s of wall time = sim time in real time, of which about a lease passed before the
   // plant declared it lost: back 1.5 - 0.5 = 1 s later, give or take scheduling.
