@@ -54,27 +54,30 @@ inline std::string bytes_text(double b) {
   return t;
 }
 
-// Why this run cannot fit this machine ("" if it can): its trajectories in the free disk space, its
-// swarm (inproc) in the memory available now. Refused before anything runs, saying how much it needs.
-inline std::string cannot_fit(const Scenario& s, const std::filesystem::path& dir, bool no_trajectories, const std::string& backend) {
-  if (!no_trajectories) {
-    const std::uint64_t need = sim::trajectory_bytes_estimate(s);
-    const auto free = free_bytes_for(dir);
-    if (free && need > *free)
-      return "trajectories.csv would take about " + bytes_text(static_cast<double>(need)) + " (" +
-             std::to_string(tick_count(s)) + " ticks x " + std::to_string(s.drones.size()) + " drones x about " +
-             std::to_string(sim::kTypicalRowBytes) + " bytes) and " + bytes_text(static_cast<double>(*free)) +
-             " are free there: give --no-trajectories, a shorter duration or another --out";
-  }
-  if (backend == "inproc") {
-    const std::uint64_t need = sim::inproc_memory_estimate(s);
-    const std::uint64_t avail = available_memory_bytes();
-    if (need > 0 && avail > 0 && need > avail)
-      return "the swarm needs about " + bytes_text(static_cast<double>(need)) + " of memory (" +
-             std::to_string(flying_count(s)) + " flying drones, a link per neighbour; measured on 8 of them) and " +
-             bytes_text(static_cast<double>(avail)) + " are available: use fewer drones";
-  }
-  return "";
+// Why the trajectories of `s` cannot fit the free space where `dir` will be ("" if they can).
+inline std::string disk_problem(const Scenario& s, const std::filesystem::path& dir) {
+  const std::uint64_t need = sim::trajectory_bytes_estimate(s);
+  const auto free = free_bytes_for(dir);
+  if (!free || need <= *free) return "";
+  return "trajectories.csv would take about " + bytes_text(static_cast<double>(need)) + " (" + std::to_string(tick_count(s)) +
+         " ticks x " + std::to_string(s.drones.size()) + " drones x about " + std::to_string(sim::kTypicalRowBytes) +
+         " bytes) and " + bytes_text(static_cast<double>(*free)) + " are free there: give --no-trajectories, a shorter " +
+         "duration or another --out";
+}
+
+// Why `copies` inproc runs of `s` at a time cannot fit the memory available now ("" if they can).
+inline std::string memory_problem(const Scenario& s, int copies) {
+  const std::uint64_t one = sim::inproc_memory_estimate(s), avail = available_memory_bytes();
+  const double need = static_cast<double>(one) * copies;
+  if (one == 0 || avail == 0 || need <= static_cast<double>(avail)) return "";
+  std::string what = "the swarm needs about " + bytes_text(static_cast<double>(one)) + " of memory (" +
+                     std::to_string(flying_count(s)) + " flying drones, a link per neighbour; measured on 8 of them)";
+  if (copies > 1)
+    what += ", " + std::to_string(copies) + " runs at a time " + bytes_text(need) + ", and " +
+            bytes_text(static_cast<double>(avail)) + " are available: use fewer --jobs or fewer drones";
+  else
+    what += " and " + bytes_text(static_cast<double>(avail)) + " are available: use fewer drones";
+  return what;
 }
 
 }  // namespace swarmsim::cli

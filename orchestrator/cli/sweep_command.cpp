@@ -1,23 +1,25 @@
 // `swarm sweep FILE --grid KEY=v1,v2,... --seeds N`: every grid point x seed as its own run (forked
 // children, --jobs at a time), one row per finished run in DIR/sweep.csv, DIR/summary.csv at the end.
+#include <fcntl.h>
 #include <sched.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fits.hpp"
 #include "out_dir.hpp"
-#include "swarmsim/dds/launcher.hpp"
-#include "swarmsim/sim/results_dir.hpp"
 #include "stop_signal.hpp"
+#include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/node/node_cli.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/results_dir.hpp"
@@ -84,11 +86,48 @@ int usable_cores() {
   return n > 0 ? int(n) : 1;
 }
 
+// A file written by whole pieces: a piece that cannot be written completely (a full disk) is taken
+// back, so the file ends after the last whole one; the error names the file and the reason.
+class PieceFile {
+ public:
+  explicit PieceFile(const std::filesystem::path& p) : path_(p) {
+    fd_ = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0) fail(errno);
+  }
+  ~PieceFile() { ::close(fd_); }
+  PieceFile(const PieceFile&) = delete;
+  PieceFile& operator=(const PieceFile&) = delete;
+  void write(const std::string& piece) {
+    std::size_t done = 0;
+    while (done < piece.size()) {
+      const ssize_t w = ::write(fd_, piece.data() + done, piece.size() - done);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        const int err = w < 0 ? errno : ENOSPC;
+        if (::ftruncate(fd_, static_cast<off_t>(length_)) == 0) ::lseek(fd_, static_cast<off_t>(length_), SEEK_SET);
+        fail(err);
+      }
+      done += static_cast<std::size_t>(w);
+    }
+    length_ += piece.size();
+  }
+  void close_synced() {
+    if (::fsync(fd_) != 0) fail(errno);
+  }
+
+ private:
+  [[noreturn]] void fail(int err) const {
+    throw std::runtime_error("cannot write '" + path_.string() + "': " + std::strerror(err));
+  }
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::uint64_t length_ = 0;
+};
+
 void write_file(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  f.flush();
-  if (!f) throw std::runtime_error("cannot write " + p.string());
+  PieceFile f(p);
+  f.write(text);
+  f.close_synced();
 }
 
 // The dds backend for sweeps: each run is a whole lockstep dds run (its own partition; the domain
@@ -136,8 +175,12 @@ int sweep_command(const SweepArgs& a) {
     return kExitUsage;
   }
   const int jobs = a.jobs > 0 ? a.jobs : usable_cores();
+  if (const std::string why = a.backend == "inproc" ? memory_problem(base, jobs) : ""; !why.empty()) {
+    std::cerr << "swarm sweep: " << why << "\n";
+    return kExitFailed;
+  }
 
-  std::ofstream csv;
+  std::unique_ptr<PieceFile> csv;
   try {
     std::filesystem::create_directories(dir);
     write_file(dir / "scenario.yaml", scenario_to_yaml(base));
@@ -153,9 +196,8 @@ int sweep_command(const SweepArgs& a) {
     for (const sweep::Axis& ax : plan.axes) meta["grid"][ax.key] = ax.values;
     meta["runs"] = plan.runs.size();
     write_file(dir / "sweep.json", meta.dump(2) + "\n");
-    csv.open(dir / "sweep.csv", std::ios::binary);
-    csv << sweep::csv_header(plan) << std::flush;
-    if (!csv) throw std::runtime_error("cannot write " + (dir / "sweep.csv").string());
+    csv = std::make_unique<PieceFile>(dir / "sweep.csv");
+    csv->write(sweep::csv_header(plan));
   } catch (const std::exception& e) {
     std::cerr << "swarm sweep: " << e.what() << "\n";
     return kExitFailed;
@@ -172,8 +214,7 @@ int sweep_command(const SweepArgs& a) {
   bool complete = false;
   try {
     complete = sweep::run_sweep(plan, run, pool, [&](std::size_t i, const sweep::RunResult& r) {
-      csv << sweep::csv_row(plan, i, r) << std::flush;  // a killed sweep keeps every finished row
-      if (!csv) throw std::runtime_error("cannot write " + (dir / "sweep.csv").string());
+      csv->write(sweep::csv_row(plan, i, r));  // one write per row: a killed sweep keeps every finished row
       results[i] = r;
       ++done;
       if (!r.ok) ++failed;

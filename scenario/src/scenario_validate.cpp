@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "swarmsim/scenario/load.hpp"
 
@@ -165,20 +166,21 @@ std::string start_key(const Scenario& s, std::size_t i) {
 }
 
 void check_pairs(const Scenario& s, const Checker& c) {
+  const auto key = [](std::size_t i) { return "drones[" + std::to_string(i) + "]"; };  // built only to fail
+  std::vector<Vec3> start(s.drones.size());
+  for (std::size_t i = 0; i < s.drones.size(); ++i) start[i] = start_position(s, s.drones[i]);
   for (std::size_t j = 1; j < s.drones.size(); ++j) {
-    const std::string kj = "drones[" + std::to_string(j) + "]";
+    const DroneSpec& b = s.drones[j];
     for (std::size_t i = 0; i < j; ++i) {
-      const std::string ki = "drones[" + std::to_string(i) + "]";
       const DroneSpec& a = s.drones[i];
-      const DroneSpec& b = s.drones[j];
-      if (a.id == b.id) c.fail(kj + ".id", "duplicate id " + std::to_string(b.id), ki + ".id");
+      if (a.id == b.id) c.fail(key(j) + ".id", "duplicate id " + std::to_string(b.id), key(i) + ".id");
       const double d_ijr = (a.p_r_F - b.p_r_F).norm();
       if (d_ijr < kMinSeparation_m)
-        c.fail(kj + ".reference",
+        c.fail(key(j) + ".reference",
                "coincides with the reference of id " + std::to_string(a.id) + ": d_ij,r = " +
                    format_number(d_ijr) + " m < 1e-9 m (the law (3.132) divides by d_ij,r)",
-               ki + ".reference");
-      const double d_ij0 = (start_position(s, a) - start_position(s, b)).norm();
+               key(i) + ".reference");
+      const double d_ij0 = (start[i] - start[j]).norm();
       if (d_ij0 < kMinSeparation_m)
         c.fail(start_key(s, j),
                "coincides at t = 0 with id " + std::to_string(a.id) + ": d_ij(0) = " + format_number(d_ij0) +

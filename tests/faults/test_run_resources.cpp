@@ -2,13 +2,17 @@
 // whose swarm exceeds the memory is refused before it starts, saying how much it needs; a write that
 // fails mid-run names the file and the reason and leaves nothing; the staging directory of a killed
 // run is removed by the next run; a deleted working directory and a duration that is not a whole
-// number of ticks are said. inproc only: no DDS.
+// number of ticks are said. Sweeps: a failed write keeps whole rows; SIGINT on a huge grid stops at
+// once. inproc only: no DDS.
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
+#include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -80,6 +84,13 @@ TEST_CASE("a swarm that cannot fit the memory is refused before the run, with wh
   CHECK(r.err.find(" are available: use fewer drones") != std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK_FALSE(fs::exists(dir / "out"));
+  const Result sw = run(dir, {kSwarm, "sweep", f.string(), "--grid", "k_avoid=0.1,0.2", "--jobs", "2", "--out",
+                              (dir / "sw").string()});
+  INFO(sw.err);
+  CHECK(sw.rc == kRunFailed);
+  CHECK(sw.err.find(", 2 runs at a time ") != std::string::npos);
+  CHECK(sw.err.find("use fewer --jobs or fewer drones") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "sw"));
 }
 
 TEST_CASE("a write that fails mid-run (file size limit) names the file and the reason and leaves nothing",
@@ -149,4 +160,64 @@ TEST_CASE("a duration that is not a whole number of control ticks: check, the su
   CHECK(m.at("ticks") == 1);
   const Result whole = run(dir, {kSwarm, "run", thesis_scenario("crossing-k5-0.5"), "--out", (dir / "whole").string()});
   CHECK(whole.out.find("not a whole number") == std::string::npos);  // 26.49 s is 5298 ticks
+}
+
+TEST_CASE("a sweep whose row cannot be written (file size limit) stops, names the reason, keeps whole rows",
+          "[faults][resources]") {
+  TempDir dir("sweep-efbig");
+  const fs::path f = dir / "short.yaml";
+  write_file(f, crossing_with("0.05"));
+  std::string values = "0.1";
+  for (int i = 1; i < 100; ++i) values += "," + std::to_string(0.1 + 0.01 * i);
+  const Result r = run(dir, {"/bin/sh", "-c", "trap '' XFSZ; ulimit -f 8; exec \"$0\" sweep \"$1\" --grid \"$2\" --out \"$3\" --jobs 2",
+                             kSwarm, f.string(), "k_avoid=" + values, (dir / "sw").string()});
+  INFO(r.err);
+  CHECK(r.rc == kRunFailed);
+  CHECK(r.err.find("cannot write '" + (dir / "sw/sweep.csv").string() + "': File too large") != std::string::npos);
+  const std::string csv = read_file(dir / "sw/sweep.csv");
+  REQUIRE(csv.size() <= 8 * 512);
+  REQUIRE(!csv.empty());
+  CHECK(csv.back() == '\n');  // the row that did not fit was taken back
+  std::istringstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  const auto cells = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(in, line)) {
+    CHECK(std::count(line.begin(), line.end(), ',') == cells);
+    ++rows;
+  }
+  CHECK(rows > 0);
+  CHECK(rows < 100);
+}
+
+TEST_CASE("SIGINT on a sweep of 100 000 points stops at once; summary.csv lists only the points that ran",
+          "[faults][resources]") {
+  TempDir dir("sweep-int");
+  const fs::path f = dir / "short.yaml";
+  write_file(f, crossing_with("0.05"));
+  std::string ka = "0.1", kp = "2";
+  for (int i = 1; i < 1000; ++i) ka += "," + std::to_string(0.1 + 1e-4 * i);
+  for (int i = 1; i < 100; ++i) kp += "," + std::to_string(2 + 1e-3 * i);
+  const fs::path out = dir / "sw";
+  Process p({kSwarm, "sweep", f.string(), "--grid", "k_avoid=" + ka, "--grid", "kp=" + kp, "--out", out.string()},
+            Process::Options{dir / "case.out", dir / "case.err", {}, false});
+  const auto rows = [&] {
+    const std::string t = fs::exists(out / "sweep.csv") ? read_file(out / "sweep.csv") : "";
+    return std::count(t.begin(), t.end(), '\n');
+  };
+  for (auto t0 = std::chrono::steady_clock::now(); rows() < 11 && std::chrono::steady_clock::now() - t0 < 60s;)
+    std::this_thread::sleep_for(50ms);
+  REQUIRE(rows() >= 11);
+  const auto t_int = std::chrono::steady_clock::now();
+  ::kill(p.pid(), SIGINT);
+  const int rc = p.finish(60s);
+  const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_int).count();
+  INFO(read_file(dir / "case.err"));
+  CHECK(rc == 130);
+  WARN("a 100 000-point sweep stopped " << stop_s << " s after SIGINT");
+  CHECK(stop_s < 10.0);  // the summary is linear in runs + points (a product of both took 37 s here)
+  const std::string summary = read_file(out / "summary.csv");
+  const auto ran = rows() - 1;
+  CHECK(std::count(summary.begin(), summary.end(), '\n') - 1 == ran);  // one seed: a point per finished run
 }

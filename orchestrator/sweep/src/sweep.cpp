@@ -81,11 +81,14 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
   out += "runs,failed,collided,p_collision,p_collision_lo95,p_collision_hi95,"
          "min_distance_min,min_distance_median,min_distance_max,unphysical\n";
   const auto grid = expand_grid(plan.axes);
+  std::vector<std::vector<std::size_t>> runs_of(grid.size());  // finished runs per point: one pass, O(runs)
+  for (std::size_t i = 0; i < plan.runs.size(); ++i)
+    if (results.at(i)) runs_of.at(plan.runs[i].point).push_back(i);
   for (std::size_t p = 0; p < grid.size(); ++p) {
+    if (runs_of[p].empty()) continue;  // never ran (a stopped sweep): no row
     std::int64_t runs = 0, failed = 0, collided = 0, unphysical = 0;
     std::vector<double> dmin;
-    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-      if (plan.runs[i].point != p || !results.at(i)) continue;
+    for (std::size_t i : runs_of[p]) {
       const RunResult& r = *results[i];
       ++runs;
       if (!r.ok) {

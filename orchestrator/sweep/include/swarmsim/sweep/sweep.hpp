@@ -24,8 +24,9 @@ void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_d
 std::string csv_header(const SweepPlan& plan);
 std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r);  // ends in '\n'
 
-// summary.csv, one row per grid point: swept keys, runs, failed, collided, p_collision with its
-// Wilson 95 % interval (over the runs that did not fail), min_distance min / median / max.
+// summary.csv, one row per grid point with a finished run (a stopped sweep lists only those): swept
+// keys, runs, failed, collided, p_collision with its Wilson 95 % interval (over the runs that did
+// not fail), min_distance min / median / max, unphysical. O(runs + points).
 std::string summary_csv(const SweepPlan& plan, const Results& results);
 
 }  // namespace swarmsim::sweep
