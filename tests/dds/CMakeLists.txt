@@ -15,6 +15,8 @@ set_tests_properties(test_dds_equal PROPERTIES TIMEOUT 400)
 set_tests_properties(test_dds_sanity PROPERTIES TIMEOUT 240)
 set_tests_properties(test_dds_concurrent test_dds_teardown test_dds_attach test_dds_stall test_dds_faults test_dds_tcp PROPERTIES TIMEOUT 240)
 set_tests_properties(test_dds_faults PROPERTIES LABELS "dds;faults")
+# Signals and stalls at wall-clock moments (mid-run, the 3 s grace, a 200 ms SIGSTOP): alone, not beside other runs.
+set_tests_properties(test_dds_teardown test_dds_stall test_dds_faults PROPERTIES RUN_SERIAL TRUE)
 # Fast DDS 2.9 TCP discovery fails more often on a loaded machine (docs/DDS.md): run it alone.
 set_tests_properties(test_dds_tcp PROPERTIES RUN_SERIAL TRUE)
 add_executable(rogue_writer rogue_writer.cpp)  # a hostile participant (test_dds_faults)
@@ -44,7 +46,7 @@ add_test(NAME test_distributed_equals_inproc_processes COMMAND test_distributed_
 set_tests_properties(test_distributed_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
 
 # Documented behaviours checked as processes (domains 211..222, dds_test_support.hpp): Fast DDS udp-shm.
-foreach(t fast_shm realtime_links agent_back)
+foreach(t fast_shm realtime_links agent_back stopped_recording)
   swarmsim_add_test(test_dds_${t} SOURCES test_dds_${t}.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
   target_compile_definitions(test_dds_${t} PRIVATE ${SWARMSIM_DDS_EXES})
   add_dependencies(test_dds_${t} swarm swarm_plant swarm_agent)
