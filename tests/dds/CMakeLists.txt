@@ -53,3 +53,5 @@ foreach(t fast_shm realtime_links agent_back stopped_recording)
   set_tests_properties(test_dds_${t} PROPERTIES TIMEOUT 240)
 endforeach()
 set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_SERIAL TRUE)  # wall clock
+# A lost neighbour is read as its last sample (docs/FAULTS.md), at the agent's Inbox: no DDS.
+swarmsim_add_test(test_dds_lost_neighbour SOURCES test_dds_lost_neighbour.cpp LIBS swarmsim_agent_step LABELS dds)
