@@ -8,3 +8,9 @@ swarmsim_add_test(test_metrics_from_trajectories SOURCES test_metrics_from_traje
 target_compile_definitions(test_metrics_from_trajectories PRIVATE SWARMSIM_SWARM_EXE="$<TARGET_FILE:swarm>"
                            SWARMSIM_PLANT_EXE="$<TARGET_FILE:swarm_plant>" SWARMSIM_AGENT_EXE="$<TARGET_FILE:swarm_agent>")
 add_dependencies(test_metrics_from_trajectories swarm)
+# Common random numbers: points differing in delay / jitter lose the same samples (docs/NETEM.md, STRESS.md).
+swarmsim_add_test(test_sweep_common_random SOURCES test_sweep_common_random.cpp
+                  LIBS nlohmann_json::nlohmann_json LABELS sweep)
+target_compile_definitions(test_sweep_common_random PRIVATE SWARMSIM_SWARM_EXE="$<TARGET_FILE:swarm>"
+                           SWARMSIM_PLANT_EXE="$<TARGET_FILE:swarm_plant>" SWARMSIM_AGENT_EXE="$<TARGET_FILE:swarm_agent>")
+add_dependencies(test_sweep_common_random swarm)
