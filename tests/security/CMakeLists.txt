@@ -1,7 +1,7 @@
 # DDS-Security tests (label security; docs/SECURITY.md). Domains 130..138 and 200 (security_test_support.hpp).
 # Registered whatever vendors are built: one CTest entry per vendor (Catch tags [fast], [cyclone], [mixed]); an
 # entry whose vendor is not built, or (test_security_wire) that has no root, reports SKIPPED with the reason
-# (exit 77, tests/bus/skip.hpp); in CI a configured vendor or a missing openssl FAILs instead.
+# (exit 77, tests/support/skip.hpp); in CI a configured vendor or a missing openssl FAILs instead.
 set(SWARMSIM_SECURITY_EXES SWARMSIM_SWARM_EXE="$<TARGET_FILE:swarm>" SWARMSIM_PLANT_EXE="$<TARGET_FILE:swarm_plant>"
                            SWARMSIM_AGENT_EXE="$<TARGET_FILE:swarm_agent>"
                            SWARMSIM_SECURITY_PEER="$<TARGET_FILE:swarmsim_security_peer>")
@@ -10,7 +10,7 @@ set(SWARMSIM_SECURITY_EXES SWARMSIM_SWARM_EXE="$<TARGET_FILE:swarm>" SWARMSIM_PL
 add_executable(swarmsim_security_peer security_peer.cpp)
 target_link_libraries(swarmsim_security_peer PRIVATE swarmsim_bus CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-# swarmsim_skip_executable / swarmsim_skip_test: tests/bus/CMakeLists.txt.
+# swarmsim_skip_executable / swarmsim_skip_test: tests/CMakeLists.txt.
 foreach(t hostile run wire)
   swarmsim_skip_executable(test_security_${t} SOURCES test_security_${t}.cpp
                            LIBS nlohmann_json::nlohmann_json Threads::Threads)

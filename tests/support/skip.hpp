@@ -12,7 +12,7 @@
 
 #include "swarmsim/bus/bus.hpp"
 
-#ifndef SWARMSIM_TEST_WITH_FASTDDS  // the CMake options, set by tests/bus/CMakeLists.txt (swarmsim_skip_executable)
+#ifndef SWARMSIM_TEST_WITH_FASTDDS  // the CMake options, set by tests/CMakeLists.txt (swarmsim_skip_executable)
 #error "SWARMSIM_TEST_WITH_FASTDDS/CYCLONEDDS (0 or 1) must be defined"
 #endif
 
