@@ -75,9 +75,9 @@ TEST_CASE("an ideal-link inproc run equals a loop that hands every agent the tru
   CHECK(traj.text() == csv);
 }
 
-TEST_CASE("the agent's feedforward converges to the full-information one as the tick shrinks", "[sim]") {
+TEST_CASE("the agent's feedforward converges to the full-information one at first order in the tick", "[sim]") {
   // Feedforward::agent differs from ::full only by the backward difference of omega_d, an O(tick)
-  // error, so the gap in the trajectory must shrink when the control tick is halved.
+  // error C h + D h^2 + ..., so halving the tick halves the gap: g(h) / g(h/2) = 2 + O(h).
   auto gap = [](double rate_hz) {
     Scenario s = thesis("virtual-k5-1");
     s.duration_s = 4.0;
@@ -89,9 +89,18 @@ TEST_CASE("the agent's feedforward converges to the full-information one as the 
     const double d_full = sim::run_inproc(s).metrics["min_distance"]["value"].get<double>();
     return std::abs(d_agent - d_full);
   };
-  const double g200 = gap(200.0), g400 = gap(400.0);
-  WARN("min d_12 agent vs full: |diff| = " << g200 << " m at 200 Hz, " << g400 << " m at 400 Hz");
-  CHECK(g400 < g200);
+  const double g200 = gap(200.0), g400 = gap(400.0), g800 = gap(800.0);
+  const double r1 = g200 / g400, r2 = g400 / g800;
+  WARN("min d_12 agent vs full: |diff| = " << g200 << " / " << g400 << " / " << g800
+                                           << " m at 200 / 400 / 800 Hz; ratios " << r1 << ", " << r2);
+  REQUIRE(g800 > 0.0);  // the two modes must differ at all, else the ratios say nothing
+  // 2(1 + x) / (1 + x / 2) with x = D h / C: [1.8, 2.2] admits a second-order part up to a fifth of the first.
+  CHECK(r1 >= 1.8);
+  CHECK(r1 <= 2.2);
+  CHECK(r2 >= 1.8);
+  CHECK(r2 <= 2.2);
+  // The O(h) remainder of the ratio shrinks with h: the 5 ms tick is already in the asymptotic range.
+  CHECK(std::abs(r2 - 2.0) < std::abs(r1 - 2.0));
 }
 
 TEST_CASE("a run checks its stop flag every tick", "[sim]") {

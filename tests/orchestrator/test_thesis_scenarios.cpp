@@ -35,10 +35,26 @@ TEST_CASE("crossing: k5 = 0 collides, k5 = 0.5 never gets closer than the start 
   CHECK(m5["collisions"].empty());
 }
 
-TEST_CASE("virtual drone: k5 = 1 keeps a larger distance than k5 = 0 (thesis 4.2.2)", "[sim][thesis]") {
-  const double d0 = run("virtual-k5-0")["min_distance"]["value"].get<double>();
-  const double d1 = run("virtual-k5-1")["min_distance"]["value"].get<double>();
-  CHECK(d1 > d0);
+TEST_CASE("virtual drone: min d_12 within 10% of the thesis for k5 = 0 and k5 = 1 (thesis 4.2.2)",
+          "[sim][thesis]") {
+  // Thesis simulation (Table 4.3 runs, scenario comments): 0.3360 m with k5 = 0, 0.4629 m with k5 = 1.
+  // Band: docs/VALIDATION.md calls a difference "large" beyond 10% either way and reports neither row as large.
+  const double t0 = 0.3360, t1 = 0.4629;
+  const auto m0 = run("virtual-k5-0");
+  const auto m1 = run("virtual-k5-1");
+  const double d0 = m0["min_distance"]["value"].get<double>();
+  const double d1 = m1["min_distance"]["value"].get<double>();
+  WARN("virtual drone: min d_12 " << d0 << " m (k5 = 0), " << d1 << " m (k5 = 1); ours/thesis " << d0 / t0
+                                  << ", " << d1 / t1);
+  CHECK(d0 >= 0.9 * t0);
+  CHECK(d0 <= 1.1 * t0);
+  CHECK(d1 >= 0.9 * t1);
+  CHECK(d1 <= 1.1 * t1);
+  // The widening by k5 = 1 as a ratio: the thesis's 0.4629 / 0.3360 = 1.378, within the same 10%.
+  CHECK(d1 / d0 == Approx(t1 / t0).epsilon(0.10));
+  // Both pass the virtual drone without touching it: d > 2 r = 0.18 m.
+  CHECK(m0["collisions"].empty());
+  CHECK(m1["collisions"].empty());
 }
 
 TEST_CASE("8-drone antipodal swap: the repulsion removes every collision", "[sim]") {
