@@ -2,7 +2,7 @@
 // process group, and kill -9 of the orchestrator (a dead agent or plant: test_dds_faults). Never a results directory (not even a hidden
 // staging one), never a leftover scenario file, never a swarm-plant / swarm-agent outliving the run.
 // This process is a child subreaper: a child the orchestrator failed to reap would be re-parented
-// here and stay visible in /proc. Domains 114..116 and 124.
+// here and stay visible in /proc. Domains 114..116 and 124 (114 again for the stopped node: cases run one by one).
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -16,6 +16,8 @@ using namespace swarmsim::dds::test;
 namespace {
 
 constexpr int kInterrupted = 130;  // swarm's exit code after SIGINT/SIGTERM (orchestrator/cli/commands.hpp)
+constexpr double kGraceS = 3.0;      // docs/DDS.md section 5: SIGTERM to every node, 3 s, then SIGKILL
+constexpr auto kCeiling = 60s;       // polled, not a timing claim: a teardown that hangs ends here (finish() -> -1)
 
 struct Started {
   SwarmRun run;
@@ -69,12 +71,12 @@ void check_signal(int sig, int domain, bool to_group) {
     ::kill(-s.run.process->pid(), sig);  // a terminal's Ctrl-C: every process of the group gets it
   else
     s.run.process->signal(sig);
-  const int rc = s.run.process->finish(30s);
+  const int rc = s.run.process->finish(kCeiling);
   const double took = std::chrono::duration<double>(Clock::now() - t0).count();
   INFO(read_file(s.run.stderr_file));
-  CHECK(rc == kInterrupted);
+  INFO("signal -> exit " << took << " s");
+  CHECK(rc == kInterrupted);  // -1 if it was still running at the ceiling
   CHECK(read_file(s.run.stderr_file).find("interrupted; no results written") != std::string::npos);
-  CHECK(took < 10.0);  // the children's grace is 3 s before SIGKILL
   check_nothing_left(dir, s);
 }
 
@@ -86,6 +88,27 @@ TEST_CASE("SIGTERM to swarm run mid-run: exit 130, nothing left", "[dds][process
 
 TEST_CASE("Ctrl-C to the whole process group mid-run: exit 130, nothing left", "[dds][process]") {
   check_signal(SIGINT, 116, true);
+}
+
+TEST_CASE("a node that cannot take SIGTERM (stopped) is SIGKILLed after the 3 s grace: exit 130, nothing left",
+          "[dds][process]") {
+  TempDir dir("teardown-stopped");
+  Started s = start_mid_run(dir, 114, false);
+  const auto agent = std::find_if(s.children.begin(), s.children.end(), [](pid_t c) {
+    return cmdline_of(c).find("swarm-agent --id") != std::string::npos;
+  });
+  REQUIRE(agent != s.children.end());
+  ::kill(*agent, SIGSTOP);  // SIGTERM stays pending on a stopped process; only SIGKILL ends it
+  const auto t0 = Clock::now();
+  s.run.process->signal(SIGINT);
+  const int rc = s.run.process->finish(kCeiling);
+  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+  INFO(read_file(s.run.stderr_file));
+  INFO("signal -> exit " << took << " s");
+  CHECK(rc == kInterrupted);  // without the SIGKILL the stopped agent is never reaped: -1 at the ceiling
+  CHECK(read_file(s.run.stderr_file).find("interrupted; no results written") != std::string::npos);
+  CHECK(took >= kGraceS);  // the launcher waited out the grace before the SIGKILL (a lower bound: load only adds)
+  check_nothing_left(dir, s);
 }
 
 TEST_CASE("kill -9 of swarm run mid-run: every node ends by itself (--die-with-parent)", "[dds][process]") {

@@ -21,3 +21,5 @@ set_tests_properties(test_scenario_fuzz_long PROPERTIES LABELS faults-long ENVIR
 add_test(NAME test_signal_teardown_long COMMAND test_signal_teardown)
 set_tests_properties(test_signal_teardown_long PROPERTIES LABELS faults-long ENVIRONMENT SWARMSIM_SIGNAL_RUNS=20
                                                           TIMEOUT 900)
+# The signal moment is drawn from a whole run's measured wall length: alone, so that length holds for the others.
+set_tests_properties(test_signal_teardown test_signal_teardown_long PROPERTIES RUN_SERIAL TRUE)

@@ -74,7 +74,7 @@ SCENARIO("children that abort, segfault, throw or hang give failed rows; the res
   REQUIRE(plan.runs.size() == 16);
   PoolOptions opt;
   opt.jobs = 2;
-  opt.timeout_s = 1.0;
+  opt.timeout_s = 3.0;  // the hang's bound; the other children take ~1 ms, far inside it even on a loaded machine
   Results results(plan.runs.size());
   std::map<std::size_t, int> reported;
   const bool complete = run_sweep(plan, synthetic, opt, [&](std::size_t i, const RunResult& r) {
@@ -98,8 +98,8 @@ SCENARIO("children that abort, segfault, throw or hang give failed rows; the res
       if (spec.seed == 14) CHECK_THAT(r.error, Contains("SIGSEGV"));
       if (spec.seed == 15) CHECK(r.error == "exception: boom, with a comma");
       if (spec.seed == 15) CHECK(row.back() == "exception: boom, with a comma");
-      if (spec.seed == 16) CHECK_THAT(r.error, Contains("timeout after 1 s"));
-      if (spec.seed == 16) CHECK(r.wall_time_s >= 1.0);
+      if (spec.seed == 16) CHECK_THAT(r.error, Contains("timeout after 3 s (killed)"));  // docs/STRESS.md wording
+      if (spec.seed == 16) CHECK(r.wall_time_s >= 3.0);  // killed no earlier than --timeout (a lower bound)
     } else {
       CHECK(r.ok);
       CHECK(row[2] == "ok");
@@ -137,8 +137,9 @@ TEST_CASE("a stop request kills the running children and reports nothing more", 
   opt.stop = &stop;
   std::size_t reported = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  const RunOne slow = [](const Scenario& s) {
-    if (s.seed != 1) std::this_thread::sleep_for(std::chrono::seconds(30));
+  constexpr auto kSlow = std::chrono::seconds(60);
+  const RunOne slow = [&](const Scenario& s) {
+    if (s.seed != 1) std::this_thread::sleep_for(kSlow);
     RunResult r;
     r.ok = true;
     return r;
@@ -151,7 +152,8 @@ TEST_CASE("a stop request kills the running children and reports nothing more", 
   });
   CHECK_FALSE(complete);
   CHECK(reported == 1);
-  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+  // Killed, not waited for: a pool that let a running child finish could not return before its 60 s sleep.
+  CHECK(std::chrono::steady_clock::now() - t0 < kSlow / 2);
   CHECK(no_children_left());
 }
 

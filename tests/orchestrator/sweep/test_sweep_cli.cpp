@@ -159,7 +159,7 @@ TEST_CASE("SIGINT stops a sweep: exit 130, finished rows kept whole, no child le
   const auto columns = std::count(line.begin(), line.end(), ',');
   while (std::getline(in, line)) CHECK(std::count(line.begin(), line.end(), ',') == columns);
   CHECK_THAT(slurp(tmp / "err"), Contains("interrupted after"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // No wait needed: swarm reaps what it kills before it exits, so an orphan would already be ours (alive or a zombie).
   errno = 0;
   CHECK((::waitpid(-1, nullptr, WNOHANG) == -1 && errno == ECHILD));
   fs::remove_all(dir);
