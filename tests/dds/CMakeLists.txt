@@ -46,7 +46,7 @@ add_test(NAME test_distributed_equals_inproc_processes COMMAND test_distributed_
 set_tests_properties(test_distributed_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
 
 # Documented behaviours checked as processes (domains 211..222, dds_test_support.hpp): Fast DDS udp-shm.
-foreach(t fast_shm realtime_links agent_back stopped_recording)
+foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant)
   swarmsim_add_test(test_dds_${t} SOURCES test_dds_${t}.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
   target_compile_definitions(test_dds_${t} PRIVATE ${SWARMSIM_DDS_EXES})
   add_dependencies(test_dds_${t} swarm swarm_plant swarm_agent)
@@ -55,3 +55,8 @@ endforeach()
 set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_SERIAL TRUE)  # wall clock
 # A lost neighbour is read as its last sample (docs/FAULTS.md), at the agent's Inbox: no DDS.
 swarmsim_add_test(test_dds_lost_neighbour SOURCES test_dds_lost_neighbour.cpp LIBS swarmsim_agent_step LABELS dds)
+# After a kill -9 of the orchestrator (domains 192..195): nodes exit at once, scratch and /dev/shm cleaned.
+swarmsim_add_test(test_dds_orphans SOURCES test_dds_orphans.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
+target_compile_definitions(test_dds_orphans PRIVATE ${SWARMSIM_DDS_EXES})
+add_dependencies(test_dds_orphans swarm swarm_plant swarm_agent)
+set_tests_properties(test_dds_orphans PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)  # wall clock
