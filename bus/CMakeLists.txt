@@ -9,7 +9,7 @@ target_include_directories(swarmsim_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(swarmsim_bus PRIVATE Threads::Threads)
 
 if(SWARMSIM_WITH_FASTDDS)
-  target_sources(swarmsim_bus PRIVATE src/fast/fast_participant.cpp)
+  target_sources(swarmsim_bus PRIVATE src/fast/fast_participant.cpp src/fast/fast_shm.cpp)
   target_link_libraries(swarmsim_bus PRIVATE swarmsim_idl_fast)
   target_compile_definitions(swarmsim_bus PRIVATE SWARMSIM_BUS_HAVE_FASTDDS)
 endif()

@@ -84,8 +84,10 @@ int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunContro
   io.status.finish(rc == kExitOk ? bus::ProcessState::done : bus::ProcessState::failed, last_k, report,
                    std::to_string(report.ticks) + " ticks, " + std::to_string(report.skipped) + " skipped, " +
                        std::to_string(report.late) + " late");
-  io.status.flush();
-  io.cmd_w.wait_acknowledged(std::chrono::seconds(1));
+  if (rc != kExitInterrupted) {  // interrupted: the orchestrator asked for it (or died) and waits for nothing
+    io.status.flush();
+    io.cmd_w.wait_acknowledged(std::chrono::seconds(1));
+  }
   return rc;
 }
 

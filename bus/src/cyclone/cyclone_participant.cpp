@@ -26,7 +26,10 @@ std::string loopback_config(const BusConfig& c) {
          "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
          "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" +
          std::to_string(c.max_participants - 1) +
-         "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+         "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+         // No linger on delete (default 1 s per reliable writer): a node that must deliver its last samples
+         // waits for their acknowledgements itself; one that was stopped exits at once.
+         "<Internal><WriterLingerDuration>0 s</WriterLingerDuration></Internal></Domain></CycloneDDS>";
 }
 
 // One Cyclone domain instance per domain id per process, shared by its participants (loopback only; in

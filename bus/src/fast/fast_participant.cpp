@@ -37,6 +37,7 @@
 #include "../participant_impl.hpp"
 #include "../security.hpp"
 #include "adapters.hpp"
+#include "fast_shm.hpp"
 
 namespace swarmsim::bus::detail {
 namespace fast {
@@ -235,7 +236,9 @@ void apply(const EndpointQos& e, const BusConfig& c, Q& q) {
   q.resource_limits().max_samples_per_instance = e.max_samples_per_instance;
   q.resource_limits().max_samples = e.max_samples;
   q.resource_limits().allocated_samples = std::min(e.max_samples, 100);
-  if (c.fast_transport != FastTransport::udp_shm) q.data_sharing().off();  // same-host shortcut bypasses UDP
+  // Off with every transport: it bypasses UDP, and its /dev/shm files have no lock that tells a killed
+  // writer's from a live one's (the SHM transport's have: fast_shm.hpp).
+  q.data_sharing().off();
   if (e.deadline_ns > 0) q.deadline().period = duration(std::chrono::nanoseconds(e.deadline_ns));
   if (e.lease_ns > 0) {
     q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
@@ -295,6 +298,7 @@ class WriterPartitions final : public dds::DomainParticipantListener {
 class Core {
  public:
   explicit Core(const BusConfig& c) : config_(c) {
+    if (c.fast_transport == FastTransport::udp_shm) remove_unused_shm();  // what killed processes left in /dev/shm
     if (c.network == Network::loopback) index_ = ParticipantIds::acquire(c);
     auto* factory = dds::DomainParticipantFactory::get_instance();
     auto create = [&] {

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "swarmsim/node/node.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/scenario/setup.hpp"
+#include "swarmsim/sim/results_dir.hpp"
 
 namespace swarmsim::dds {
 
@@ -124,8 +126,17 @@ class Children {
 // link statistics (real time). Removed with the run, on every exit path that unwinds.
 class RunScratch {
  public:
-  RunScratch(const Scenario& s, const std::string& run_id) {
-    std::string templ = (fs::temp_directory_path() / ("swarmsim-" + run_id + "-XXXXXX")).string();
+  // swarmsim-run.PID.XXXXXX in the temp directory; those of a killed orchestrator are removed here.
+  explicit RunScratch(const Scenario& s) {
+    const fs::path tmp = fs::temp_directory_path();
+    sim::remove_abandoned_dirs(tmp, [](const std::string& name) -> pid_t {
+      int pid = 0, end = 0;
+      return std::sscanf(name.c_str(), "swarmsim-run.%d.%*6[A-Za-z0-9]%n", &pid, &end) == 1 &&
+                     static_cast<std::size_t>(end) == name.size()
+                 ? pid
+                 : 0;
+    });
+    std::string templ = (tmp / ("swarmsim-run." + std::to_string(::getpid()) + ".XXXXXX")).string();
     if (!::mkdtemp(templ.data())) throw std::runtime_error("cannot create a directory " + templ + ": " + std::strerror(errno));
     dir_ = templ;
     const fs::path file = dir_ / "scenario.yaml";
@@ -224,7 +235,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
   };
-  const RunScratch scratch(s, o.run_id);
+  const RunScratch scratch(s);
   const std::string plant = exe(o.plant_exe, "swarm-plant", SWARMSIM_PLANT_EXE);
   const std::string agent = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE);
   for (const std::string& e : {plant, agent})

@@ -16,28 +16,30 @@ namespace swarmsim::sim {
 namespace fs = std::filesystem;
 
 namespace {
-// ".NAME.partial-PID" of a process that no longer runs, owned by this user: a killed run's staging.
-bool abandoned_staging(const fs::directory_entry& e) {
-  const std::string name = e.path().filename().string();
+// The pid of ".NAME.partial-PID", a staging directory; 0 for any other name.
+pid_t staging_pid(const std::string& name) {
   const auto at = name.rfind(".partial-");
-  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at + 9 >= name.size()) return false;
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at + 9 >= name.size()) return 0;
   const std::string digits = name.substr(at + 9);
-  if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
-  const pid_t pid = static_cast<pid_t>(std::stol(digits));
-  struct stat st {};
-  if (::lstat(e.path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid()) return false;
-  return pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;
+  if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return static_cast<pid_t>(std::stol(digits));
 }
+}  // namespace
 
-void remove_abandoned_staging(const fs::path& parent) {
+void remove_abandoned_dirs(const fs::path& parent, const std::function<pid_t(const std::string&)>& pid_of) {
   std::error_code ec;
-  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec))
-    if (abandoned_staging(*it)) {
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const pid_t pid = pid_of(it->path().filename().string());
+    struct stat st {};
+    if (pid <= 0 || pid == ::getpid() || ::lstat(it->path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) ||
+        st.st_uid != ::geteuid())
+      continue;
+    if (::kill(pid, 0) != 0 && errno == ESRCH) {  // that process is gone
       std::error_code ignored;
       fs::remove_all(it->path(), ignored);
     }
+  }
 }
-}  // namespace
 
 ResultsDir::ResultsDir(fs::path final_dir) : final_(std::move(final_dir)) {
   if (fs::exists(final_)) throw std::runtime_error("results directory '" + final_.string() + "' already exists");
@@ -45,7 +47,7 @@ ResultsDir::ResultsDir(fs::path final_dir) : final_(std::move(final_dir)) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create '" + parent.string() + "': " + ec.message());
-  remove_abandoned_staging(parent);
+  remove_abandoned_dirs(parent, staging_pid);
   staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec) || ec)

@@ -3,7 +3,10 @@
 // directory beside the target (.NAME.partial-PID), which is renamed into place by commit().
 // Destroying an uncommitted ResultsDir removes the staging directory; one left by a process that
 // was killed (its pid no longer runs) is removed by the next ResultsDir in the same parent.
+#include <sys/types.h>
+
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace swarmsim::sim {
@@ -26,6 +29,10 @@ class ResultsDir {
   std::filesystem::path final_, staging_;
   bool committed_ = false;
 };
+
+// Removes every directory in `parent` of this user whose name `pid_of` maps to a pid (> 0, not this
+// process's) that no longer runs: what a killed process left behind. pid_of returns 0 for other names.
+void remove_abandoned_dirs(const std::filesystem::path& parent, const std::function<pid_t(const std::string&)>& pid_of);
 
 // results/<scenario>-<backend>-<UTC yyyymmddThhmmss>-<pid>
 std::string make_run_id(const std::string& scenario_name, const std::string& backend);
