@@ -162,7 +162,7 @@ int run_agent_node(const Scenario& s, DroneId id, bus::Participant& p, const nod
   auto state_r = p.reader<bus::SwarmStateMsg>(node::with_faults(p.config().qos, s));
   auto err_r = p.reader<bus::ErrorStateMsg>(node::neighbour_qos(s, o.time_mode));
   auto err_w = p.writer<bus::ErrorStateMsg>(node::neighbour_qos(s, o.time_mode));
-  auto cmd_w = p.writer<bus::CommandMsg>(node::with_faults(p.config().qos, s));
+  auto cmd_w = p.writer<bus::CommandMsg>(node::command_qos(p.config().qos, s));
   auto ctl_r = p.reader<bus::RunControlMsg>();
   const std::string who = "swarm-agent " + std::to_string(id);
   std::string why;

@@ -26,6 +26,12 @@ bus::QosProfile with_faults(bus::QosProfile base, const Scenario& s) {
   return base;
 }
 
+bus::QosProfile command_qos(bus::QosProfile base, const Scenario& s) {
+  bus::QosProfile q = with_faults(base, s);
+  q.lease *= 2;
+  return q;
+}
+
 bus::QosProfile neighbour_qos(const Scenario& s, bus::TimeMode mode) {
   bus::QosProfile q = with_faults(error_state_qos(s, mode), s);
   q.deadline /= 2;

@@ -153,7 +153,7 @@ int run_plant_node(const Scenario& s, bus::Participant& p, const node::NodeOptio
   status.publish(bus::ProcessState::starting);
   const bool lockstep = o.time_mode == bus::TimeMode::lockstep;
   auto state_w = p.writer<bus::SwarmStateMsg>(node::with_faults(p.config().qos, s));
-  auto cmd_r = p.reader<bus::CommandMsg>(node::with_faults(p.config().qos, s));
+  auto cmd_r = p.reader<bus::CommandMsg>(node::command_qos(p.config().qos, s));
   auto ctl_r = p.reader<bus::RunControlMsg>();
   auto clock_r = p.reader<bus::ClockMsg>();  // lockstep flow control: the ticks the orchestrator has recorded
   // Lockstep: the orchestrator records from this (one sample per tick); in real time it reads the topics.

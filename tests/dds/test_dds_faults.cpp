@@ -111,13 +111,12 @@ void agent_lost(int sig, int domain) {
   const std::string by = e.at("detected_by").get<std::string>();
   WARN("agent 2 (" << (sig == SIGKILL ? "kill -9" : "SIGSTOP") << ") detected by the plant (" << by << ") after "
                    << silent << " s without a command; lease " << kLease << " s");
-  CHECK(silent >= 0.9 * kLease);  // neither the DDS deadline nor the backstop acts before one lease
-  if (by == "deadline") {
-    CHECK(silent <= kLease + 0.35);  // one period, plus scheduling on a loaded 2-core machine
-  } else {
-    CHECK(by == "timeout");  // the plant's own backstop: two leases
-    CHECK(silent <= 2 * kLease + 0.35);
-  }
+  CHECK(silent >= 0.9 * kLease);  // the DDS deadline does not act before one lease
+  // The deadline, not the plant's backstop (two leases): the Command writer's liveliness lease is twice
+  // the deadline, so it cannot lapse first and end the instance's deadline (Cyclone; docs/FAULTS.md).
+  CHECK(by == "deadline");
+  CHECK(silent <= kLease + 0.35);  // one period, plus scheduling on a loaded 2-core machine
+  CHECK(e.at("writers_not_alive") == 0);  // named while its writer's liveliness still held
   // Its two neighbours lost it too, first (half a lease), so the plant lost no one else.
   const auto nb = events_named(m, "neighbour_lost");
   CHECK(nb.size() == 2);

@@ -102,7 +102,9 @@ class Reader : public Endpoint {
   bool wait(std::chrono::nanoseconds timeout) { return wait(timeout, 1); }
   // Keys (Topic key: the drone id) that fell silent since the last call, one entry per event: the
   // requested deadline passed without a sample, or every writer of the key lost liveliness (whichever
-  // the vendor reports first). Only keys this reader has taken a sample of are named; keyed topics only.
+  // the vendor reports first). A Cyclone reader marks the instance of a lapsed writer disposed, which
+  // this does not name, and ends its deadline: a lease no longer than the deadline can pre-empt it.
+  // Only keys this reader has taken a sample of are named; keyed topics only.
   virtual std::vector<std::int64_t> take_silenced() = 0;
   // Matched writers whose liveliness lease expired (and did not come back).
   virtual int writers_not_alive() const = 0;

@@ -42,8 +42,13 @@ bus::QosProfile error_state_qos(const Scenario& s, bus::TimeMode mode);
 std::chrono::nanoseconds lease_of(const Scenario& s);
 
 // `base` with the scenario's fault detection (DEADLINE = LIVELINESS lease = faults.lease_s): every
-// endpoint of the per-tick topics (SwarmState, ErrorState, Command) uses it, writers and readers alike.
+// endpoint of the per-tick topics (SwarmState, ErrorState, Command) uses it or a variant below, writers
+// and readers alike.
 bus::QosProfile with_faults(bus::QosProfile base, const Scenario& s);
+// The Command topic's: with_faults, its liveliness lease twice the deadline. A dead agent's deadline and
+// lease both run from its last packet; Cyclone ends an instance's deadline when its writer's liveliness
+// lapses first, so with equal periods only the plant's backstop would name it (docs/FAULTS.md).
+bus::QosProfile command_qos(bus::QosProfile base, const Scenario& s);
 // The ErrorState topic's: error_state_qos with faults, its deadline half a lease (agents lose a dead
 // neighbour before the plant loses anyone, so a dead agent stalls no one else into looking dead).
 bus::QosProfile neighbour_qos(const Scenario& s, bus::TimeMode mode);
