@@ -56,11 +56,12 @@ int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, 
     std::optional<DroneState> x;
     const auto deadline = Clock::now() + (running ? o.tick_timeout : o.discovery_timeout);
     // Liveliness can lapse for a moment on a loaded machine: the plant is lost once it stays lapsed half a lease.
-    std::optional<Clock::time_point> lapsed_since;
+    bool lapsed = false;
+    Clock::time_point lapsed_since{};
     auto plant_gone = [&] {
-      if (io.state_r.writers_not_alive() == 0) lapsed_since.reset();
-      else if (!lapsed_since) lapsed_since = Clock::now();
-      return lapsed_since && Clock::now() - *lapsed_since >= lease / 2;
+      if (io.state_r.writers_not_alive() == 0) lapsed = false;
+      else if (!lapsed) lapsed = true, lapsed_since = Clock::now();
+      return lapsed && Clock::now() - lapsed_since >= lease / 2;
     };
     while (!x && !stop.load() && Clock::now() < deadline && !plant_gone()) {
       io.state_r.wait(std::min<Clock::duration>(node::kPollSlice, lease / 8));
@@ -74,7 +75,7 @@ int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, 
     if (stop.load()) rc = kExitInterrupted;
     if (!x) {
       if (rc == kExitOk) rc = kExitPeerLost;
-      const bus::Detection by = lapsed_since ? bus::Detection::liveliness : bus::Detection::timeout;
+      const bus::Detection by = lapsed ? bus::Detection::liveliness : bus::Detection::timeout;
       io.status.publish_event(bus::ProcessState::failed,
                               node::peer_event(bus::EventKind::plant_lost, 0, k, tick_time(s, k), by, Clock::now() - last_state),
                               std::string("the plant was lost at tick ") + std::to_string(k) + " (" + bus::to_string(by) + ")");

@@ -42,8 +42,10 @@ std::set<std::pair<std::string, ino_t>> entries(const fs::path& dir, const std::
   return out;
 }
 
-// Starts a 60 s crossing, waits until it runs, kills the orchestrator with SIGKILL; returns its nodes.
-std::vector<pid_t> kill_orchestrator(const TempDir& dir, const std::string& tag, std::vector<std::string> args) {
+// Starts a 60 s crossing, waits until it runs, kills the orchestrator with SIGKILL (its nodes first, with
+// `nodes_too`); returns its nodes.
+std::vector<pid_t> kill_orchestrator(const TempDir& dir, const std::string& tag, std::vector<std::string> args,
+                                     bool nodes_too = false) {
   REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
   const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 60.0);
   SwarmRun r = start_swarm(dir, tag, file, std::move(args), dir / "tmp");
@@ -52,6 +54,8 @@ std::vector<pid_t> kill_orchestrator(const TempDir& dir, const std::string& tag,
   std::this_thread::sleep_for(500ms);
   const std::vector<pid_t> nodes = children_of(r.process->pid());
   REQUIRE(nodes.size() == 3);
+  if (nodes_too)
+    for (pid_t c : nodes) ::kill(c, SIGKILL);  // no orderly exit: their segments and ports stay
   r.process->signal(SIGKILL);
   REQUIRE(r.process->finish(10s) == 128 + SIGKILL);
   return nodes;
@@ -88,9 +92,7 @@ TEST_CASE("Fast DDS udp-shm: the shared memory of killed processes is removed by
   const auto before = entries("/dev/shm", "fastrtps_");
   auto args = dds_args("fast", 195);
   args.insert(args.end(), {"--fast-transport", "udp-shm"});
-  const auto nodes = kill_orchestrator(dir, "killed", args);
-  for (pid_t c : nodes) ::kill(c, SIGKILL);  // no orderly exit: their segments and ports stay
-  exit_time(nodes, 30s);
+  exit_time(kill_orchestrator(dir, "killed", args, true), 30s);
   std::set<std::pair<std::string, ino_t>> left;
   for (const auto& n : entries("/dev/shm", "fastrtps_"))
     if (!before.count(n)) left.insert(n);
@@ -109,6 +111,6 @@ TEST_CASE("Fast DDS udp-shm: the shared memory of killed processes is removed by
     INFO(n.first << " is left after the next run");
     CHECK_FALSE(entries("/dev/shm", "fastrtps_").count(n));
   }
-  CHECK(segments >= 3);  // the plant's and the agents' (and the orchestrator's)
+  CHECK(segments >= 4);  // one per participant: the plant's, the agents' and the orchestrator's
   CHECK(entries("/dev/shm", "fast_datasharing_").empty());  // data sharing is off: no files without a lock
 }

@@ -257,7 +257,7 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
 
   const auto t0 = std::chrono::steady_clock::now();
   sim::TrajectorySink ref_traj, got_traj;
-  const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj});
+  const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj, .stop = nullptr, .on_frame = {}});
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<int> rc;
   sim::RunOutput got;

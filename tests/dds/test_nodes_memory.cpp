@@ -28,7 +28,7 @@ TEST_CASE("lockstep over the memory bus equals inproc to the bit", "[dds]") {
     Scenario s = thesis(name);
     s.duration_s = 2.0;
     sim::TrajectorySink ref_traj, got_traj;
-    const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj});
+    const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj, .stop = nullptr, .on_frame = {}});
     const sim::RunOutput got = run_threads(s, std::string("mem-") + name, got_traj);
     INFO(name);
     REQUIRE(ref_traj.text().size() > std::string(sim::trajectory_csv_header()).size());

@@ -19,8 +19,8 @@ TEST_CASE("two runs of one scenario and seed are byte-identical", "[sim]") {
   Scenario s = thesis("crossing-k5-0.5");
   s.duration_s = 5.0;
   sim::TrajectorySink ta, tb;
-  const sim::RunOutput a = sim::run_inproc(s, {.trajectories = &ta});
-  const sim::RunOutput b = sim::run_inproc(s, {.trajectories = &tb});
+  const sim::RunOutput a = sim::run_inproc(s, {.trajectories = &ta, .stop = nullptr, .on_frame = {}});
+  const sim::RunOutput b = sim::run_inproc(s, {.trajectories = &tb, .stop = nullptr, .on_frame = {}});
   REQUIRE(ta.text().size() > 1000);
   CHECK(ta.text() == tb.text());
   nlohmann::json ma = a.metrics, mb = b.metrics;
@@ -37,7 +37,7 @@ TEST_CASE("an ideal-link inproc run equals a loop that hands every agent the tru
   Scenario s = thesis("crossing-k5-0.5");
   s.duration_s = 3.0;
   sim::TrajectorySink traj;
-  const sim::RunOutput run = sim::run_inproc(s, {.trajectories = &traj});
+  const sim::RunOutput run = sim::run_inproc(s, {.trajectories = &traj, .stop = nullptr, .on_frame = {}});
 
   std::vector<agent::Controller> ctl;
   std::vector<DroneState> x;

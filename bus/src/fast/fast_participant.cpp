@@ -226,7 +226,7 @@ eprosima::fastrtps::Duration_t duration(std::chrono::nanoseconds d) {
 }
 
 template <class Q>
-void apply(const EndpointQos& e, const BusConfig& c, Q& q) {
+void apply(const EndpointQos& e, Q& q) {
   q.reliability().kind = e.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = e.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
@@ -413,7 +413,7 @@ class FastWriter final : public Writer<T> {
  public:
   FastWriter(std::shared_ptr<Core> core, const EndpointQos& e) : core_(std::move(core)), reliable_(e.reliable) {
     dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-    apply(e, core_->config(), q);
+    apply(e, q);
     q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, kHeartbeatPeriodMs * 1000000u);
     writer_ = core_->publisher()->create_datawriter(core_->topic<T>(), q, nullptr, dds::StatusMask::none());
     if (!writer_) fail(std::string("Publisher::create_datawriter(") + Topic<T>::name + ")", core_->config());
@@ -447,7 +447,7 @@ class FastReader final : public Reader<T> {
   FastReader(std::shared_ptr<Core> core, const EndpointQos& e)
       : core_(std::move(core)), watch_silence_(Topic<T>::keyed && (e.deadline_ns > 0 || e.lease_ns > 0)) {
     dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
-    apply(e, core_->config(), q);
+    apply(e, q);
     dds::StatusMask mask = dds::StatusMask::data_available();
     if (e.deadline_ns > 0) mask << dds::StatusMask::requested_deadline_missed();
     reader_ = core_->subscriber()->create_datareader(core_->topic<T>(), q, &listener_, mask);
