@@ -9,6 +9,7 @@
 #include <sys/prctl.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -243,7 +244,7 @@ TEST_CASE("rogue writers on every topic of a running swarm: all rejected at the 
   }
 }
 
-TEST_CASE("overload: real time with more drones than 2 cores carry at 200 Hz is flagged, not silently slow",
+TEST_CASE("overload: real time beyond this machine's capacity is reported consistently, not silently slow",
           "[dds][faults]") {
   TempDir dir("overload");
   const fs::path file = dir / "circle24.yaml";
@@ -263,8 +264,15 @@ TEST_CASE("overload: real time with more drones than 2 cores carry at 200 Hz is 
   REQUIRE((rc == 0 || rc == kAgentLost));
   const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
   const auto& rt = m.at("realtime");
-  CHECK(rt.at("holds_rate") == false);
-  CHECK(out.find("the rate was NOT held") != std::string::npos);
+  // The verdict must agree with itself wherever it is said (a faster host may hold N = 24: not asserted):
+  // misses >= 1 % <=> holds_rate false <=> the summary says NOT held.
+  const double miss = rt.at("command_deadline_miss_fraction").get<double>();
+  const bool held = rt.at("holds_rate").get<bool>();
+  CHECK(held == (miss < 0.01));
+  CHECK((out.find("the rate was NOT held") != std::string::npos) == !held);
+  char figure[64];
+  std::snprintf(figure, sizeof figure, "real time: %.2f %% command deadline misses", 100.0 * miss);
+  CHECK(out.find(figure) != std::string::npos);
   double agent_cpu = 0;
   int agents = 0;
   for (const auto& p : m.at("processes"))
