@@ -7,6 +7,8 @@
 // SWARMSIM_FUZZ_CASES (default 150; CTest label faults-long runs 1000) and SWARMSIM_FUZZ_SEED.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -197,4 +199,85 @@ TEST_CASE("fuzzed scenarios: swarm check and swarm run never crash or hang, ever
   CHECK(t.accepted + t.rejected + t.failed() >= cases);  // a case can fail twice (run failed and left results)
   CHECK(t.accepted > 0);  // the mutations reach `swarm run`, not only the parser
   CHECK(t.rejected > 0);
+}
+
+// File-level cases, every scenario file against every --out: devices, a FIFO with no writer, a
+// directory, a file over the 8 MiB cap, empty and binary files, symlinks, a 250-byte name; --out with
+// a trailing / or /., existing, a dangling symlink, under a file, too long a name, "..". The file is
+// judged first (exit 2, one line naming it), then --out (exit 3, one line naming --out), else the run
+// lands whole where --out says (exit 0). Never a hang, never a staging directory left.
+TEST_CASE("fuzzed files and --out paths: devices, FIFOs, huge files, long names, odd --out", "[faults][fuzz]") {
+  TempDir dir("fuzz files");
+  const std::string good = replace_line(read_file(base_files().front()), "duration:", "duration: 0.05");
+  const fs::path ok = dir / "ok.yaml";
+  write_file(ok, good);
+  const fs::path fifo = dir / "fifo.yaml";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const fs::path huge = dir / "huge.yaml";
+  write_file(huge, good + std::string(9u << 20, '#'));  // a comment past the cap: valid YAML, too big
+  const fs::path empty = dir / "empty.yaml", binary = dir / "binary.yaml";
+  write_file(empty, "");
+  std::string noise(4096, '\0');
+  Pcg32 rng(7);
+  for (char& ch : noise) ch = static_cast<char>(rng.below(256));
+  write_file(binary, noise);
+  const fs::path link = dir / "link.yaml", dangling = dir / "dangling.yaml";
+  fs::create_symlink(ok, link);
+  fs::create_symlink(dir / "nowhere.yaml", dangling);
+  const fs::path long_name = dir / (std::string(245, 'n') + ".yaml");
+  write_file(long_name, good);
+  fs::create_directories(dir / "a-dir.yaml");
+  const struct {
+    fs::path file;
+    bool valid;
+  } files[] = {{ok, true},       {link, true},      {long_name, true},     {"/dev/zero", false},
+               {"/dev/null", false}, {fifo, false}, {dir / "a-dir.yaml", false}, {huge, false},
+               {empty, false},   {binary, false},   {dangling, false}};
+
+  const fs::path outs = dir / "outs";
+  fs::create_directories(outs / "existing");
+  write_file(outs / "a-file", "x");
+  fs::create_symlink(outs / "gone", outs / "dangling");
+  int n = 0, runs = 0;
+  for (const auto& f : files) {
+    const struct {
+      std::string given;  // --out as typed
+      std::string lands;  // where the results must be ("" : refused)
+    } cases[] = {{(outs / ("r" + std::to_string(n) + "/")).string(), "r" + std::to_string(n)},
+                 {(outs / ("s" + std::to_string(n) + "/.")).string(), "s" + std::to_string(n)},
+                 {(outs / ("ü space " + std::to_string(n))).string(), "ü space " + std::to_string(n)},
+                 {(outs / "existing").string(), ""},
+                 {(outs / "dangling").string(), ""},
+                 {(outs / "a-file" / "x").string(), ""},
+                 {(outs / std::string(201, 'L')).string(), ""},
+                 {(outs / "existing" / "..").string(), ""}};
+    for (const auto& o : cases) {
+      ++n;
+      const Child c = run_child(dir, {kSwarm, "run", f.file.string(), "--quiet", "--out", o.given}, kCheckTimeout);
+      INFO("file " << f.file.filename().string().substr(0, 40) << " --out " << o.given << "\nexit " << c.code
+                   << "\nstderr: " << c.err);
+      if (!f.valid) {
+        CHECK(c.code == 2);
+        CHECK(line_count(c.err) == 1);
+        CHECK(c.err.find(f.file.string()) != std::string::npos);
+      } else if (o.lands.empty()) {
+        CHECK(c.code == 3);
+        CHECK(line_count(c.err) == 1);
+        CHECK(c.err.find("--out") != std::string::npos);
+      } else {
+        CHECK(c.code == 0);
+        CHECK(c.err.empty());
+        CHECK(fs::exists(outs / o.lands / "metrics.json"));
+        CHECK(fs::exists(outs / o.lands / "trajectories.csv"));
+        ++runs;
+      }
+      CHECK(c.wall_s < 15.0);  // refused at once, never blocked on a device or a FIFO
+      for (const auto& e : fs::directory_iterator(outs))
+        CHECK(e.path().filename().string().find(".partial-") == std::string::npos);
+    }
+  }
+  CHECK(runs == 9);  // 3 valid files x 3 good --out
+  CHECK(dir_entries(outs / "existing").empty());
+  CHECK(read_file(outs / "a-file") == "x");
+  std::cout << "file fuzz: " << n << " file x --out cases, " << runs << " ran, the rest refused as documented\n";
 }
