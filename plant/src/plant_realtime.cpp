@@ -26,6 +26,7 @@ int plant_realtime_loop(const Scenario& s, const bus::RunControlMsg& start, Plan
   std::vector<bool> lost(s.drones.size(), false);
   bool ever_lost = false;
   node::Edge edge(s);
+  const auto lease_ns = static_cast<std::int64_t>(s.faults.lease_s * 1e9);
   bus::NodeReportMsg report;
   std::vector<bus::CommandMsg> got;
   bus::SwarmStateMsg frame;
@@ -51,17 +52,23 @@ int plant_realtime_loop(const Scenario& s, const bus::RunControlMsg& start, Plan
                                   "agent " + std::to_string(m.id) + " back at tick " + std::to_string(k));
         }
       }
-      // The DDS deadline (faults.lease_s) names an agent that stopped commanding: an agent_lost event.
+      // The DDS deadline (faults.lease_s) names an agent that stopped commanding: an agent_lost event. A miss
+      // counts only after half a lease of silence (one reported just before its commands came back does not);
+      // the backstop on this plant's clock is two leases without a command, as in lockstep (docs/FAULTS.md).
+      const auto lose = [&](std::size_t i, bus::Detection by) {
+        lost[i] = ever_lost = true;
+        io.status.publish_event(bus::ProcessState::running,
+                                node::peer_event(bus::EventKind::agent_lost, s.drones[i].id, k, t, by,
+                                                 std::chrono::nanoseconds(now - last_heard[i]), io.cmd_r.writers_not_alive()),
+                                lost_message(s, s.drones[i].id, k, by));
+      };
       for (std::int64_t key : io.cmd_r.take_silenced()) {
         auto it = index.find(static_cast<DroneId>(key));
-        if (it == index.end() || lost[it->second]) continue;
-        lost[it->second] = ever_lost = true;
-        io.status.publish_event(
-            bus::ProcessState::running,
-            node::peer_event(bus::EventKind::agent_lost, static_cast<DroneId>(key), k, t, bus::Detection::deadline,
-                             std::chrono::nanoseconds(now - last_heard[it->second]), io.cmd_r.writers_not_alive()),
-            lost_message(s, static_cast<DroneId>(key), k, bus::Detection::deadline));
+        if (it != index.end() && !lost[it->second] && now - last_heard[it->second] >= lease_ns / 2)
+          lose(it->second, bus::Detection::deadline);
       }
+      for (std::size_t i : plant.flying())
+        if (!lost[i] && now - last_heard[i] >= 2 * lease_ns) lose(i, bus::Detection::timeout);
       for (std::size_t i : plant.flying()) {
         answers[i].reset();
         if (newest_tick[i] == k - 1) answers[i] = newest[i];

@@ -3,7 +3,7 @@
 // neighbour; the run ends whole with exit 5. A dead plant: the agents notice by liveliness, the
 // orchestrator writes what it recorded, marked failed, exit 1. No process is left over.
 // Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Also: rogue writers on every
-// topic, real-time overload, a stalled control loop. Domains 127, 129, 139, 187..189.
+// topic, real-time overload, a stalled control loop, a dead agent in real time. Domains 127, 129, 139, 187..189, 197.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -320,4 +320,39 @@ TEST_CASE("a hung control loop with live DDS threads (--fault-stall-at-tick): ca
   CHECK(by == "deadline");
   CHECK(silent >= 0.9 * kLease);
   CHECK(silent <= kLease + 0.35);
+}
+
+TEST_CASE("kill -9 of one agent in real time: named lost within two leases, the whole run written, exit 5",
+          "[dds][faults]") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("agent-lost-rt");
+  const fs::path file = dir / "trio4.yaml";
+  write_file(file, replace_line(read_file(trio()), "duration:", "duration: 4"));
+  auto args = dds_args("cyclone", 197);
+  args.insert(args.end(), {"--time", "realtime"});
+  SwarmRun run = start_swarm(dir, "rt", file, args, dir / "tmp");
+  INFO(read_file(run.stderr_file));
+  REQUIRE(wait_for_text(run.stderr_file, "processes ready after", *run.process, 30s));
+  const auto children = children_of(run.process->pid());
+  pid_t victim = -1;
+  for (pid_t c : children)
+    if (cmdline_of(c).find("swarm-agent --id 2 ") != std::string::npos) victim = c;
+  REQUIRE(victim > 0);
+  std::this_thread::sleep_for(1500ms);  // mid-run: 4 s of wall time
+  ::kill(victim, SIGKILL);
+  const int rc = run.process->finish(60s);
+  INFO(read_file(run.stderr_file));
+  CHECK(rc == kAgentLost);
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  CHECK(m.at("run_status") == "agent_lost");
+  const auto lost = events_named(m, "agent_lost");
+  REQUIRE(lost.size() == 1);
+  CHECK(lost[0].at("id") == 2);
+  const double silent = lost[0].at("silent_s").get<double>();
+  WARN("real time: agent 2 (kill -9) named by the plant (" << lost[0].at("detected_by").get<std::string>() << ") after "
+                                                           << silent << " s");
+  CHECK(silent >= 0.9 * kLease);
+  CHECK(silent <= 2 * kLease + 0.35);  // the deadline after one lease, or the plant's backstop after two
+  CHECK(events_named(m, "agent_back").empty());
+  CHECK(m.at("realtime").at("frames_missing") == 0);
 }

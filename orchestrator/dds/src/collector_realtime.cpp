@@ -38,10 +38,19 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::vector<bus::CommandMsg> cm;
   std::vector<bus::StatusMsg> ss;
   std::set<std::int32_t> silent;  // agents the plant has lost: no `done` will come from them
-  while (done + silent.size() < expected_done) {
+  std::set<std::int32_t> agents_done;
+  std::string failure;  // why the run cannot end whole: what was recorded is still written (RunFailed)
+  while (done + silent.size() < expected_done && failure.empty()) {
     check_alive();
     if (stop.load()) throw sim::Interrupted();
-    if (bus::wall_clock_ns() > give_up) throw std::runtime_error("real-time run did not finish 10 s after its end");
+    if (bus::wall_clock_ns() > give_up) {
+      failure = "real-time run did not finish 10 s after its end: no end-of-run report from";
+      if (plant_report.is_null()) failure += " the plant";
+      for (const DroneSpec& d : s.drones)
+        if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id))
+          failure += " agent " + std::to_string(d.id);
+      break;
+    }
     st.clear();
     er.clear();
     cm.clear();
@@ -78,14 +87,18 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
         if (m.event.kind == bus::EventKind::agent_back) silent.erase(m.event.drone);
         continue;
       }
-      if (m.state == bus::ProcessState::failed)
-        throw std::runtime_error(std::string(bus::to_string(m.kind)) + " " + std::to_string(m.id) + " failed: " + m.message);
+      if (m.state == bus::ProcessState::failed) {
+        failure = std::string(bus::to_string(m.kind)) + " " + std::to_string(m.id) + " failed: " + m.message;
+        break;
+      }
       if (m.state != bus::ProcessState::done) continue;
       ++done;
-      if (m.kind == bus::ProcessKind::plant)
+      if (m.kind == bus::ProcessKind::plant) {
         plant_report = realtime_report_json(m);
-      else
+      } else {
         agents.push_back(realtime_report_json(m));
+        agents_done.insert(m.id);
+      }
     }
     in.err_r.wait(std::chrono::milliseconds(20));  // wakes as error states arrive: their latency is one hop
   }
@@ -150,6 +163,10 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
        {{"error_state", {{"median", le.median}, {"p99", le.p99}, {"max", le.max}}},
         {"command", {{"median", lc.median}, {"p99", lc.p99}, {"max", lc.max}}}}}};
   out.links = nlohmann::json::array();  // the agents' link statistics stay with the agents in real time
+  if (!failure.empty()) {
+    out.metrics["ticks_recorded"] = K - frames_missing;
+    throw sim::RunFailed(failure, std::move(out));
+  }
   return out;
 }
 
