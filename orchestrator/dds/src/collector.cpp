@@ -287,9 +287,10 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       if (Clock::now() - last_progress > 2 * o.node.tick_timeout) {
         auto it = partial.find(next);
         const std::string missing = missing_of(it == partial.end() ? nullptr : &it->second, next);
-        throw std::runtime_error("no progress at tick " + std::to_string(next) + " for " +
+        throw sim::RunFailed("no progress at tick " + std::to_string(next) + " for " +
                                  std::to_string(std::chrono::duration<double>(2 * o.node.tick_timeout).count()) +
-                                 " s; missing:" + missing);
+                                 " s; missing:" + missing,
+                             finish());  // what was recorded is still written
       }
       record_r->wait(std::chrono::milliseconds(5));
     }
