@@ -18,6 +18,7 @@ import os
 import subprocess
 import sys
 import tempfile
+from checks import Checks
 
 COLLISION_M = 0.18                      # 2 r
 D0 = 2 * math.hypot(0.1375, 0.010)      # d_12(0) of the crossing, 0.2757 m
@@ -63,22 +64,6 @@ MARGINS = {
 }
 IDEAL_MARGIN_ABOUT = 0.115              # "tolerates about 0.115 s of constant delay"
 THESIS_TCP_DELAYS = (0.2, 0.3)          # "below the 0.2-0.3 s the thesis measured over TCP"
-
-
-class Checks:
-    def __init__(self):
-        self.results = []
-
-    def __call__(self, condition, message):
-        self.results.append((bool(condition), message))
-        return bool(condition)
-
-    def report(self):
-        failed = [m for ok, m in self.results if not ok]
-        for message in failed:
-            print(f"FAILED: docs/STRESS.md: {message}")
-        print(f"{len(self.results) - len(failed)} checks passed, {len(failed)} failed")
-        return 1 if failed else 0
 
 
 class Swarm:
@@ -273,7 +258,7 @@ def main():
     parser.add_argument("--swarm", required=True)
     parser.add_argument("--scenarios", required=True, help="the scenarios/ directory")
     args = parser.parse_args()
-    check = Checks()
+    check = Checks("docs/STRESS.md: ")
     with tempfile.TemporaryDirectory(prefix="swarmsim-stress-test-") as tmp:
         swarm = Swarm(args.swarm, args.scenarios, tmp)
         try:

@@ -21,6 +21,7 @@ import math
 import os
 import subprocess
 import sys
+from checks import Checks
 
 COLLISION_M = 0.18  # 2 r, the Mambo's 0.18 x 0.18 m body (docs/VALIDATION.md, "How each ...")
 AGREE = 0.005       # "agrees (within 0.5%)"
@@ -74,22 +75,6 @@ def verdict_class(r):
         return "agrees"
     sign = "+" if p > 0 else "-"
     return f"{sign}within 10%" if abs(p) <= LARGE else f"{sign}large"
-
-
-class Checks:
-    def __init__(self):
-        self.results = []
-
-    def __call__(self, condition, message):
-        self.results.append((bool(condition), message))
-        return bool(condition)
-
-    def report(self):
-        failed = [m for ok, m in self.results if not ok]
-        for message in failed:
-            print(f"FAILED: {message}")
-        print(f"{len(self.results) - len(failed)} checks passed, {len(failed)} failed")
-        return 1 if failed else 0
 
 
 def check_verdicts(check, rows):

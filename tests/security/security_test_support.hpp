@@ -2,7 +2,7 @@
 // Helpers of the DDS-Security tests (on top of tests/dds's processes and temp dirs): scripts/make-security.sh,
 // hostile variants of its files (another CA, forged and expired permissions) made with openssl, secured configs.
 // Domains of these tests: test_security_run 130..132 and 200, test_security_hostile 133..134,
-// test_security_wire 135..138.
+// test_security_wire 135..138, test_security_rules 201..203.
 #include <sys/wait.h>
 #include <unistd.h>
 

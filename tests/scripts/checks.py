@@ -1,0 +1,19 @@
+"""A list of named checks for the script tests: each records whether it held; report() prints the
+ones that failed and returns the exit status."""
+
+
+class Checks:
+    def __init__(self, prefix=""):
+        self.prefix = prefix  # what a failed message is about, e.g. "docs/STRESS.md: "
+        self.results = []
+
+    def __call__(self, condition, message):
+        self.results.append((bool(condition), message))
+        return bool(condition)
+
+    def report(self):
+        failed = [m for ok, m in self.results if not ok]
+        for message in failed:
+            print(f"FAILED: {self.prefix}{message}")
+        print(f"{len(self.results) - len(failed)} checks passed, {len(failed)} failed")
+        return 1 if failed else 0
