@@ -89,7 +89,6 @@ void TrajectorySink::flush() {
     if (w < 0) fail("cannot write", file_, errno);
     done += static_cast<std::size_t>(w);
   }
-  written_ += done;
   buf_.clear();
 }
 

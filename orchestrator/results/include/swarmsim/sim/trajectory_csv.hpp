@@ -36,14 +36,12 @@ class TrajectorySink {
   void add(const TickFrame& f);  // throws std::runtime_error naming the file and the reason (a full disk)
   void finish();                 // flushed and fsynced; throws like add()
   const std::string& text() const { return buf_; }  // in memory: everything; streamed: the unflushed rest
-  std::uint64_t bytes() const { return written_ + buf_.size(); }
 
  private:
   void flush();
   std::filesystem::path file_;
   int fd_ = -1;
   std::string buf_;
-  std::uint64_t written_ = 0;
 };
 
 }  // namespace swarmsim::sim
