@@ -103,9 +103,10 @@ int run(const RunArgs& a) {
     std::cerr << "swarm run: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
-  const std::string why = a.no_trajectories ? "" : disk_problem(s, dir);  // refused before anything runs
-  if (const std::string mem = a.backend == "inproc" ? memory_problem(s, 1) : ""; !why.empty() || !mem.empty()) {
-    std::cerr << "swarm run: " << (why.empty() ? mem : why) << "\n";
+  std::string why = a.no_trajectories ? "" : disk_problem(s, dir);  // refused before anything runs
+  if (why.empty() && a.backend == "inproc") why = memory_problem(s, 1);
+  if (!why.empty()) {
+    std::cerr << "swarm run: " << why << "\n";
     return kExitFailed;
   }
   const std::atomic<bool>& g_stop = install_stop_signal();

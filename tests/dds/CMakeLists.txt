@@ -55,7 +55,7 @@ endforeach()
 set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_SERIAL TRUE)  # wall clock
 # A lost neighbour is read as its last sample (docs/FAULTS.md), at the agent's Inbox: no DDS.
 swarmsim_add_test(test_dds_lost_neighbour SOURCES test_dds_lost_neighbour.cpp LIBS swarmsim_agent_step LABELS dds)
-# After a kill -9 of the orchestrator (domains 192..195): nodes exit at once, scratch and /dev/shm cleaned.
+# After a kill -9 of the orchestrator (domains 192..196): nodes exit at once, scratch and /dev/shm cleaned.
 swarmsim_add_test(test_dds_orphans SOURCES test_dds_orphans.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
 target_compile_definitions(test_dds_orphans PRIVATE ${SWARMSIM_DDS_EXES})
 add_dependencies(test_dds_orphans swarm swarm_plant swarm_agent)

@@ -99,6 +99,26 @@ inline fs::path scenario_copy(const TempDir& dir, const std::string& name, doubl
   return p;
 }
 
+// Rows of trajectories.csv for one drone: (t, x, y, z) per tick (columns: docs/RESULTS.md). Throws if
+// the header is not the documented one.
+struct TrajectoryRow {
+  double t, x, y, z;
+};
+inline std::vector<TrajectoryRow> trajectory_rows(const fs::path& csv, int id) {
+  std::istringstream in(read_file(csv));
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("t,id,x,y,z,", 0) != 0) throw std::runtime_error(csv.string() + ": not the documented header: " + line);
+  std::vector<TrajectoryRow> out;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::vector<std::string> c;
+    for (std::string cell; std::getline(f, cell, ',');) c.push_back(cell);
+    if (c.size() > 4 && std::stoi(c[1]) == id) out.push_back({std::stod(c[0]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4])});
+  }
+  return out;
+}
+
 // Exit status as a shell reports it: the code, or 128 + the signal.
 inline int exit_code(int status) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);

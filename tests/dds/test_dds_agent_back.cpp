@@ -33,25 +33,6 @@ std::vector<json> events_named(const json& metrics, const std::string& name, int
   return out;
 }
 
-struct Row {
-  double t, z;
-};
-std::vector<Row> rows_of(const fs::path& csv, int id) {
-  std::istringstream in(read_file(csv));
-  std::string line;
-  std::getline(in, line);
-  REQUIRE(line.rfind("t,id,x,y,z,", 0) == 0);  // docs/RESULTS.md
-  std::vector<Row> out;
-  while (std::getline(in, line)) {
-    std::istringstream f(line);
-    std::string cell;
-    std::vector<std::string> c;
-    while (std::getline(f, cell, ',')) c.push_back(cell);
-    if (c.size() > 4 && std::stoi(c[1]) == id) out.push_back({std::stod(c[0]), std::stod(c[4])});
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, then agent_back)",
@@ -119,14 +100,14 @@ TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, th
 
   // It flies again: on the ground (z = 0, NED) after the hold, then climbing back to its reference
   // 1.5 m up at the end.
-  const auto d2 = rows_of(r.out_dir / "trajectories.csv", 2);
+  const auto d2 = trajectory_rows(r.out_dir / "trajectories.csv", 2);
   REQUIRE(d2.size() == 2400);  // 12 s at 200 Hz
   double z_min_alt = 0;  // lowest altitude between the fall and the return
   bool grounded = false;
-  for (const Row& row : d2)
+  for (const TrajectoryRow& row : d2)
     if (row.t > t_lost + kHold && row.t < t_back) grounded = grounded || row.z > -0.01;
   CHECK(grounded);
-  for (const Row& row : d2)
+  for (const TrajectoryRow& row : d2)
     if (row.t < t_lost) z_min_alt = std::min(z_min_alt, row.z);
   CHECK(z_min_alt < -1.0);  // it had flown before the stop
   // And flies again: more than 1 m up at the end (it took off from the ground to 1.5 m in about 1.5 s

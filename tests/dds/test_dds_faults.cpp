@@ -67,26 +67,6 @@ std::vector<nlohmann::json> events_named(const nlohmann::json& metrics, const st
   return out;
 }
 
-// Rows of trajectories.csv for one drone: (t, x, y, z) per tick.
-struct Row {
-  double t, x, y, z;
-};
-std::vector<Row> rows_of(const fs::path& csv, int id) {
-  std::istringstream in(read_file(csv));
-  std::string line;
-  std::getline(in, line);  // header (docs/RESULTS.md)
-  REQUIRE(line.rfind("t,id,x,y,z,", 0) == 0);
-  std::vector<Row> out;
-  while (std::getline(in, line)) {
-    std::istringstream f(line);
-    std::string cell;
-    std::vector<std::string> c;
-    while (std::getline(f, cell, ',')) c.push_back(cell);
-    if (c.size() > 4 && std::stoi(c[1]) == id) out.push_back({std::stod(c[0]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4])});
-  }
-  return out;
-}
-
 // One agent lost by `inject` (SIGKILL: dead; SIGSTOP: hung, every thread stopped).
 void agent_lost(int sig, int domain) {
   TempDir dir("agent-lost");
@@ -124,8 +104,8 @@ void agent_lost(int sig, int domain) {
   for (const auto& n : nb) CHECK(n.at("id") == 2);
 
   // The run went to its end: every tick recorded, for every drone.
-  const auto d1 = rows_of(s.run.out_dir / "trajectories.csv", 1), d2 = rows_of(s.run.out_dir / "trajectories.csv", 2),
-             d3 = rows_of(s.run.out_dir / "trajectories.csv", 3);
+  const auto d1 = trajectory_rows(s.run.out_dir / "trajectories.csv", 1), d2 = trajectory_rows(s.run.out_dir / "trajectories.csv", 2),
+             d3 = trajectory_rows(s.run.out_dir / "trajectories.csv", 3);
   REQUIRE(d1.size() == 6000);  // 30 s at 200 Hz
   REQUIRE(d2.size() == d1.size());
   REQUIRE(d3.size() == d1.size());
@@ -134,8 +114,8 @@ void agent_lost(int sig, int domain) {
   CHECK(d2.back().z == Approx(0.0).margin(1e-9));
   // Drones 1 and 3 hover at their references (1.5 m up above their start points) to the end.
   for (const auto* d : {&d1, &d3}) {
-    const Row& r = d->back();
-    const Row& r0 = d->front();
+    const TrajectoryRow& r = d->back();
+    const TrajectoryRow& r0 = d->front();
     CHECK(std::hypot(r.x - r0.x, r.y - r0.y) < 0.05);
     CHECK(r.z == Approx(-1.5).margin(0.05));
   }
@@ -174,7 +154,7 @@ TEST_CASE("kill -9 of the plant mid-run: agents notice by liveliness, what was r
   const auto ticks = m.at("ticks_recorded").get<long long>();
   CHECK(ticks > 0);
   CHECK(ticks < 6000);
-  CHECK(rows_of(s.run.out_dir / "trajectories.csv", 1).size() == static_cast<std::size_t>(ticks));
+  CHECK(trajectory_rows(s.run.out_dir / "trajectories.csv", 1).size() == static_cast<std::size_t>(ticks));
   // Every agent noticed by the plant's liveliness and stopped commanding.
   const auto lost = events_named(m, "plant_lost");
   CHECK(lost.size() == 3);

@@ -1,7 +1,7 @@
 // What a kill -9 of the orchestrator leaves, and who cleans it (docs/DDS.md section 5): every node
 // exits at once (--die-with-parent; no writer lingers), in real time as in lockstep; the next run
 // removes the dead orchestrator's scratch directory; the next Fast DDS udp-shm run removes the shared-memory
-// segments of the killed processes. Domains 192..195.
+// segments of the killed processes. Domains 192..196.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -63,14 +63,18 @@ std::vector<pid_t> kill_orchestrator(const TempDir& dir, const std::string& tag,
 
 }  // namespace
 
-TEST_CASE("kill -9 of the orchestrator: every node exits within a second, real time and lockstep", "[dds][process]") {
-  for (const auto& [time, domain] : {std::pair{"realtime", 192}, std::pair{"lockstep", 193}}) {
-    TempDir dir(std::string("orphans-") + time);
-    auto args = dds_args("cyclone", domain);
-    args.insert(args.end(), {"--time", time});
-    const auto nodes = kill_orchestrator(dir, time, args);
+TEST_CASE("kill -9 of the orchestrator: every node exits within a second, real time and lockstep, both vendors", "[dds][process]") {
+  const struct {
+    const char *vendor, *time;
+    int domain;
+  } cases[] = {{"cyclone", "realtime", 192}, {"cyclone", "lockstep", 193}, {"fast", "realtime", 196}};
+  for (const auto& c : cases) {
+    TempDir dir(std::string("orphans-") + c.vendor + "-" + c.time);
+    auto args = dds_args(c.vendor, c.domain);
+    args.insert(args.end(), {"--time", c.time});
+    const auto nodes = kill_orchestrator(dir, c.time, args);
     const double took = exit_time(nodes, 30s);
-    WARN(time << ": the nodes exited " << took << " s after the orchestrator's kill -9");
+    WARN(c.vendor << ", " << c.time << ": the nodes exited " << took << " s after the orchestrator's kill -9");
     CHECK(took < 1.0);  // a stopped node neither flushes nor lingers (each lingering writer held 1 s)
   }
 }
