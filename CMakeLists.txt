@@ -21,6 +21,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)  # trajectories.h5 (libhdf5-dev, the C API)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -1,17 +1,18 @@
 # The orchestrator: results, the inproc backend, the dds backend's launcher and collector, sweeps and
 # margins, and the `swarm` command line (one file per subcommand, see cli/commands.hpp).
 
-# Frames, metrics, trajectories.csv, results directories and the summary. No DDS.
+# Frames, metrics, trajectories (CSV, HDF5), results directories and the summary. No DDS.
 add_library(swarmsim_results
   results/src/frame.cpp
   results/src/metrics.cpp
   results/src/sanity.cpp
   results/src/trajectory_csv.cpp
+  results/src/trajectory_hdf5.cpp
   results/src/results_dir.cpp
   results/src/results.cpp
 )
 target_include_directories(swarmsim_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/results/include)
-target_link_libraries(swarmsim_results PUBLIC swarmsim_agent swarmsim_scenario nlohmann_json::nlohmann_json)
+target_link_libraries(swarmsim_results PUBLIC swarmsim_agent swarmsim_scenario nlohmann_json::nlohmann_json PRIVATE HDF5::HDF5)
 
 # The inproc backend: the agent and plant steps composed in one process. No DDS.
 add_library(swarmsim_inproc inproc/src/inproc.cpp)

@@ -4,8 +4,8 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libspdlog-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
-  libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
-  python3 python3-matplotlib
+  libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools libhdf5-dev
+  python3 python3-matplotlib python3-h5py
   iproute2 openssl procps
 )
 missing=()

@@ -55,14 +55,16 @@ inline std::string bytes_text(double b) {
 }
 
 // Why the trajectories of `s` cannot fit the free space where `dir` will be ("" if they can).
-inline std::string disk_problem(const Scenario& s, const std::filesystem::path& dir) {
-  const std::uint64_t need = sim::trajectory_bytes_estimate(s);
+inline std::string disk_problem(const Scenario& s, const std::filesystem::path& dir, const sim::TrajectoryOptions& o) {
+  const std::uint64_t need = sim::trajectory_bytes_estimate(s, o);
   const auto free = free_bytes_for(dir);
   if (!free || need <= *free) return "";
-  return "trajectories.csv would take about " + bytes_text(static_cast<double>(need)) + " (" + std::to_string(tick_count(s)) +
-         " ticks x " + std::to_string(s.drones.size()) + " drones x about " + std::to_string(sim::kTypicalRowBytes) +
-         " bytes) and " + bytes_text(static_cast<double>(*free)) + " are free there: give --no-trajectories, a shorter " +
-         "duration or another --out";
+  const std::int64_t ticks = (tick_count(s) + o.every - 1) / o.every;
+  const std::uint64_t row = o.format == sim::TrajectoryFormat::hdf5 ? sim::kHdf5RowBytes : sim::kTypicalRowBytes;
+  return std::string(sim::trajectory_file_name(o.format)) + " would take about " + bytes_text(static_cast<double>(need)) +
+         " (" + std::to_string(ticks) + " ticks x " + std::to_string(s.drones.size()) + " drones x about " +
+         std::to_string(row) + " bytes) and " + bytes_text(static_cast<double>(*free)) +
+         " are free there: give --no-trajectories, --trajectories-every, a shorter duration or another --out";
 }
 
 // Why `copies` inproc runs of `s` at a time cannot fit the memory available now ("" if they can).

@@ -31,6 +31,8 @@ struct RunArgs {
   std::string results_root = "results";
   std::string feedforward;
   bool no_trajectories = false;
+  std::string trajectories_format = "csv";
+  std::int64_t trajectories_every = 1;
   bool fail_on_collision = false;
   bool fail_on_unphysical = false;
   bool quiet = false;
@@ -103,7 +105,8 @@ int run(const RunArgs& a) {
     std::cerr << "swarm run: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
-  std::string why = a.no_trajectories ? "" : disk_problem(s, dir);  // refused before anything runs
+  const sim::TrajectoryOptions topt{sim::parse_trajectory_format(a.trajectories_format), a.trajectories_every};
+  std::string why = a.no_trajectories ? "" : disk_problem(s, dir, topt);  // refused before anything runs
   if (why.empty() && a.backend == "inproc") why = memory_problem(s, 1);
   if (!why.empty()) {
     std::cerr << "swarm run: " << why << "\n";
@@ -111,11 +114,11 @@ int run(const RunArgs& a) {
   }
   const std::atomic<bool>& g_stop = install_stop_signal();
   sim::RunOutput out;
-  std::optional<sim::ResultsDir> rd;          // first: trajectories.csv streams into its staging directory
+  std::optional<sim::ResultsDir> rd;          // first: the trajectories stream into its staging directory
   std::optional<sim::TrajectorySink> traj;
   try {
     rd.emplace(dir);
-    if (!a.no_trajectories) traj.emplace(rd->staged("trajectories.csv"));
+    if (!a.no_trajectories) traj.emplace(rd->staged(sim::trajectory_file_name(topt.format)), topt);
     sim::TrajectorySink* sink = traj ? &*traj : nullptr;
     if (a.backend == "dds") {
       dds::LaunchOptions opt = launch_options(a, run_id);
@@ -211,7 +214,15 @@ void add_run_command(CLI::App& app) {
             return "";
           },
           "0 .. 2^63-1"));
-  cmd->add_flag("--no-trajectories", a->no_trajectories, "Do not write trajectories.csv");
+  CLI::Option* no_traj = cmd->add_flag("--no-trajectories", a->no_trajectories, "Do not write trajectories");
+  cmd->add_option("--trajectories-format", a->trajectories_format,
+                  "csv (trajectories.csv, the default) | hdf5 (trajectories.h5, same columns; docs/RESULTS.md)")
+      ->check(CLI::IsMember({"csv", "hdf5"}))
+      ->excludes(no_traj);
+  cmd->add_option("--trajectories-every", a->trajectories_every,
+                  "Record tick k only when k % K == 0 (default 1: every tick; metrics use every tick)")
+      ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
+      ->excludes(no_traj);
   cmd->add_flag("--fail-on-collision", a->fail_on_collision, "Exit 4 if any pair came closer than 2 r");
   cmd->add_flag("--fail-on-unphysical", a->fail_on_unphysical,
                 "Exit 7 if the sanity monitor flagged the run (flip, thrust beyond the body, ground strike, ...)");

@@ -34,7 +34,7 @@ set_tests_properties(test_dds_netns PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TI
 
 # Property: random valid scenarios (scenario_generator.hpp), lockstep over the memory bus equals inproc
 # byte for byte; test_distributed_equals_inproc_processes runs a few of them as real processes over
-# Cyclone, Fast DDS and mixed vendors (domains 90..98).
+# Cyclone, Fast DDS and mixed vendors (domains 90..98; 15: trajectories.h5 every third tick).
 swarmsim_add_test(test_distributed_equals_inproc SOURCES test_distributed_equals_inproc.cpp
                   LIBS swarmsim_dds swarmsim_plant_node swarmsim_agent_node swarmsim_inproc nlohmann_json::nlohmann_json
                   LABELS dds)

@@ -9,7 +9,8 @@
 //     Each case also checks that this round trip is lossless, bit for bit (a -0 stays -0).
 // (b) "[.processes]" (hidden; run with the tag, or ctest test_distributed_equals_inproc_processes): a few
 //     of those cases as files through `swarm run --backend inproc` and `--backend dds` over Cyclone,
-//     Fast DDS and mixed vendors, real processes. Domains 90..98 (dds_test_support.hpp lists the others).
+//     Fast DDS and mixed vendors, real processes. Domains 90..98 (dds_test_support.hpp lists the others);
+//     the first case also as trajectories.h5 every third tick, inproc against Cyclone (domain 15).
 //
 // A failing case prints its case seed and the first differing line; SWARMSIM_PROP_SEED=<case seed>
 // runs that one case alone. SWARMSIM_PROP_MASTER changes the sequence (default fixed).
@@ -384,6 +385,20 @@ TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.p
         FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": metrics.json differs at " << d);
       CHECK(m["vendor"] == vendors[v]);
       CHECK(m["domain_id"] == domain);
+    }
+    // Every third tick as trajectories.h5 (docs/RESULTS.md): the same ticks, the same file, byte for byte.
+    if (c == 0) {
+      const std::vector<std::string> thin = {"--quiet", "--trajectories-format", "hdf5", "--trajectories-every", "3"};
+      SwarmRun ref_h5, dds_h5;
+      std::vector<std::string> dds_thin = dds_args("cyclone", 15);
+      dds_thin.insert(dds_thin.end(), thin.begin(), thin.end());
+      REQUIRE(run_swarm(dir, "inproc-h5", file, thin, &ref_h5) == 0);
+      const int rc = run_swarm(dir, "dds-h5", file, dds_thin, &dds_h5);
+      INFO("domain 15\n" << read_file(dds_h5.stderr_file));
+      REQUIRE(rc == 0);
+      const std::string want = read_file(ref_h5.out_dir / "trajectories.h5");
+      CHECK(want.size() > 0);
+      CHECK(want == read_file(dds_h5.out_dir / "trajectories.h5"));
     }
   }
 }

@@ -106,6 +106,15 @@ TEST_CASE("a write that fails mid-run (file size limit) names the file and the r
   CHECK(r.err.find("trajectories.csv': File too large") != std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(dir_entries(dir / "res").empty());  // neither the results nor the staging directory
+  // The same for trajectories.h5 (24000 rows of 220 bytes, past 1 MiB at its second 4096-row chunk).
+  const Result h = run(dir, {"/bin/sh", "-c",
+                             "trap '' XFSZ; ulimit -f 2048; exec \"$0\" run \"$1\" --out \"$2\" --trajectories-format hdf5",
+                             kSwarm, f.string(), (dir / "res/out").string()});
+  INFO(h.err);
+  CHECK(h.rc == kRunFailed);
+  CHECK(h.err.find("trajectories.h5': File too large") != std::string::npos);
+  CHECK(std::count(h.err.begin(), h.err.end(), '\n') == 1);
+  CHECK(dir_entries(dir / "res").empty());
 }
 
 TEST_CASE("the staging directory of a killed run is removed by the next run in the same parent",

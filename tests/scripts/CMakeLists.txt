@@ -28,3 +28,9 @@ add_test(NAME scripts_stress
          COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_stress.py
                  --swarm $<TARGET_FILE:swarm> --scenarios ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(scripts_stress PROPERTIES LABELS scripts TIMEOUT 600)
+
+# trajectories.h5 read back with h5py equals trajectories.csv of the same run value for value, and
+# --trajectories-every K keeps ticks 0, K, 2K, ... (a few 0.5 s runs). SKIPPED without python3-h5py.
+add_test(NAME scripts_trajectories_hdf5
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_trajectories_hdf5.py --swarm $<TARGET_FILE:swarm>)
+set_tests_properties(scripts_trajectories_hdf5 PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -3,12 +3,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <stdexcept>
 
 #include "swarmsim/scenario/setup.hpp"
+#include "trajectory_hdf5.hpp"
 
 namespace swarmsim::sim {
 
@@ -26,8 +28,20 @@ void put(std::string& out, const Vec3& v) {
 }
 }  // namespace
 
-std::uint64_t trajectory_bytes_estimate(const Scenario& s) {
-  return static_cast<std::uint64_t>(tick_count(s)) * s.drones.size() * kTypicalRowBytes;
+TrajectoryFormat parse_trajectory_format(std::string_view name) {
+  if (name == "csv") return TrajectoryFormat::csv;
+  if (name == "hdf5") return TrajectoryFormat::hdf5;
+  throw std::invalid_argument("trajectory format must be csv or hdf5, got '" + std::string(name) + "'");
+}
+
+const char* trajectory_file_name(TrajectoryFormat f) {
+  return f == TrajectoryFormat::hdf5 ? "trajectories.h5" : "trajectories.csv";
+}
+
+std::uint64_t trajectory_bytes_estimate(const Scenario& s, const TrajectoryOptions& o) {
+  const auto every = static_cast<std::uint64_t>(std::max<std::int64_t>(o.every, 1));
+  const std::uint64_t ticks = (static_cast<std::uint64_t>(tick_count(s)) + every - 1) / every;  // k = 0, every, ...
+  return ticks * s.drones.size() * (o.format == TrajectoryFormat::hdf5 ? kHdf5RowBytes : kTypicalRowBytes);
 }
 
 const char* trajectory_csv_header() {
@@ -64,9 +78,22 @@ constexpr std::size_t kFlushBytes = std::size_t{4} << 20;  // streamed: write in
 }
 }  // namespace
 
-TrajectorySink::TrajectorySink() : buf_(trajectory_csv_header()) {}
+namespace {
+std::int64_t checked_every(std::int64_t every) {
+  if (every < 1) throw std::invalid_argument("trajectories: every must be >= 1, got " + std::to_string(every));
+  return every;
+}
+}  // namespace
 
-TrajectorySink::TrajectorySink(const std::filesystem::path& file) : file_(file), buf_(trajectory_csv_header()) {
+TrajectorySink::TrajectorySink(std::int64_t every) : every_(checked_every(every)), buf_(trajectory_csv_header()) {}
+
+TrajectorySink::TrajectorySink(const std::filesystem::path& file, const TrajectoryOptions& o)
+    : file_(file), every_(checked_every(o.every)) {
+  if (o.format == TrajectoryFormat::hdf5) {
+    h5_ = std::make_unique<Hdf5TrajectoryWriter>(file, o.every);
+    return;
+  }
+  buf_ = trajectory_csv_header();
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0) fail("cannot create", file, errno);
   buf_.reserve(kFlushBytes + (std::size_t{1} << 16));
@@ -77,6 +104,11 @@ TrajectorySink::~TrajectorySink() {
 }
 
 void TrajectorySink::add(const TickFrame& f) {
+  if (f.k % every_ != 0) return;
+  if (h5_) {
+    h5_->add(f);
+    return;
+  }
   append_trajectory_rows(f, buf_);
   if (fd_ >= 0 && buf_.size() >= kFlushBytes) flush();
 }
@@ -93,6 +125,10 @@ void TrajectorySink::flush() {
 }
 
 void TrajectorySink::finish() {
+  if (h5_) {
+    h5_->finish();
+    return;
+  }
   if (fd_ < 0) return;
   flush();
   const int fd = fd_;
