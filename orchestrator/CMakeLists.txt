@@ -10,9 +10,11 @@ add_library(swarmsim_results
   results/src/trajectory_hdf5.cpp
   results/src/results_dir.cpp
   results/src/results.cpp
+  results/src/link_record.cpp
 )
 target_include_directories(swarmsim_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/results/include)
-target_link_libraries(swarmsim_results PUBLIC swarmsim_agent swarmsim_scenario nlohmann_json::nlohmann_json PRIVATE HDF5::HDF5)
+target_link_libraries(swarmsim_results PUBLIC swarmsim_agent swarmsim_scenario nlohmann_json::nlohmann_json
+                                        PRIVATE HDF5::HDF5 swarmsim_agent_step)  # link_record.cpp reads an Inbox
 
 # The inproc backend: the agent and plant steps composed in one process. No DDS.
 add_library(swarmsim_inproc inproc/src/inproc.cpp)
@@ -37,5 +39,32 @@ add_executable(swarm
   cli/stop_signal.cpp
   cli/sweep_command.cpp
   cli/margin_command.cpp
+  cli/view_command.cpp
+  cli/export_command.cpp
+  cli/view/run_data.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.cpp
 )
 target_link_libraries(swarm PRIVATE swarmsim_scenario swarmsim_inproc swarmsim_dds swarmsim_sweep CLI11::CLI11)
+
+# swarm view: the page (cli/view/viewer.html, no library: canvases only) compiled into the binary.
+set(SWARMSIM_VIEWER_HTML ${CMAKE_CURRENT_SOURCE_DIR}/cli/view/viewer.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWARMSIM_VIEWER_HTML})
+file(READ ${SWARMSIM_VIEWER_HTML} SWARMSIM_VIEWER_TEXT)
+configure_file(cli/view/viewer_html.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.cpp @ONLY)
+
+# swarm export --mcap: scripts/mcap/export.js with npm's @mcap/core and @foxglove/schemas, installed once
+# per build directory from scripts/mcap/package-lock.json (scripts/npm-install.sh; without npm or the
+# registry it says so and the build goes on: swarm export then says what is missing).
+set(SWARMSIM_NPM_DIR ${CMAKE_BINARY_DIR}/npm)
+target_compile_definitions(swarm PRIVATE SWARMSIM_MCAP_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/mcap/export.js"
+                                         SWARMSIM_NODE_MODULES="${SWARMSIM_NPM_DIR}/node_modules")
+find_program(SWARMSIM_NPM npm)
+if(SWARMSIM_NPM)
+  add_custom_command(OUTPUT ${SWARMSIM_NPM_DIR}/installed.stamp
+                     COMMAND ${PROJECT_SOURCE_DIR}/scripts/npm-install.sh ${PROJECT_SOURCE_DIR}/scripts/mcap ${SWARMSIM_NPM_DIR}
+                     DEPENDS ${PROJECT_SOURCE_DIR}/scripts/mcap/package.json ${PROJECT_SOURCE_DIR}/scripts/mcap/package-lock.json
+                     COMMENT "npm: @mcap/core and @foxglove/schemas for swarm export --mcap")
+  add_custom_target(swarmsim_npm ALL DEPENDS ${SWARMSIM_NPM_DIR}/installed.stamp)
+else()
+  message(STATUS "orchestrator: npm not found: swarm export --mcap will say so (scripts/install-deps.sh installs it)")
+endif()

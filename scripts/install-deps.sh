@@ -5,15 +5,20 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libspdlog-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools libhdf5-dev
-  python3 python3-matplotlib python3-h5py
+  python3 python3-matplotlib python3-h5py python3-numpy
+  chromium chromium-driver python3-selenium
   iproute2 openssl procps
 )
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js and npm (swarm export --mcap's npm packages): Debian's, unless a node and npm are already there
+# (another nodejs package may bundle npm, and Debian's npm would conflict with it).
+command -v node >/dev/null || missing+=(nodejs)
+command -v npm >/dev/null || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
+  echo "install-deps: all $((${#packages[@]} + 2)) packages present"
   exit 0
 fi
 echo "install-deps: installing ${missing[*]}"

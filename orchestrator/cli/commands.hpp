@@ -18,5 +18,9 @@ void add_run_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 // `swarm margin FILE --vary KEY`: bisection for the smallest value of KEY at which it collides.
 void add_margin_command(CLI::App& app);
+// `swarm view RUN_DIR`: one self-contained HTML page of a run.
+void add_view_command(CLI::App& app);
+// `swarm export RUN_DIR --mcap FILE`: the run as MCAP for Foxglove.
+void add_export_command(CLI::App& app);
 
 }  // namespace swarmsim::cli

@@ -33,6 +33,7 @@ struct RunArgs {
   bool no_trajectories = false;
   std::string trajectories_format = "csv";
   std::int64_t trajectories_every = 1;
+  bool link_record = false;
   bool fail_on_collision = false;
   bool fail_on_unphysical = false;
   bool quiet = false;
@@ -59,6 +60,7 @@ dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
   opt.fast_transport = a.fast_transport;
   opt.discovery_timeout_s = a.discovery_timeout_s;
   opt.secure_dir = a.secure_dir;
+  opt.link_record = a.link_record;
   opt.log = [&a](const std::string& line) {
     if (!a.quiet || a.attach) std::cerr << "swarm run: " << line << "\n";  // --attach: the agent commands
   };
@@ -127,6 +129,7 @@ int run(const RunArgs& a) {
     } else {
       sim::InprocOptions opt;
       opt.trajectories = sink;
+      opt.link_record = a.link_record;
       opt.stop = &g_stop;
       out = sim::run_inproc(s, opt);
     }
@@ -223,6 +226,9 @@ void add_run_command(CLI::App& app) {
                   "Record tick k only when k % K == 0 (default 1: every tick; metrics use every tick)")
       ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
       ->excludes(no_traj);
+  cmd->add_flag("--link-record", a->link_record,
+                "Write link_record.csv: what every receiver read of every link at every tick, run-length coded "
+                "(inproc and dds lockstep)");
   cmd->add_flag("--fail-on-collision", a->fail_on_collision, "Exit 4 if any pair came closer than 2 r");
   cmd->add_flag("--fail-on-unphysical", a->fail_on_unphysical,
                 "Exit 7 if the sanity monitor flagged the run (flip, thrust beyond the body, ground strike, ...)");

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   swarmsim::cli::add_run_command(app);
   swarmsim::cli::add_sweep_command(app);
   swarmsim::cli::add_margin_command(app);
+  swarmsim::cli::add_view_command(app);
+  swarmsim::cli::add_export_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,7 +2,8 @@
 // A lockstep dds run over the in-memory bus: the plant, every agent and the collector as threads of
 // this process. `collector_s` is what the orchestrator runs, `nodes_s` what the plant and the agents
 // run (launcher.cpp hands them the scenario file it writes; tests may pass the same scenario twice).
-// rc: the exit codes of the plant, then of each agent in scenario order. traj: the collector's rows.
+// rc: the exit codes of the plant, then of each agent in scenario order. traj: the collector's rows;
+// link_record: the collector writes RunOutput::link_record.
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -18,7 +19,8 @@
 namespace swarmsim::dds::test {
 
 inline sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario& nodes_s, const std::string& partition,
-                                     int domain, std::vector<int>& rc, sim::TrajectorySink* traj = nullptr) {
+                                     int domain, std::vector<int>& rc, sim::TrajectorySink* traj = nullptr,
+                                     bool link_record = false) {
   bus::BusConfig cfg;
   cfg.vendor = bus::Vendor::memory;
   cfg.domain_id = domain;
@@ -47,6 +49,7 @@ inline sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario
   CollectorOptions co;
   co.node = opt;
   co.trajectories = traj;
+  co.link_record = link_record;
   sim::RunOutput out;
   try {
     out = run_collector(collector_s, *coll_p, co, stop);

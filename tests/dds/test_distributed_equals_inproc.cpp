@@ -1,6 +1,6 @@
 // Property: for random valid scenarios (scenario_generator.hpp), a lockstep run of the dds backend
-// equals run_inproc byte for byte: trajectories.csv, links.json, and metrics.json without its
-// wall-clock fields.
+// equals run_inproc byte for byte: trajectories.csv, links.json, link_record.csv (over the memory bus),
+// and metrics.json without its wall-clock fields.
 //
 // (a) "[dds][property]": SWARMSIM_PROP_CASES cases (default 200) over the memory bus, the plant,
 //     every agent and the collector as threads (as test_nodes_memory.cpp). As in run_dds (launcher.cpp),
@@ -258,12 +258,13 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
 
   const auto t0 = std::chrono::steady_clock::now();
   sim::TrajectorySink ref_traj, got_traj;
-  const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj, .stop = nullptr, .on_frame = {}});
+  const sim::RunOutput ref =
+      sim::run_inproc(s, {.trajectories = &ref_traj, .stop = nullptr, .link_record = true, .on_frame = {}});
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<int> rc;
   sim::RunOutput got;
   try {
-    got = dds::test::run_memory_bus(s, loaded, "prop-" + std::to_string(seed), kMemoryDomain, rc, &got_traj);
+    got = dds::test::run_memory_bus(s, loaded, "prop-" + std::to_string(seed), kMemoryDomain, rc, &got_traj, true);
   } catch (const std::exception& e) {
     fail(std::string("lockstep run over the memory bus failed: ") + e.what());
     return res;
@@ -277,6 +278,8 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
     fail("trajectories.csv differs at " + d);
   if (const std::string d = first_difference(ref.links.dump(2), got.links.dump(2)); !d.empty())
     fail("links.json differs at " + d);
+  if (const std::string d = first_difference(ref.link_record, got.link_record); !d.empty())
+    fail("link_record.csv differs at " + d);
   if (const std::string d = metrics_difference(ref.metrics, got.metrics); !d.empty())
     fail("metrics.json differs at " + d);
   if (!got.metrics.value("events", nlohmann::json::array()).empty())
@@ -363,16 +366,19 @@ TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.p
     const fs::path file = dir / "scenario.yaml";
     write_file(file, scenario_to_yaml(s));
     SwarmRun ref_run;
-    const int ref_rc = run_swarm(dir, "inproc", file, {"--quiet"}, &ref_run);
+    const int ref_rc = run_swarm(dir, "inproc", file, {"--quiet", "--link-record"}, &ref_run);
     INFO("case seed " << seed << "\n" << read_file(ref_run.stderr_file));
     REQUIRE(ref_rc == 0);
     const std::string ref_traj = read_file(ref_run.out_dir / "trajectories.csv");
     const std::string ref_links = read_file(ref_run.out_dir / "links.json");
+    const std::string ref_record = read_file(ref_run.out_dir / "link_record.csv");
     const auto ref_metrics = nlohmann::json::parse(read_file(ref_run.out_dir / "metrics.json"));
     for (int v = 0; v < 3; ++v) {
       const int domain = 90 + 3 * static_cast<int>(c) + v;
       SwarmRun r;
-      const int rc = run_swarm(dir, std::string("dds-") + vendors[v], file, dds_args(vendors[v], domain), &r);
+      std::vector<std::string> args = dds_args(vendors[v], domain);
+      args.push_back("--link-record");
+      const int rc = run_swarm(dir, std::string("dds-") + vendors[v], file, args, &r);
       INFO("case seed " << seed << " vendor " << vendors[v] << " domain " << domain << "\n" << read_file(r.stderr_file));
       REQUIRE(rc == 0);
       const std::string traj = read_file(r.out_dir / "trajectories.csv");
@@ -380,6 +386,8 @@ TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.p
         FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": trajectories.csv differs at " << d);
       if (const std::string d = first_difference(ref_links, read_file(r.out_dir / "links.json")); !d.empty())
         FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": links.json differs at " << d);
+      if (const std::string d = first_difference(ref_record, read_file(r.out_dir / "link_record.csv")); !d.empty())
+        FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": link_record.csv differs at " << d);
       const auto m = nlohmann::json::parse(read_file(r.out_dir / "metrics.json"));
       if (const std::string d = metrics_difference(ref_metrics, m); !d.empty())
         FAIL_CHECK("case seed " << seed << " " << vendors[v] << ": metrics.json differs at " << d);

@@ -7,11 +7,28 @@ if(NOT SWARMSIM_PYTHON3)
   return()
 endif()
 
-# plot.py writes every figure as a PNG for a 0.5 s run of two drones and a virtual one.
+# swarmsim_results.py loads a 6 s run of two drones and a virtual one with a 2 s link outage
+# (--link-record); plot.py draws it as one figure.
 add_test(NAME scripts_plot
          COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py
-                 --swarm $<TARGET_FILE:swarm> --plot ${PROJECT_SOURCE_DIR}/scripts/plot.py)
+                 --swarm $<TARGET_FILE:swarm> --scripts ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(scripts_plot PROPERTIES LABELS scripts SKIP_RETURN_CODE 77)
+
+# swarm view: the pages of the crossing, the 8-drone swap and the link outage in headless Chromium (Debian's
+# chromium, chromium-driver, python3-selenium); screenshots in the build tree (view-*.png, the artefacts).
+# SKIPPED (77) without them, a failure under CI.
+add_test(NAME scripts_view
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_view.py
+                 --swarm $<TARGET_FILE:swarm> --scenarios ${PROJECT_SOURCE_DIR}/scenarios
+                 --artefacts ${CMAKE_CURRENT_BINARY_DIR}/artefacts)
+set_tests_properties(scripts_view PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# swarm export --mcap, read back with @mcap/core (the build's npm step, orchestrator/CMakeLists.txt).
+add_test(NAME scripts_export
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_export.py
+                 --swarm $<TARGET_FILE:swarm> --scenarios ${PROJECT_SOURCE_DIR}/scenarios
+                 --node-modules ${PROJECT_BINARY_DIR}/npm/node_modules)
+set_tests_properties(scripts_export PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # validation.py regenerates docs/VALIDATION.md into the build tree; the test fails if a run fails,
 # a value computed from trajectories.csv disagrees with metrics.json, a verdict or a fact the page

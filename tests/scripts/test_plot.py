@@ -1,30 +1,33 @@
 #!/usr/bin/python3
-"""CTest driver: scripts/plot.py on the results of a 0.5 s run writes one PNG per figure.
+"""CTest driver: scripts/swarmsim_results.py and scripts/plot.py on a 6 s run of two drones and a
+virtual one whose link 1 -> 2 is out for [2 s, 4 s) (`swarm run --link-record`).
 
-    test_plot.py --swarm PATH --plot PATH
+    test_plot.py --swarm PATH --scripts DIR
 
-Checks that the files written are the figure set plot.py's docstring documents (positions-<id>.png
-per flying drone, distances.png, topview.png), and that each PNG decodes (matplotlib's imread) to
-the pixel size of its figure, is not blank, and shows the colours of its lines: drone and reference
-in a positions plot, every pair and the collision band in distances.png, every drone in the top
-view. Exits 77 (CTest SKIP_RETURN_CODE) when this interpreter has no matplotlib (python3-matplotlib).
+The loader: drone ids and kinds as in the scenario, one row per tick, the smallest d_ij equal to
+metrics.json's min_distance (computed by the C++ side), p_e and positions as trajectories.csv has
+them, and the link record's outage of link 1 -> 2 exactly [2, 4) s, its age growing from 5 ms to
+2 s over it (the scenario's no-delay, stale-hold link: derived, not measured); pandas frames when
+pandas is installed. plot.py: one PNG at --out, of the figure's pixel size, not blank, with the
+drones' colours, the fresh and held colours of the link timeline and the collision line drawn;
+without trajectories.csv it exits 2 naming the file. `--link-record --time realtime` is refused (exit 3). Exits 77 (CTest SKIP_RETURN_CODE) when this
+interpreter has no matplotlib or numpy.
 """
 
 import argparse
-import ast
 import importlib.util
 import os
-import re
 import subprocess
 import sys
 import tempfile
 
-SKIP = 77
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 
-# Two flying drones and a virtual one: every figure kind, and the virtual drone in the pair plot.
+SKIP = 77
 SCENARIO = """\
 name: plot-smoke
-duration: 0.5
+duration: 6
 formation: {rho_f: [0, 0, -1.5]}
 drones:
   - id: 1
@@ -36,130 +39,113 @@ drones:
   - id: 3
     kind: virtual
     reference: [0, 1, 0]
+links:
+  default: ideal
+  overrides:
+    - {from: 1, to: 2, mode: best_effort, stale: hold, dropouts: [{at: 2, duration: 2}]}
 """
-FLYING = (1, 2)
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-# (height, width) in pixels: plot.py's figsize [in] x its dpi 120.
-PIXELS = {"positions": (840, 960), "distances": (600, 960), "topview": (840, 840)}
-# matplotlib's default colour cycle as plot.py uses it; a colour counts as drawn with at least
-# MIN_PIXELS pixels within COLOUR_TOL of it (a legend entry alone has fewer).
-CYCLE = {"C0": (0x1f, 0x77, 0xb4), "C1": (0xff, 0x7f, 0x0e), "C2": (0x2c, 0xa0, 0x2c),
-         "C3": (0xd6, 0x27, 0x28)}
-BAND = (1.0, 0.85, 0.85)  # the collision band: red at alpha 0.15 over white
-COLOURS = {  # figure kind -> [(what, colour)]
-    "positions": [("the drone's position", "C0"), ("the reference (dashed)", "C3")],
-    "distances": [("d_1,2", "C0"), ("d_1,3", "C1"), ("d_2,3", "C2"), ("the collision band", BAND)],
-    "topview": [("drone 1's path", "C0"), ("drone 2's path", "C1"), ("virtual drone 3's star", "C2")],
-}
-MIN_PIXELS, COLOUR_TOL = 100, 0.02
-MIN_COLOURS, MIN_INKED = 50, 0.02  # distinct colours; fraction of pixels that are not white
-
-
-def documented_figures(plot_path, flying):
-    """The PNG names plot.py's docstring lists, positions-<id>.png expanded for each flying id."""
-    with open(plot_path, encoding="utf-8") as f:
-        doc = ast.get_docstring(ast.parse(f.read())) or ""
-    names = re.findall(r"^\s+(\S+\.png)\s", doc, re.MULTILINE)
-    out = set()
-    for name in names:
-        out |= {name.replace("<id>", str(i)) for i in flying} if "<id>" in name else {name}
-    return out
-
-
-def check_image(results, path):
-    """The PNG decodes to its figure's pixel size, is not blank and shows its lines' colours."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.image
-    import numpy
-
-    kind = os.path.basename(path).split("-")[0].split(".")[0]
-    if not check(results, kind in PIXELS and kind in COLOURS,
-                 f"{path}: a figure kind test_plot.py has no size and colours for (add it)"):
-        return
-    try:
-        image = matplotlib.image.imread(path)
-    except Exception as e:  # noqa: BLE001 (any decoder error is the finding)
-        check(results, False, f"{path}: does not decode as a PNG: {e}")
-        return
-    check(results, image.shape[:2] == PIXELS[kind],
-          f"{path}: {image.shape[0]} x {image.shape[1]} pixels (height x width), expected "
-          f"{PIXELS[kind][0]} x {PIXELS[kind][1]}")
-    rgb = image[..., :3]
-    colours = len(numpy.unique(rgb.reshape(-1, 3), axis=0))
-    inked = float((rgb.min(axis=2) < 0.99).mean())
-    check(results, colours >= MIN_COLOURS and inked >= MIN_INKED,
-          f"{path}: looks blank: {colours} distinct colours, {inked:.1%} of the pixels not white "
-          f"(expected at least {MIN_COLOURS} and {MIN_INKED:.0%})")
-    for what, colour in COLOURS[kind]:
-        rgb_ref = numpy.array([c / 255 for c in CYCLE[colour]] if colour in CYCLE else colour)
-        n = int((numpy.abs(rgb - rgb_ref).max(axis=2) < COLOUR_TOL).sum())
-        check(results, n >= MIN_PIXELS,
-              f"{path}: {what} ({colour}) is not drawn: {n} pixels of its colour, expected at "
-              f"least {MIN_PIXELS}")
-
-
-def run(cmd):
-    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
-    return proc.returncode, proc.stdout, proc.stderr
-
-
-def check(results, condition, message):
-    """Records one check: results holds (passed, message) of every check made."""
-    results.append((bool(condition), message))
-    return bool(condition)
+PIXELS = (1100, 1500)  # plot.py: figsize (15, 11) at dpi 100, two lanes
+COLOURS = {"drone 1 (C0)": (0x1f, 0x77, 0xb4), "drone 2 (C1)": (0xff, 0x7f, 0x0e),
+           "fresh reads": (0x3a, 0x9d, 0x4a), "held reads": (0xe0, 0xa0, 0x30), "the collision line": (0xff, 0x00, 0x00)}
+MIN_PIXELS, COLOUR_TOL = 40, 0.02
 
 
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--swarm", required=True)
-    parser.add_argument("--plot", required=True)
+    parser.add_argument("--scripts", required=True)
     args = parser.parse_args()
-    if importlib.util.find_spec("matplotlib") is None:
-        print(f"SKIPPED: {sys.executable} has no matplotlib (install python3-matplotlib)")
-        return SKIP
-    results = []
+    for module, package in (("matplotlib", "python3-matplotlib"), ("numpy", "python3-numpy")):
+        if importlib.util.find_spec(module) is None:
+            print(f"SKIPPED: {sys.executable} has no {module} (install {package})")
+            return SKIP
+    import numpy as np
+    sys.path.insert(0, args.scripts)
+    import swarmsim_results as sr
+
+    check = Checks()
     with tempfile.TemporaryDirectory(prefix="swarmsim-plot-test-") as tmp:
         scenario = os.path.join(tmp, "plot-smoke.yaml")
         with open(scenario, "w", encoding="utf-8") as f:
             f.write(SCENARIO)
         results_dir = os.path.join(tmp, "results")
-        rc, _, err = run([args.swarm, "run", scenario, "--out", results_dir, "--quiet"])
-        if rc != 0:
-            print(f"FAILED: swarm run exited {rc}: {err}")
+        proc = subprocess.run([args.swarm, "run", scenario, "--out", results_dir, "--quiet", "--link-record"],
+                              capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            print(f"FAILED: swarm run exited {proc.returncode}: {proc.stderr}")
             return 1
 
-        expected = documented_figures(args.plot, FLYING)
-        check(results, {"distances.png", "topview.png"} | {f"positions-{i}.png" for i in FLYING}
-              <= expected, f"plot.py's docstring documents {sorted(expected)}: the positions, "
-                           f"distances or topview figure is missing from it")
-        out = os.path.join(tmp, "plots")
-        rc, stdout, err = run([sys.executable, args.plot, results_dir, "--out", out])
-        check(results, rc == 0, f"plot.py exited {rc}: {err}")
-        printed = {os.path.basename(line) for line in stdout.splitlines() if line}
-        check(results, printed == expected,
-              f"plot.py printed {sorted(printed)}, its docstring documents {sorted(expected)}")
-        written = set(os.listdir(out)) if os.path.isdir(out) else set()
-        check(results, written == expected,
-              f"plot.py wrote {sorted(written)} into {out}, its docstring documents {sorted(expected)}")
-        for name in sorted(expected & written):
-            path = os.path.join(out, name)
-            with open(path, "rb") as f:
-                head = f.read(len(PNG_MAGIC))
-            if check(results, head == PNG_MAGIC, f"{path} is not a PNG (signature {head!r})"):
-                check_image(results, path)
+        # ---------------------------------------------------------------- the loader
+        run = sr.load(results_dir)
+        check(run.ids == [1, 2, 3] and run.kinds == ["flying", "flying", "virtual"],
+              f"ids {run.ids}, kinds {run.kinds}")
+        check(len(run.t) == 1200 and run.ticks == 1200 and abs(run.tick_s - 0.005) < 1e-15,
+              f"{len(run.t)} rows per drone, {run.ticks} ticks, tick {run.tick_s}: expected 1200, 0.005 s")
+        pairs, d = run.distances()
+        k, p = np.unravel_index(np.argmin(d), d.shape)
+        md = run.metrics["min_distance"]
+        check(abs(d[k, p] - md["value"]) < 1e-12 and list(pairs[p]) == md["pair"] and run.t[k] == md["t"],
+              f"loader min d_{pairs[p]} = {d[k, p]} at {run.t[k]}, metrics.json {md}")
+        with open(os.path.join(results_dir, "trajectories.csv"), encoding="utf-8") as f:
+            header = f.readline().strip().split(",")
+            last = [f.readline() for _ in range(3)]
+        for j, line in enumerate(last):
+            row = dict(zip(header, line.strip().split(",")))
+            check(run.col("p_e_x")[0, j] == float(row["p_e_x"]) and run.position()[0, j, 2] == float(row["z"]),
+                  f"drone {run.ids[j]} tick 0: loader p_e_x / z differ from the CSV")
+        check(run.status[0, 2] == "virtual", f"status of the virtual drone: {run.status[0, 2]}")
+        lr = run.link_record
+        if check(lr is not None, "no link record loaded"):
+            check(sorted(lr.links) == [(1, 2), (2, 1)], f"links {lr.links}")
+            check(lr.outages((1, 2)) == [(2.0, 4.0)], f"outages of 1 -> 2: {lr.outages((1, 2))}, expected [(2.0, 4.0)]")
+            check(lr.outages((2, 1)) == [], f"outages of 2 -> 1: {lr.outages((2, 1))}")
+            code, age, lost, _ = lr.per_tick((1, 2))
+            check((code[:400] == 0).all() and (code[400:800] == sr.READS.index("held")).all() and (code[800:] == 0).all(),
+                  "1 -> 2 per tick: not fresh, held over ticks 400..799, fresh")
+            check(abs(age[400] - 0.005) < 1e-12 and abs(age[799] - 2.0) < 1e-9 and age[800] == 0.0,
+                  f"1 -> 2 age at ticks 400, 799, 800: {age[400]}, {age[799]}, {age[800]}; expected 0.005, 2.0, 0")
+            links = {(l["from"], l["to"]): l for l in run.links}
+            check(int(lost.sum()) == links[(1, 2)]["lost"] == 400, f"lost {lost.sum()}, links.json {links[(1, 2)]['lost']}")
+        if importlib.util.find_spec("pandas") is not None:
+            df = run.frame()
+            check(df.shape[0] == 3 * 1200 and list(df.columns[:2]) == ["t", "id"], f"DataFrame {df.shape}")
+            check(lr is None or lr.frame().shape[0] == len(lr.rows["k"]), "link record DataFrame")
+        else:
+            print("note: pandas not installed, the DataFrame methods are not checked")
 
-        # A results directory without trajectories.csv: exit 2, and the message names the file.
+        # ---------------------------------------------------------------- plot.py
+        plot = os.path.join(args.scripts, "plot.py")
+        out = os.path.join(tmp, "figs", "run.png")
+        proc = subprocess.run([sys.executable, plot, results_dir, "--out", out], capture_output=True, text=True, check=False)
+        check(proc.returncode == 0, f"plot.py exited {proc.returncode}: {proc.stderr}")
+        check(proc.stdout.strip() == out, f"plot.py printed {proc.stdout!r}, expected {out}")
+        check(os.listdir(os.path.dirname(out)) == ["run.png"] if os.path.isdir(os.path.dirname(out)) else False,
+              "plot.py did not write exactly one PNG")
+        if os.path.isfile(out):
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.image
+            image = matplotlib.image.imread(out)
+            check(image.shape[:2] == PIXELS, f"{out}: {image.shape[:2]} pixels, expected {PIXELS}")
+            rgb = image[..., :3]
+            check(float((rgb.min(axis=2) < 0.99).mean()) > 0.05, f"{out}: looks blank")
+            for what, colour in COLOURS.items():
+                ref = np.array([c / 255 for c in colour])
+                n = int((np.abs(rgb - ref).max(axis=2) < COLOUR_TOL).sum())
+                check(n >= MIN_PIXELS, f"{out}: {what} not drawn ({n} pixels of its colour)")
+
+        # --link-record in real time is refused before anything starts (exit 3, naming the option).
+        proc = subprocess.run([args.swarm, "run", scenario, "--backend", "dds", "--time", "realtime", "--link-record",
+                               "--out", os.path.join(tmp, "rt")], capture_output=True, text=True, check=False)
+        check(proc.returncode == 3 and "--link-record" in proc.stderr and not os.path.exists(os.path.join(tmp, "rt")),
+              f"--link-record --time realtime: exit {proc.returncode}, {proc.stderr!r}")
+
         os.remove(os.path.join(results_dir, "trajectories.csv"))
-        rc, _, err = run([sys.executable, args.plot, results_dir, "--out", os.path.join(tmp, "none")])
-        check(results, rc == 2, f"plot.py without trajectories.csv exited {rc}, expected 2")
-        check(results, "trajectories.csv" in err, f"error does not name trajectories.csv: {err!r}")
-
-    failed = [message for passed, message in results if not passed]
-    for message in failed:
-        print(f"FAILED: {message}")
-    print(f"{len(results) - len(failed)} checks passed, {len(failed)} failed")
-    return 1 if failed else 0
+        proc = subprocess.run([sys.executable, plot, results_dir, "--out", os.path.join(tmp, "none.png")],
+                              capture_output=True, text=True, check=False)
+        check(proc.returncode == 2 and "trajectories.csv" in proc.stderr,
+              f"plot.py without trajectories.csv exited {proc.returncode}: {proc.stderr!r}")
+    return check.report()
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@
 #include "collector_realtime.hpp"
 #include "status_json.hpp"
 #include "swarmsim/agent/inbox.hpp"
+#include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/dds/collector.hpp"
 #include "swarmsim/node/convert.hpp"
 #include "swarmsim/node/edge.hpp"
@@ -157,6 +158,8 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   // 2. Gather tick by tick.
   std::vector<std::optional<agent::Inbox>> inboxes(N);  // the agents' link models replayed: links.json
   for (std::size_t i : flying) inboxes[i].emplace(s, i);
+  std::optional<sim::LinkRecorder> link_record;
+  if (o.link_record) link_record.emplace(tick_s(s));
   sim::MetricsAccumulator metrics(s);
   sim::RunOutput out;
   const std::int64_t K = tick_count(s);
@@ -208,6 +211,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     out.links = nlohmann::json::array();
     for (std::size_t i : flying)
       for (auto& l : inboxes[i]->stats_json()) out.links.push_back(l);
+    if (link_record) out.link_record = link_record->csv();
     bus::RunControlMsg done = start;
     done.command = bus::RunCommand::stop;
     ctl_w->write(done);
@@ -256,7 +260,10 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
         if (find(r.commands, frame.drones[j].id))
           for (std::size_t i : flying)
             if (i != j) inboxes[i]->deliver(frame.drones[j].id, frame.drones[j].e, next, t);
-      for (std::size_t i : flying) inboxes[i]->read(t);
+      for (std::size_t i : flying) {
+        inboxes[i]->read(t);
+        if (link_record) link_record->add(next, t, *inboxes[i]);
+      }
       metrics.add(frame);
       if (o.trajectories) o.trajectories->add(frame);
       partial.erase(it);

@@ -208,6 +208,9 @@ void validate_launch(const LaunchOptions& o) {
     throw std::invalid_argument(
         "--secure --vendor mixed: refused: Fast DDS 2.9 and Cyclone DDS 0.10 do not reliably complete the "
         "DDS-Security handshake with each other (docs/SECURITY.md); use --vendor fast or --vendor cyclone");
+  if (o.link_record && o.time_mode == bus::TimeMode::realtime)
+    throw std::invalid_argument("--link-record needs --time lockstep: in real time the agents read their links at "
+                                "wall time and the orchestrator does not replay them (docs/RESULTS.md)");
 }
 
 void validate_dds_scenario(const Scenario& s) {
@@ -272,6 +275,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   co.node.time_mode = o.time_mode;
   co.node.discovery_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(o.discovery_timeout_s * 1e9));
   co.trajectories = o.trajectories;
+  co.link_record = o.link_record;
   co.log = o.log;
   // Before t = 0 any death is fatal; once running, only the plant's: a dead agent's drone falls under
   // the plant's policy while the others fly on (docs/FAULTS.md), and the death is an event.

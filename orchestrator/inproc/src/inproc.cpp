@@ -11,6 +11,7 @@
 #include "swarmsim/plant/dynamics.hpp"
 #include "swarmsim/plant/plant_step.hpp"
 #include "swarmsim/scenario/setup.hpp"
+#include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/sim/metrics.hpp"
 
 namespace swarmsim::sim {
@@ -64,6 +65,8 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   std::vector<double> thrust(n, 0.0);
   std::vector<agent::NeighbourView> views;
   std::vector<agent::NeighbourRates> rates;
+  std::optional<LinkRecorder> link_record;
+  if (opt.link_record) link_record.emplace(tick_s(s));
 
   for (std::int64_t k = 0; k < K; ++k) {
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) throw Interrupted();
@@ -96,6 +99,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
       }
       answers[i] = c.command;
       frame.drones[i].status = c.status;
+      if (link_record && !full) link_record->add(k, t, agents[i]->inbox());
     }
     // 3. The plant integrates [t, t + tick) with the commands (actuator policy in the plant step).
     plant.step(t, answers);
@@ -110,6 +114,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   out.links = nlohmann::json::array();
   for (std::size_t i : flying)
     for (auto& l : agents[i]->link_stats()) out.links.push_back(l);
+  if (link_record) out.link_record = link_record->csv();
   return out;
 }
 

@@ -12,6 +12,7 @@ void write_results(ResultsDir& rd, const Scenario& s, const RunOutput& out, Traj
   rd.write("scenario.yaml", scenario_to_yaml(s));
   rd.write("metrics.json", out.metrics.dump(2) + "\n");
   rd.write("links.json", out.links.dump(2) + "\n");
+  if (!out.link_record.empty()) rd.write("link_record.csv", out.link_record);
   rd.commit();
 }
 

@@ -34,6 +34,7 @@ class AgentStep {
   }
 
   Controller& controller() { return controller_; }
+  const Inbox& inbox() const { return inbox_; }
   // links.json entries of its incoming links.
   nlohmann::json link_stats() const { return inbox_.stats_json(); }
 

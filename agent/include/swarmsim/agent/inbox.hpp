@@ -28,6 +28,10 @@ class Inbox {
   const std::vector<NeighbourView>& read(double t);
   // The readings behind the last read(), same order (age, freshness).
   const std::vector<netem::Reading>& readings() const { return readings_; }
+  // Incoming link j of readings(): its sender, and its link (null for a virtual sender).
+  DroneId sender(std::size_t j) const { return incoming_[j].from; }
+  const netem::Link* link(std::size_t j) const { return incoming_[j].link.get(); }
+  DroneId receiver() const { return receiver_; }
 
   // links.json entries of the incoming links.
   nlohmann::json stats_json() const;

@@ -95,6 +95,9 @@ class Link {
   Reading read(double t_now_s);
 
   LinkStats stats() const;
+  // The running counts of stats() (sent, lost, late, reads, ...) without its latency and age
+  // figures: cheap enough to take every tick (the per-tick link record, docs/RESULTS.md).
+  const LinkStats& counts() const { return counts_; }
   const LinkConfig& config() const { return cfg_; }
 
  private:

@@ -19,6 +19,7 @@ namespace swarmsim::dds {
 struct CollectorOptions {
   node::NodeOptions node;
   sim::TrajectorySink* trajectories = nullptr;  // null: not recorded
+  bool link_record = false;                     // lockstep: RunOutput::link_record (the replayed links)
   std::function<std::string(bool running)> peers_alive;
   std::function<void(const std::string&)> log;  // progress lines (discovery time, ...)
 };

@@ -22,6 +22,7 @@ struct LaunchOptions {
   std::string network = "loopback";      // loopback (this host) | system (every interface, other hosts)
   std::string fast_transport = "udp";    // Fast DDS: udp | udp-shm | tcp (tcp: vendor fast, loopback only)
   sim::TrajectorySink* trajectories = nullptr;  // null: not recorded
+  bool link_record = false;              // lockstep only: link_record.csv (validate_launch refuses it in real time)
   double discovery_timeout_s = 60.0;
   std::string secure_dir;                // "": unsecured; else DDS-Security with these files (docs/SECURITY.md)
   std::string plant_exe, agent_exe;      // default: the build's, or $SWARMSIM_BIN_DIR/swarm-{plant,agent}

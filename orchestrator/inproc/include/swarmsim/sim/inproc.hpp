@@ -15,6 +15,7 @@ namespace swarmsim::sim {
 struct InprocOptions {
   TrajectorySink* trajectories = nullptr;          // null: trajectories not recorded
   const std::atomic<bool>* stop = nullptr;        // set by a signal handler: the run throws Interrupted
+  bool link_record = false;                        // RunOutput::link_record: every link, every tick
   std::function<void(const TickFrame&)> on_frame;  // optional observer (tests, progress)
 };
 

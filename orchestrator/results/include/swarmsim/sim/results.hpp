@@ -10,7 +10,7 @@
 
 namespace swarmsim::sim {
 
-// Writes scenario.yaml (as run), metrics.json and links.json beside the trajectories.csv streamed
+// Writes scenario.yaml (as run), metrics.json, links.json and link_record.csv (if recorded) beside the trajectories.csv streamed
 // into it (if recorded, finished first), and commits `dir`. Throws std::runtime_error naming the
 // file on failure (nothing is left then).
 void write_results(ResultsDir& dir, const Scenario& s, const RunOutput& out, TrajectorySink* trajectories);

@@ -11,6 +11,7 @@ namespace swarmsim::sim {
 struct RunOutput {
   nlohmann::json metrics;
   nlohmann::json links;          // links.json
+  std::string link_record;       // link_record.csv (link_record.hpp); empty: not recorded
 };
 
 // A run that could not go on (dds: the plant died): `partial` holds every tick recorded before, and

@@ -1,0 +1,97 @@
+#include "swarmsim/sim/link_record.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "swarmsim/agent/inbox.hpp"
+
+namespace swarmsim::sim {
+
+namespace {
+void put(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+const char* read_name(netem::ReadSource s) {
+  switch (s) {
+    case netem::ReadSource::sample: return "fresh";
+    case netem::ReadSource::held: return "held";
+    case netem::ReadSource::predicted: return "predicted";
+    case netem::ReadSource::zeroed: return "zeroed";
+    case netem::ReadSource::no_data: return "none";
+  }
+  return "none";
+}
+}  // namespace
+
+const char* link_record_csv_header() { return "from,to,k,ticks,t,read,age_s,seq,lost,late\n"; }
+
+void LinkRecorder::close(Run& r) const {
+  if (r.ticks == 0) return;
+  std::string& o = r.rows;
+  o += std::to_string(r.from) + ',' + std::to_string(r.to) + ',' + std::to_string(r.k) + ',' +
+       std::to_string(r.ticks) + ',';
+  put(o, r.t);
+  o += ',';
+  o += read_name(r.source);
+  o += ',';
+  put(o, r.age_s);
+  o += ',';
+  if (r.seq != netem::kNoSeq) o += std::to_string(r.seq);
+  o += ',' + std::to_string(r.lost) + ',' + std::to_string(r.late) + '\n';
+}
+
+void LinkRecorder::add(std::int64_t k, double t, const agent::Inbox& inbox) {
+  if (k != tick_) {
+    if (k < tick_) throw std::logic_error("LinkRecorder::add: tick " + std::to_string(k) + " after " + std::to_string(tick_));
+    tick_ = k;
+    next_ = 0;
+  }
+  const std::vector<netem::Reading>& readings = inbox.readings();
+  for (std::size_t j = 0; j < readings.size(); ++j) {
+    const netem::Link* link = inbox.link(j);
+    if (!link) continue;  // a virtual sender sends nothing
+    if (next_ == runs_.size()) {
+      Run fresh_run;
+      fresh_run.from = inbox.sender(j);
+      fresh_run.to = inbox.receiver();
+      runs_.push_back(std::move(fresh_run));
+    }
+    Run& r = runs_[next_++];
+    const netem::Reading& x = readings[j];
+    const netem::LinkStats& c = link->counts();
+    // A row goes on while the reading does: fresh, each tick the next sample (so the same age);
+    // otherwise the same sample (its age grows by one tick per tick) and the same kind of read.
+    const bool goes_on = r.ticks > 0 && x.source == r.source && k == r.k + r.ticks &&
+                         x.seq == (x.source == netem::ReadSource::sample ? r.last_seq + 1 : r.last_seq);
+    if (!goes_on) {
+      close(r);
+      r.k = k;
+      r.ticks = 0;
+      r.t = t;
+      r.source = x.source;
+      r.age_s = x.age_s;
+      r.seq = x.seq;
+      r.lost = r.late = 0;
+    }
+    ++r.ticks;
+    r.last_seq = x.seq;
+    r.lost += c.lost - r.lost_total;
+    r.late += c.late - r.late_total;
+    r.lost_total = c.lost;
+    r.late_total = c.late;
+  }
+}
+
+std::string LinkRecorder::csv() const {
+  std::string out = link_record_csv_header();
+  for (Run r : runs_) {
+    close(r);
+    out += r.rows;
+  }
+  return out;
+}
+
+}  // namespace swarmsim::sim

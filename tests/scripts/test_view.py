@@ -1,0 +1,223 @@
+#!/usr/bin/python3
+"""CTest driver: `swarm view` pages opened in real headless Chromium (Debian's chromium,
+chromium-driver, python3-selenium).
+
+    test_view.py --swarm PATH --scenarios DIR --artefacts DIR
+
+For the crossing (scenarios/thesis/crossing-k5-0.5.yaml, 8 s), the 8-drone swap
+(swap8-kavoid.yaml, 6 s) and the link outage (scenarios/faults/crossing-outage.yaml, with
+--link-record), each page: loads from disk without a console error or warning, draws (every canvas
+has ink), the drones it places on the top view lie where trajectories.csv puts them (read with
+scripts/swarmsim_results.py, mapped through the view's scale), and moving the slider with the
+keyboard moves them; the outage page's link timeline has the lane 1 -> 2 and shows the 2 s hole
+(held) at its time. Screenshots go to DIR/view-<name>.png (the test's artefacts).
+Exits 77 (CTest SKIP_RETURN_CODE) with the reason when Chromium, its driver or selenium are missing
+or Chromium cannot start; with CI set (not 0/false) that is a failure instead.
+"""
+
+import argparse
+import base64
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__))))
+from checks import Checks  # noqa: E402
+
+SKIP = 77
+RUNS = (  # name, scenario (relative to --scenarios), duration override, extra swarm run arguments
+    ("crossing", "thesis/crossing-k5-0.5.yaml", 8.0, []),
+    ("swap8", "thesis/swap8-kavoid.yaml", 6.0, []),
+    ("outage", "faults/crossing-outage.yaml", None, ["--link-record"]),
+)
+
+
+def in_ci():
+    v = os.environ.get("CI", "")
+    return v not in ("", "0", "false", "FALSE")
+
+
+def skip(why):
+    if in_ci():
+        print(f"FAILED: under CI the viewer test must run: {why}")
+        return 1
+    print(f"SKIPPED: {why}")
+    return SKIP
+
+
+def with_duration(src, dst, duration):
+    with open(src, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    out = [f"duration: {duration}" if line.startswith("duration:") else line for line in lines]
+    with open(dst, "w", encoding="utf-8") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def start_browser():
+    """(driver, None) or (None, why not)."""
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        return None, f"{sys.executable} has no selenium (install python3-selenium)"
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    driver_path = shutil.which("chromedriver") or "/usr/bin/chromedriver"
+    if not chromium:
+        return None, "no chromium on PATH (install chromium)"
+    if not os.path.exists(driver_path):
+        return None, "no chromedriver (install chromium-driver)"
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = chromium
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              "--window-size=1200,1250", "--allow-file-access-from-files"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    try:
+        return webdriver.Chrome(service=Service(driver_path), options=opts), None
+    except Exception as e:  # noqa: BLE001 (why it could not start is the message)
+        return None, f"Chromium did not start: {str(e).splitlines()[0] if str(e) else type(e).__name__}"
+
+
+INK = """
+const out = {};
+for (const c of document.querySelectorAll('canvas')) {
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let n = 0;
+  for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 0 && (d[i] < 240 || d[i + 1] < 240 || d[i + 2] < 240)) ++n;
+  out[c.id] = n / (c.width * c.height);
+}
+return out;
+"""
+
+
+def check_page(check, driver, name, page, run_dir, artefacts):
+    import swarmsim_results as sr
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+
+    run = sr.load(run_dir)
+    driver.get("file://" + os.path.abspath(page))
+    ready = driver.execute_script("return !!(window.swarmView && window.swarmView.ready)")
+    check(ready, f"{name}: the page did not start (window.swarmView.ready)")
+    logs = [e for e in driver.get_log("browser") if e.get("level") in ("SEVERE", "WARNING")]
+    check(not logs, f"{name}: console errors or warnings: {logs}")
+    if not ready:
+        return
+    ink = driver.execute_script(INK)
+    for canvas in ("view3d", "top", "side", "dist", "pe", "links"):
+        check(ink.get(canvas, 0) > 0.002, f"{name}: canvas {canvas} looks blank ({ink.get(canvas, 0):.4f} inked)")
+    frames = driver.execute_script("return window.swarmView.frames")
+    check(frames == len(run.t), f"{name}: the page has {frames} frames, trajectories.csv {len(run.t)} ticks")
+
+    # The top view at frame 0 places each drone at (y, x) through one scale and offset: fit them from two
+    # drones, check every other one (the view's own scale is not read from the page).
+    def screen():
+        return driver.execute_script("return window.swarmView.screen().top")
+    pos = run.position()
+    first = screen()
+    # keyboard: focus the slider, End goes to the last frame, Home back.
+    slider = driver.find_element(By.ID, "slider")
+    slider.send_keys(Keys.END)
+    last_frame = driver.execute_script("return window.swarmView.frame()")
+    check(last_frame == frames - 1, f"{name}: End on the slider went to frame {last_frame}, not {frames - 1}")
+    last = screen()
+    moved = max(abs(a[0] - b[0]) + abs(a[1] - b[1]) for a, b in zip(first, last))
+    check(moved > 20, f"{name}: moving the slider moved no drone on the top view (at most {moved:.1f} px)")
+    for k, s in ((0, first), (frames - 1, last)):
+        sx = [(pos[k, j, 1], p[0]) for j, p in enumerate(s)]
+        sy = [(pos[k, j, 0], p[1]) for j, p in enumerate(s)]
+        (a0, p0), (a1, p1) = sx[0], max(sx, key=lambda q: abs(q[0] - sx[0][0]))
+        if abs(a1 - a0) > 0.05:
+            scale = (p1 - p0) / (a1 - a0)
+            bad = [j for j, (a, p) in enumerate(sx) if abs(p0 + (a - a0) * scale - p) > 1.5]
+            check(not bad, f"{name}: frame {k}: top view x pixels of drones {bad} not at their y from trajectories.csv")
+            bad = [j for j, (a, p) in enumerate(sy) if abs(sy[0][1] - (a - sy[0][0]) * scale - p) > 1.5]
+            check(not bad, f"{name}: frame {k}: top view y pixels of drones {bad} not at their x from trajectories.csv")
+    slider.send_keys(Keys.HOME)
+    check(driver.execute_script("return window.swarmView.frame()") == 0, f"{name}: Home did not go back to frame 0")
+
+    if run.link_record is not None:
+        lanes = driver.execute_script("return window.swarmView.lanes()")
+        keys = [lane["key"] for lane in lanes]
+        check(keys == [f"{a}\u2192{b}" for a, b in run.link_record.links] or
+              sorted(keys) == sorted(f"{a}\u2192{b}" for a, b in run.link_record.links),
+              f"{name}: link lanes {keys}, link_record.csv has {run.link_record.links}")
+    if name == "outage":
+        outages = run.link_record.outages((1, 2), min_ticks=10)
+        check(len(outages) == 1 and abs(outages[0][0] - 3.0) < 1e-9 and abs(outages[0][1] - 5.0) < 1e-9,
+              f"{name}: link 1 -> 2 outages from link_record.csv {outages}, expected one over [3, 5) s")
+        # The held colour over the hole, fresh colour either side, on the lane of 1 -> 2.
+        colours = driver.execute_script("""
+          const c = document.getElementById('links'), g = c.getContext('2d');
+          const keys = window.swarmView.lanes().map(l => l.key), n = keys.indexOf('1\u21922');
+          const L = 44, R = 8, W = c.width, T0 = 18, laneH = 16;
+          const t0 = window.swarmView.t0, t1 = window.swarmView.t1;
+          const at = (t) => { const x = Math.round(L + (t - t0) / (t1 - t0) * (W - L - R));
+                              return Array.from(g.getImageData(x, T0 + n * laneH + laneH / 2, 1, 1).data.slice(0, 3)); };
+          return { lane: n, before: at(2.0), hole: at(4.0), after: at(6.0) };""")
+        check(colours["lane"] >= 0, f"{name}: no lane 1 -> 2 on the timeline")
+        check(colours["hole"] == [0xe0, 0xa0, 0x30], f"{name}: lane 1 -> 2 at t = 4 s is {colours['hole']}, not held")
+        check(colours["before"] == [0x3a, 0x9d, 0x4a] and colours["after"] == [0x3a, 0x9d, 0x4a],
+              f"{name}: lane 1 -> 2 at t = 2 s / 6 s is {colours['before']} / {colours['after']}, not fresh")
+        driver.execute_script("window.swarmView.setFrame(window.swarmView.frameAt(4.0))")
+    elif run.metrics.get("min_distance"):
+        driver.execute_script(f"window.swarmView.setFrame(window.swarmView.frameAt({run.metrics['min_distance']['t']}))")
+    shot = os.path.join(artefacts, f"view-{name}.png")
+    png = driver.execute_cdp_cmd("Page.captureScreenshot", {"captureBeyondViewport": True,
+                                                             "clip": {"x": 0, "y": 0, "width": 1200, "height": 1250, "scale": 1}})
+    with open(shot, "wb") as f:
+        f.write(base64.b64decode(png["data"]))
+    print(f"screenshot: {shot}")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--swarm", required=True)
+    parser.add_argument("--scenarios", required=True)
+    parser.add_argument("--artefacts", required=True)
+    args = parser.parse_args()
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+    try:
+        import numpy  # noqa: F401
+    except ImportError:
+        return skip(f"{sys.executable} has no numpy (install python3-numpy)")
+    driver, why = start_browser()
+    if driver is None:
+        return skip(why)
+    check = Checks("swarm view: ")
+    os.makedirs(args.artefacts, exist_ok=True)
+    try:
+        with tempfile.TemporaryDirectory(prefix="swarmsim-view-test-") as tmp:
+            for name, rel, duration, extra in RUNS:
+                scenario = os.path.join(args.scenarios, rel)
+                if duration is not None:
+                    scenario_copy = os.path.join(tmp, f"{name}.yaml")
+                    with_duration(scenario, scenario_copy, duration)
+                    scenario = scenario_copy
+                run_dir = os.path.join(tmp, name)
+                proc = subprocess.run([args.swarm, "run", scenario, "--out", run_dir, "--quiet"] + extra,
+                                      capture_output=True, text=True, check=False)
+                if not check(proc.returncode == 0, f"{name}: swarm run exited {proc.returncode}: {proc.stderr}"):
+                    continue
+                page = os.path.join(tmp, f"{name}.html")
+                proc = subprocess.run([args.swarm, "view", run_dir, "--out", page], capture_output=True, text=True, check=False)
+                if not check(proc.returncode == 0 and os.path.isfile(page), f"{name}: swarm view exited {proc.returncode}: {proc.stderr}"):
+                    continue
+                with open(page, encoding="utf-8") as f:
+                    text = f.read()
+                check("http://" not in text and "https://" not in text and "<script src" not in text,
+                      f"{name}: the page refers to something outside itself")
+                check_page(check, driver, name, page, run_dir, args.artefacts)
+            # A directory that is not a results directory: exit 2, naming the file.
+            proc = subprocess.run([args.swarm, "view", tmp], capture_output=True, text=True, check=False)
+            check(proc.returncode == 2 and "metrics.json" in proc.stderr,
+                  f"swarm view of a non-results directory exited {proc.returncode}: {proc.stderr!r}")
+    finally:
+        driver.quit()
+    return check.report()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
