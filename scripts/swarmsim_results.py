@@ -12,7 +12,9 @@
     run.link_record        # None, or the rows of link_record.csv (LinkRecord) with per_tick()
     run.frame()            # pandas: one row per drone per tick (needs pandas)
 
-Only the columns a results directory has are read: a plant model without an attitude
+trajectories.csv, or trajectories.h5 (`--trajectories-format hdf5`, read with h5py) when there is no
+CSV; rows may be every K-th tick (`--trajectories-every K`): run.t says which. Only the columns a
+results directory has are read: a plant model without an attitude
 (docs/RESULTS.md) has no qw..qz, and nothing here asks for them. Needs numpy (Debian's
 python3-numpy); pandas only for the DataFrame methods.
 """
@@ -74,6 +76,29 @@ def _control_rate(path):
             if m:
                 return float(m.group(1))
     raise InputError(f"{path}: no 'control_rate:' line")
+
+
+def _read_h5(path):
+    """trajectories.h5 (docs/RESULTS.md: dataset `trajectories`, one compound field per CSV column) as
+    _read_table gives the CSV. Needs h5py (python3-h5py)."""
+    try:
+        import h5py
+    except ImportError as e:
+        raise InputError(f"{path}: reading it needs h5py (install python3-h5py)") from e
+    try:
+        with h5py.File(path, "r") as f:
+            rows = f["trajectories"][...]
+    except (OSError, KeyError) as e:
+        raise InputError(f"{path}: not a trajectories.h5 file: {e}") from e
+    header = list(rows.dtype.names or ())
+    numeric, text = {}, {}
+    for name in header:
+        column = rows[name]
+        if column.dtype.kind in "SUO":
+            text[name] = [v.decode("ascii").rstrip("\0") if isinstance(v, bytes) else str(v) for v in column]
+        else:
+            numeric[name] = column.astype(float)
+    return header, numeric, text
 
 
 class LinkRecord:
@@ -162,9 +187,14 @@ class Run:
 
     def _load_trajectories(self):
         path = os.path.join(self.dir, "trajectories.csv")
-        if not os.path.isfile(path):
-            raise InputError(f"{path}: no such file (was the run made with --no-trajectories?)")
-        header, num, text = _read_table(path)
+        h5 = os.path.join(self.dir, "trajectories.h5")
+        if os.path.isfile(path):
+            header, num, text = _read_table(path)
+        elif os.path.isfile(h5):
+            path = h5
+            header, num, text = _read_h5(h5)
+        else:
+            raise InputError(f"{path}: no such file, nor trajectories.h5 (was the run made with --no-trajectories?)")
         for c in ("t", "id", "x", "y", "z"):
             if c not in num:
                 raise InputError(f"{path}: column '{c}' missing or not numeric")

@@ -1,7 +1,6 @@
 // `swarm view RUN_DIR [--out FILE.html]`: one self-contained page per run (docs/VIEW.md).
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>

@@ -106,6 +106,30 @@ def main():
                   f"1 -> 2 age at ticks 400, 799, 800: {age[400]}, {age[799]}, {age[800]}; expected 0.005, 2.0, 0")
             links = {(l["from"], l["to"]): l for l in run.links}
             check(int(lost.sum()) == links[(1, 2)]["lost"] == 400, f"lost {lost.sum()}, links.json {links[(1, 2)]['lost']}")
+        # trajectories.h5 as docs/RESULTS.md describes it (one compound field per CSV column, status a
+        # 24-byte string), written here from the CSV with h5py: the loader reads the same arrays from it.
+        if importlib.util.find_spec("h5py") is not None:
+            import h5py
+            h5dir = os.path.join(tmp, "h5")
+            os.makedirs(h5dir)
+            for name in ("metrics.json", "links.json", "scenario.yaml", "link_record.csv"):
+                with open(os.path.join(results_dir, name), "rb") as a, open(os.path.join(h5dir, name), "wb") as b:
+                    b.write(a.read())
+            with open(os.path.join(results_dir, "trajectories.csv"), encoding="utf-8") as f:
+                lines = f.read().splitlines()
+            names = lines[0].split(",")
+            dtype = [(n, "S24" if n == "status" else "<i4" if n == "id" else "<f8") for n in names]
+            rows = np.array([tuple(v.encode() if n == "status" else int(v) if n == "id" else float(v)
+                                   for n, v in zip(names, line.split(","))) for line in lines[1:]], dtype=dtype)
+            with h5py.File(os.path.join(h5dir, "trajectories.h5"), "w") as f:
+                f.create_dataset("trajectories", data=rows)
+            again = sr.load(h5dir)
+            check(again.ids == run.ids and again.kinds == run.kinds and np.array_equal(again.t, run.t)
+                  and all(np.array_equal(again.col(c), run.col(c)) for c in run.columns())
+                  and (again.status == run.status).all(),
+                  "trajectories.h5: the loader's arrays differ from those of trajectories.csv")
+        else:
+            print("note: h5py not installed, reading trajectories.h5 is not checked")
         if importlib.util.find_spec("pandas") is not None:
             df = run.frame()
             check(df.shape[0] == 3 * 1200 and list(df.columns[:2]) == ["t", "id"], f"DataFrame {df.shape}")

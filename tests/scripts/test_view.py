@@ -4,7 +4,7 @@ chromium-driver, python3-selenium).
 
     test_view.py --swarm PATH --scenarios DIR --artefacts DIR
 
-For the crossing (scenarios/thesis/crossing-k5-0.5.yaml, 8 s), the 8-drone swap
+For the crossing without repulsion (scenarios/thesis/crossing-k5-0.yaml, 8 s: it collides), the 8-drone swap
 (swap8-kavoid.yaml, 6 s) and the link outage (scenarios/faults/crossing-outage.yaml, with
 --link-record), each page: loads from disk without a console error or warning, draws (every canvas
 has ink), the drones it places on the top view lie where trajectories.csv puts them (read with
@@ -28,7 +28,7 @@ from checks import Checks  # noqa: E402
 
 SKIP = 77
 RUNS = (  # name, scenario (relative to --scenarios), duration override, extra swarm run arguments
-    ("crossing", "thesis/crossing-k5-0.5.yaml", 8.0, []),
+    ("crossing", "thesis/crossing-k5-0.yaml", 8.0, []),
     ("swap8", "thesis/swap8-kavoid.yaml", 6.0, []),
     ("outage", "faults/crossing-outage.yaml", None, ["--link-record"]),
 )
@@ -98,6 +98,7 @@ def check_page(check, driver, name, page, run_dir, artefacts):
     from selenium.webdriver.common.keys import Keys
 
     run = sr.load(run_dir)
+    driver.get_log("browser")  # drained: what the previous page's pixel reads by this test made Chromium say
     driver.get("file://" + os.path.abspath(page))
     ready = driver.execute_script("return !!(window.swarmView && window.swarmView.ready)")
     check(ready, f"{name}: the page did not start (window.swarmView.ready)")
@@ -162,8 +163,15 @@ def check_page(check, driver, name, page, run_dir, artefacts):
         check(colours["before"] == [0x3a, 0x9d, 0x4a] and colours["after"] == [0x3a, 0x9d, 0x4a],
               f"{name}: lane 1 -> 2 at t = 2 s / 6 s is {colours['before']} / {colours['after']}, not fresh")
         driver.execute_script("window.swarmView.setFrame(window.swarmView.frameAt(4.0))")
-    elif run.metrics.get("min_distance"):
-        driver.execute_script(f"window.swarmView.setFrame(window.swarmView.frameAt({run.metrics['min_distance']['t']}))")
+    else:  # the first collision at its closest, else the middle of the run
+        cols = run.metrics.get("collisions", [])
+        t = cols[0]["t_min"] if cols else run.t[len(run.t) // 2]
+        driver.execute_script(f"window.swarmView.setFrame(window.swarmView.frameAt({t}))")
+    if run.metrics.get("collisions"):  # collisions are marked: red rings in the views (pixels of #d00)
+        red = driver.execute_script("""
+          const c = document.getElementById('top'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+          let n = 0; for (let i = 0; i < d.length; i += 4) if (d[i] === 0xdd && d[i + 1] === 0 && d[i + 2] === 0) ++n; return n;""")
+        check(red > 10, f"{name}: {len(run.metrics['collisions'])} collision(s) but no red mark on the top view ({red} pixels)")
     shot = os.path.join(artefacts, f"view-{name}.png")
     png = driver.execute_cdp_cmd("Page.captureScreenshot", {"captureBeyondViewport": True,
                                                              "clip": {"x": 0, "y": 0, "width": 1200, "height": 1250, "scale": 1}})

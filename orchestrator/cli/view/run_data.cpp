@@ -77,7 +77,8 @@ json read_run_data(const fs::path& dir, std::int64_t stride, bool for_export) {
     throw RunDataError(e.what());
   }
   const fs::path traj = dir / "trajectories.csv";
-  if (!fs::exists(traj)) throw RunDataError(traj.string() + ": no such file (was the run made with --no-trajectories?)");
+  if (!fs::exists(traj)) throw RunDataError(traj.string() + ": no such file (swarm view and swarm export read trajectories.csv: "
+                                         "not a run made with --no-trajectories or an HDF5 trajectories format)");
 
   // trajectories.csv: rows tick by tick, every drone in scenario order; only the columns drawn.
   std::ifstream in(traj);

@@ -159,7 +159,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   std::vector<std::optional<agent::Inbox>> inboxes(N);  // the agents' link models replayed: links.json
   for (std::size_t i : flying) inboxes[i].emplace(s, i);
   std::optional<sim::LinkRecorder> link_record;
-  if (o.link_record) link_record.emplace(tick_s(s));
+  if (o.link_record) link_record.emplace();
   sim::MetricsAccumulator metrics(s);
   sim::RunOutput out;
   const std::int64_t K = tick_count(s);

@@ -66,7 +66,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   std::vector<agent::NeighbourView> views;
   std::vector<agent::NeighbourRates> rates;
   std::optional<LinkRecorder> link_record;
-  if (opt.link_record) link_record.emplace(tick_s(s));
+  if (opt.link_record) link_record.emplace();
 
   for (std::int64_t k = 0; k < K; ++k) {
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) throw Interrupted();

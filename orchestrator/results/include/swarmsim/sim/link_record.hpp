@@ -20,7 +20,6 @@ const char* link_record_csv_header();
 
 class LinkRecorder {
  public:
-  explicit LinkRecorder(double tick_s) : tick_s_(tick_s) {}
   // Tick k (time t) of every incoming link of `inbox` from a flying sender, after its read(t).
   // Call it for the receivers in the same order every tick.
   void add(std::int64_t k, double t, const agent::Inbox& inbox);
@@ -41,7 +40,6 @@ class LinkRecorder {
   };
   void close(Run& r) const;
 
-  double tick_s_;
   std::size_t next_ = 0;     // the next link of this tick, in add() order
   std::int64_t tick_ = -1;
   std::vector<Run> runs_;
