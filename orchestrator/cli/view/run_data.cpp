@@ -1,5 +1,6 @@
 #include "run_data.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -94,7 +95,14 @@ json read_run_data(const fs::path& dir, std::int64_t stride, bool for_export) {
   const bool has_q = for_export && col.count("qw") && col.count("qx") && col.count("qy") && col.count("qz");
   const std::size_t n = s.drones.size();
   const std::int64_t ticks = metrics.value("ticks", std::int64_t{0});
-  if (stride <= 0) stride = std::max<std::int64_t>(1, (ticks + kViewFrames - 1) / kViewFrames);
+  if (stride <= 0) {  // from the rows the file has (with --trajectories-every K, a row per K ticks)
+    std::ifstream count(traj, std::ios::binary);
+    std::int64_t lines = 0;
+    for (char buf[1 << 16]; count.read(buf, sizeof buf) || count.gcount() > 0;)
+      lines += std::count(buf, buf + count.gcount(), '\n');
+    const std::int64_t frames = (lines - 1) / static_cast<std::int64_t>(std::max<std::size_t>(n, 1));
+    stride = std::max<std::int64_t>(1, (frames + kViewFrames - 1) / kViewFrames);
+  }
 
   struct Series {
     std::vector<double> x, y, z, pe, pex, pey, pez, qw, qx, qy, qz;

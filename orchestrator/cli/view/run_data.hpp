@@ -14,7 +14,8 @@ struct RunDataError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// stride 0: every tick up to kViewFrames frames, else the smallest stride that keeps to it.
+// stride: every stride-th row tick of trajectories.csv; 0: every one up to kViewFrames frames, else the
+// smallest stride that keeps to it.
 // for_export: also, at full precision, qw..qz ("q") and p_e ("pe_xyz") per drone where trajectories.csv has them.
 inline constexpr std::int64_t kViewFrames = 6000;
 nlohmann::json read_run_data(const std::filesystem::path& dir, std::int64_t stride, bool for_export);
