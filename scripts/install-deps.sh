@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package swarmsim needs (idempotent: only what is missing).
+# Installs every Debian 12 package swarmsim needs to build and run (idempotent: only what is missing).
+# With --tests, also what only the tests use (headless Chromium and its driver for the viewer's test).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libspdlog-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools libhdf5-dev
   python3 python3-matplotlib python3-h5py python3-numpy
-  chromium chromium-driver python3-selenium
   iproute2 openssl procps
 )
+[ "${1:-}" = --tests ] && packages+=(chromium chromium-driver python3-selenium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

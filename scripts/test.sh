@@ -4,5 +4,6 @@
 # Label faults-long (the full fuzzer and signal loops) is left out: `ctest --test-dir build -L faults-long`.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
+"$top/scripts/install-deps.sh" --tests
 "$top/scripts/build.sh"
 ctest --test-dir "$top/build" --output-on-failure -j"$(nproc)" -LE faults-long "$@"
