@@ -3,6 +3,7 @@
 add_library(swarmsim_scenario
   src/yaml_reader.cpp
   src/links_yaml.cpp
+  src/agents_yaml.cpp
   src/scenario_yaml.cpp
   src/scenario_validate.cpp
   src/setup.cpp

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "swarmsim/agent/compensation.hpp"
 #include "swarmsim/scenario/setup.hpp"
 
 namespace swarmsim::agent {
@@ -16,9 +17,66 @@ const DroneSpec& flying_drone(const Scenario& s, std::size_t me) {
 }  // namespace
 
 AgentStep::AgentStep(const Scenario& s, std::size_t me)
-    : controller_(controller_config(s, flying_drone(s, me))), inbox_(s, me) {
+    : controller_(controller_config(s, flying_drone(s, me))), inbox_(s, me),
+      model_(s.agents.for_drone(s.drones[me].id)) {
   for (std::size_t j : flying_indices(s))
     if (j != me) senders_.push_back(j);
+  if (model_.estimate.enabled) estimator_.emplace(model_.estimate, estimator_seed(s.seed, id()), tick_s(s));
+  for (std::size_t j = 0; j < s.drones.size(); ++j) {
+    if (j == me) continue;
+    const DroneSpec& d = s.drones[j];
+    Sender in;
+    in.mode = is_flying(d) ? model_.compensation : Compensation::none;  // a virtual drone is never late
+    in.gains = d.gains;
+    in.clock_offset_s = s.agents.for_drone(d.id).start.clock_offset_s;
+    in.p_jr_F = d.p_r_F;
+    in.path = d.path;
+    any_path_ = any_path_ || d.path.active();
+    incoming_.push_back(in);
+    heard_.push_back(!is_flying(d));
+  }
+}
+
+ErrorState AgentStep::error_state(const DroneState& x, double t) {
+  // The estimator is enabled with the law; before, the agent knows where it sits (its start state).
+  believed_ = (estimator_ && enabled_since_) ? estimator_->update(x) : x;
+  believed_t_ = t;
+  return controller_.error_state(believed_, t + model_.start.clock_offset_s);
+}
+
+ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) {
+  const std::vector<NeighbourView>& read = inbox_.read(t_links);  // every tick: the links run regardless
+  const std::vector<netem::Reading>& readings = inbox_.readings();
+  if (!enabled_since_ && t >= model_.start.init_s) {
+    bool all = true;
+    for (std::size_t j = 0; j < read.size(); ++j) {
+      if (readings[j].fresh && readings[j].seq >= 0) heard_[j] = true;
+      all = all && heard_[j];
+    }
+    if (!model_.start.gate || all) enabled_since_ = t;  // its estimator runs from the next tick
+  }
+  if (!enabled_since_) return ControlOutput{};  // not started or gated: motors off
+  const DroneState& own = (believed_t_ == t) ? believed_ : x;
+  const double t_own = t + model_.start.clock_offset_s;
+  if (model_.compensation == Compensation::none && !any_path_) return controller_.update(own, read, t_own);
+  views_ = read;
+  const Vec3& w_f = controller_.config().formation.omega_f_F;
+  for (std::size_t j = 0; j < views_.size(); ++j) {
+    const Sender& in = incoming_[j];
+    if (in.path.active()) {  // the neighbour's reference now, by this agent's clock (4.3)
+      const PathPoint P = in.path.at(t_own);
+      views_[j].p_jr_F = in.p_jr_F + P.d[0];
+      views_[j].p_jr_dot_F = P.d[1];
+    }
+    if (in.mode == Compensation::none || !readings[j].has_data) continue;
+    // Age as this agent measures it: its clock now minus the sender's stamp (t_send on its clock).
+    const double age = readings[j].age_s + model_.start.clock_offset_s - in.clock_offset_s;
+    const ErrorState e = compensate(ErrorState{views_[j].id, views_[j].p_je_F, views_[j].v_je_F}, age, in.mode,
+                                    in.gains, w_f);
+    views_[j].p_je_F = e.p_e_F;
+    views_[j].v_je_F = e.v_e_F;
+  }
+  return controller_.update(own, views_, t_own);
 }
 
 }  // namespace swarmsim::agent

@@ -71,20 +71,20 @@ Controller::Controller(const ControllerConfig& cfg) : cfg_(cfg), J_(cfg.body.J()
 }
 
 ErrorState Controller::error_state(const DroneState& x, double t) const {
-  return error_state_of(cfg_.formation, cfg_.id, cfg_.p_r_F, x, t);  // (3.81)
+  return error_state_of(cfg_.formation, cfg_.id, cfg_.p_r_F, cfg_.path, x, t);  // (3.81)
 }
 
 Controller::Desired Controller::desired(const DroneState& x, std::span<const NeighbourView> nbrs,
                                         double t) const {
   Desired d;
   const double m = cfg_.body.mass_kg;
-  d.ref = reference_at(cfg_.formation, cfg_.p_r_F, m, t);
+  d.ref = reference_at(cfg_.formation, cfg_.p_r_F, m, t, cfg_.path);
   const Mat3& R_f = d.ref.R_f;
   const Mat3 Sf = skew(cfg_.formation.omega_f_F);
   const Mat3 R = x.q_WB.normalized().toRotationMatrix();
   const ErrorState e = error_state(x, t);
 
-  OwnErrors own{cfg_.p_r_F, e.p_e_F, e.v_e_F, -Sf * e.p_e_F + e.v_e_F, Vec3::Zero()};  // (3.88a)
+  OwnErrors own{d.ref.p_r_F, e.p_e_F, e.v_e_F, -Sf * e.p_e_F + e.v_e_F, Vec3::Zero(), d.ref.p_r_dot_F};  // (3.88a)
   // u_e does not depend on v_e_dot, so a first pass gives u_e, f, and then v_e_dot exactly.
   PositionLawResult pos = position_law(own, nbrs, cfg_.gains, cfg_.formation.omega_f_F);
   const Mat3 Rr_T_Rf = d.ref.R_r.transpose() * R_f;
@@ -140,7 +140,7 @@ Vec3 Controller::omega_d_dot_full(const DroneState& x, std::span<const Neighbour
 ControlOutput Controller::safe_output(const DroneState& x, double t, Status s) const {
   ControlOutput out;
   out.status = s;
-  const Reference ref = reference_at(cfg_.formation, cfg_.p_r_F, cfg_.body.mass_kg, t);
+  const Reference ref = reference_at(cfg_.formation, cfg_.p_r_F, cfg_.body.mass_kg, t, cfg_.path);
   out.command.f_N = ref.f_r_N;  // hover thrust of the reference, level relative to it
   out.target.R_r = ref.R_r;
   out.target.omega_r = ref.omega_r_B;

@@ -11,7 +11,7 @@ Inbox::Inbox(const Scenario& s, std::size_t receiver_index) : receiver_(s.drones
   for (std::size_t j = 0; j < s.drones.size(); ++j) {
     const DroneSpec& d = s.drones[j];
     if (j == receiver_index) continue;
-    Incoming in{d.id, !is_flying(d), nullptr, false, ErrorState{}};
+    Incoming in{d.id, !is_flying(d), nullptr, false, ErrorState{}, s.agents.for_drone(d.id).start.init_s};
     if (!in.is_virtual) {
       in.link = std::make_unique<netem::Link>(s.links.for_link(d.id, receiver_),
                                               netem::derive_seed(s.seed, d.id, receiver_), tick_s(s));
@@ -34,6 +34,7 @@ Inbox::Incoming& Inbox::incoming(DroneId from) {
 
 void Inbox::deliver(DroneId from, const ErrorState& e, std::int64_t seq, double t_send) {
   Incoming& in = incoming(from);
+  if (t_send < in.init_s) return;  // the sender's process is not up yet: nothing on the link
   if (in.link) in.link->send(netem::Sample{e, seq, t_send});
 }
 

@@ -45,6 +45,13 @@ PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourVi
     const double d_ij_dot = p_ij.dot(p_ij_dot) / d_ij;               // (3.137)
     repulsion += c * p_ij;
     repulsion_dot += c_dot_dd * d_ij_dot * p_ij + c * p_ij_dot;
+    const Vec3 p_ijr_dot = own.p_r_dot_F - nb.p_jr_dot_F;
+    if (!p_ijr_dot.isZero(0.0)) {  // time-varying references: p_ij' and c' through d_ijr
+      const double d_ijr_dot = p_ijr.dot(p_ijr_dot) / d_ijr;
+      const double dc_dd_ijr = 1.0 / (d_ijr * d_ijr * d_ij * d_ij * d_ij);  // c = 1/d^4 - 1/(d_ijr d^3)
+      const double d_ij_dot_r = p_ij.dot(p_ijr_dot) / d_ij;                // the part of d_ij' from p_ijr'
+      repulsion_dot += (c_dot_dd * d_ij_dot_r + dc_dd_ijr * d_ijr_dot) * p_ij + c * p_ijr_dot;
+    }
   }
   r.u_e = -g.kp * own.p_e - g.kv * own.v_e - g.k_avoid * repulsion;               // (3.132)
   r.u_e_dot = -g.kp * own.p_e_dot - g.kv * own.v_e_dot - g.k_avoid * repulsion_dot;

@@ -217,6 +217,7 @@ void check_scenario(const Scenario& s, const ValidationFailure& fail) {
   for (std::size_t i = 0; i < s.drones.size(); ++i) check_drone(s, i, c);
   check_pairs(s, c);
   check_link_ids(s, c);
+  check_agents(s, fail);
 }
 
 }  // namespace detail

@@ -15,6 +15,9 @@ using ValidationFailure =
 // Calls `fail` for the first problem found; returns normally if the scenario is valid.
 void check_scenario(const Scenario& s, const ValidationFailure& fail);
 
+// The `agents:` rules (agents_yaml.cpp): values, override ids, and what they need of the rest.
+void check_agents(const Scenario& s, const ValidationFailure& fail);
+
 // W position of a reference at t = 0: rho_f + R_f0 p_r (3.79).
 Vec3 reference_position_W(const FormationFrame& f, const Vec3& p_r_F);
 

@@ -15,6 +15,7 @@
 
 #include "scenario_validate.hpp"
 #include "swarmsim/netem/presets.hpp"
+#include "swarmsim/scenario/agents_yaml.hpp"
 #include "swarmsim/scenario/links_yaml.hpp"
 #include "swarmsim/scenario/load.hpp"
 
@@ -109,6 +110,10 @@ class Parser {
       s.links = parse_links(section(root, "links"));
       note_overrides(root.self()["links"], s.links);
     }
+    if (root.has("agents")) {
+      s.agents = parse_agents(section(root, "agents"), s.drones);
+      note_tree(root.self()["agents"], "agents");
+    }
     root.finish();
     return s;
   }
@@ -129,6 +134,14 @@ class Parser {
  private:
   void note_node(const YAML::Node& n, const std::string& path) {
     origins_[path] = Origin{path, line_of(n.Mark()), col_of(n.Mark())};
+  }
+  // Every value under a map node, by key path (lists by index as written).
+  void note_tree(const YAML::Node& n, const std::string& path) {
+    note_node(n, path);
+    if (n.IsMap())
+      for (const auto& kv : n) note_tree(kv.second, path + "." + kv.first.Scalar());
+    else if (n.IsSequence())
+      for (std::size_t i = 0; i < n.size(); ++i) note_tree(n[i], path + "[" + std::to_string(i) + "]");
   }
   void note(const YamlMap& m, const std::string& key) {
     if (m.has(key)) note_node(m.self()[key], m.key_path(key));
@@ -218,6 +231,10 @@ class Parser {
     f.rho_f_W = vec3(m, "rho_f", Vec3::Zero());
     f.q_f0 = attitude(m);
     f.omega_f_F = vec3(m, "omega_f", Vec3::Zero());
+    if (m.has("path")) {
+      f.centre = parse_path(section(m, "path"));
+      note_tree(m.self()["path"], "formation.path");
+    }
     m.finish();
     return f;
   }
@@ -272,6 +289,10 @@ class Parser {
     note(m, "kind");
     d.kind = is_virtual ? DroneKind::virtual_drone : DroneKind::flying;
     d.p_r_F = vec3(m, "reference", std::nullopt);
+    if (m.has("path")) {
+      d.path = parse_path(section(m, "path"));
+      note_tree(m.self()["path"], m.key_path("path"));
+    }
     if (is_virtual) {
       if (m.has("start")) m.fail("start", "a virtual drone has no start: it sits at its reference");
       d.initial.rho_W = detail::reference_position_W(formation, d.p_r_F);
@@ -489,11 +510,13 @@ std::string scenario_to_yaml(const Scenario& s) {
   os << "  rho_f: " << vec(s.formation.rho_f_W) << "  # [m] W\n";
   os << "  " << attitude_line(s.formation.q_f0) << "\n";
   os << "  omega_f: " << vec(s.formation.omega_f_F) << "  # [rad/s] F\n";
+  if (s.formation.centre.active()) os << "  path: " << path_yaml(s.formation.centre) << "  # [m] W\n";
   os << "drones:\n";
   for (const DroneSpec& d : s.drones) {
     os << "  - id: " << d.id << "\n";
     os << "    kind: " << (d.kind == DroneKind::virtual_drone ? "virtual" : "flying") << "\n";
     os << "    reference: " << vec(d.p_r_F) << "  # [m] F\n";
+    if (d.path.active()) os << "    path: " << path_yaml(d.path) << "  # [m] F\n";
     if (d.kind == DroneKind::flying) {
       os << "    start:\n";
       os << "      position: " << vec(d.initial.rho_W) << "  # [m] W\n";
@@ -509,6 +532,7 @@ std::string scenario_to_yaml(const Scenario& s) {
        << ", max_thrust_to_weight: " << format_number(d.body.max_thrust_to_weight) << "}  # [kg], [kg m^2], [1]\n";
   }
   write_links(os, s.links);
+  write_agents(os, s.agents);
   return os.str();
 }
 

@@ -13,6 +13,7 @@ Formation formation_of(const Scenario& s) {
   F.rho_f_W = s.formation.rho_f_W;
   F.R_f0 = s.formation.q_f0.normalized().toRotationMatrix();
   F.omega_f_F = s.formation.omega_f_F;
+  F.centre = s.formation.centre;
   return F;
 }
 
@@ -20,6 +21,7 @@ ControllerConfig controller_config(const Scenario& s, const DroneSpec& d) {
   ControllerConfig c;
   c.id = d.id;
   c.p_r_F = d.p_r_F;
+  c.path = d.path;
   c.gains = d.gains;
   c.attitude = d.attitude;
   c.body = d.body;
@@ -31,8 +33,14 @@ ControllerConfig controller_config(const Scenario& s, const DroneSpec& d) {
 
 DroneState virtual_drone_state(const Scenario& s, const DroneSpec& d, double t) {
   const Formation F = formation_of(s);
-  const Mat3 R_f = F.R_f(t);
   DroneState x;
+  if (d.path.active() || F.centre.active()) {  // it follows its time-varying reference
+    const ReferenceKinematics k = reference_kinematics(F, d.p_r_F, d.path, t);
+    x.rho_W = k.rho_W[0];
+    x.v_W = k.rho_W[1];
+    return x;
+  }
+  const Mat3 R_f = F.R_f(t);
   x.rho_W = F.rho_f_W + R_f * d.p_r_F;
   x.v_W = R_f * (skew(F.omega_f_F) * d.p_r_F);
   return x;
@@ -48,7 +56,7 @@ int substeps_per_tick(const Scenario& s) {
 
 ErrorState resting_error_state(const Scenario& s, std::size_t j) {
   const DroneSpec& d = s.drones[j];
-  return error_state_of(formation_of(s), d.id, d.p_r_F, d.initial, 0.0);
+  return error_state_of(formation_of(s), d.id, d.p_r_F, d.path, d.initial, 0.0);
 }
 
 std::size_t drone_index(const Scenario& s, DroneId id) {

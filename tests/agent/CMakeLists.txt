@@ -4,3 +4,9 @@ swarmsim_add_test(test_agent_law
           test_controller.cpp test_feedforward.cpp
   LIBS swarmsim_agent swarmsim_plant
   LABELS unit)
+
+# What an agent believes and when it acts (docs/AGENT_MODEL.md): compensation, estimate, start and gate.
+swarmsim_add_test(test_agent_model
+  SOURCES test_compensation.cpp test_estimator.cpp test_agent_step_model.cpp test_reference_path.cpp
+  LIBS swarmsim_agent_step swarmsim_scenario
+  LABELS unit)

@@ -307,4 +307,64 @@ inline Scenario random_scenario(std::uint64_t case_seed, const GeneratorOptions&
   }
 }
 
+// `s` with an `agents:` model of every part on some drones (docs/AGENT_MODEL.md) and time-varying
+// references (`path:`) on some drones and the formation centre, drawn from its own
+// stream of case_seed (so random_scenario's draws stay what they are): compensation, start (a late
+// init and a gate only for a drone resting on the ground), clock offset, state estimate. Links with
+// stale: predict become hold where a receiver compensates (the combination is refused).
+inline Scenario with_agent_models(Scenario s, std::uint64_t case_seed) {
+  gen::Rand r(gen::splitmix64(case_seed ^ 0xa9e47ULL));
+  const Compensation modes[] = {Compensation::none, Compensation::extrapolate, Compensation::model};
+  auto draw_model = [&](const DroneSpec* d) {
+    AgentModel a;
+    a.compensation = modes[r.below(3)];
+    const bool resting = d && d->initial.rho_W.z() == 0.0 && d->initial.v_W.isZero(0.0) && d->initial.w_B.isZero(0.0);
+    if (resting) {
+      a.start.init_s = r.chance(50) ? 0.0 : r.uniform(0.0, 0.3);
+      a.start.gate = r.chance(60);
+    }
+    a.start.clock_offset_s = r.chance(30) ? 0.0 : r.uniform(-0.1, 0.1);
+    if (r.chance(75)) {
+      EstimateModel& e = a.estimate;
+      e.enabled = true;
+      e.lag_s = r.vec(0.0, 0.1, 30).cwiseAbs();
+      e.bias_p_m = r.vec(-0.02, 0.02, 30);
+      e.bias_v_mps = r.vec(-0.02, 0.02, 30);
+      e.noise_p_m = r.vec(0.0, 0.01, 30).cwiseAbs();
+      e.noise_v_mps = r.vec(0.0, 0.03, 30).cwiseAbs();
+      e.flow_coupling = r.chance(50);
+      e.min_height_m = r.uniform(0.05, 0.3);
+    }
+    return a;
+  };
+  s.agents = AgentsSpec{};
+  s.agents.default_agent = draw_model(nullptr);
+  for (const DroneSpec& d : s.drones)
+    if (d.kind == DroneKind::flying && r.chance(70)) s.agents.overrides[d.id] = draw_model(&d);
+  // Time-varying references: some drones (virtual ones too) and the formation centre get a path.
+  auto draw_path = [&]() {
+    Path p;
+    if (r.chance(50)) {
+      p.kind = Path::Kind::circle;
+      p.circle = {r.vec(-0.3, 0.3, 30), r.uniform(0.0, 0.5), r.uniform(-1.0, 1.0), r.uniform(-3.0, 3.0)};
+    } else {
+      p.kind = Path::Kind::waypoints;
+      double t = r.chance(50) ? 0.0 : r.uniform(0.0, 0.3);
+      for (int i = r.between(1, 3); i > 0; --i, t += r.uniform(0.1, 0.6))
+        p.waypoints.push_back({t, r.vec(-0.5, 0.5, 30)});
+    }
+    return p;
+  };
+  if (r.chance(25)) s.formation.centre = draw_path();
+  for (DroneSpec& d : s.drones)
+    if (r.chance(30)) d.path = draw_path();
+  auto unpredict = [](netem::LinkConfig& c) {
+    if (c.stale == netem::StalePolicy::predict) c.stale = netem::StalePolicy::hold;
+  };
+  unpredict(s.links.default_link);
+  for (auto& [pair, c] : s.links.overrides) unpredict(c);
+  validate_scenario(s);
+  return s;
+}
+
 }  // namespace swarmsim::test

@@ -170,6 +170,35 @@ std::string bits(const Scenario& s) {
   link("links.default", s.links.default_link);
   for (const auto& [pair, c] : s.links.overrides)
     link("links.override[" + std::to_string(pair.first) + "->" + std::to_string(pair.second) + "]", c);
+  auto agent = [&](const std::string& k, const AgentModel& a) {
+    o << k << ".compensation = " << to_string(a.compensation) << "\n";
+    d(k + ".start.init", a.start.init_s);
+    o << k << ".start.gate = " << a.start.gate << "\n";
+    d(k + ".start.clock_offset", a.start.clock_offset_s);
+    o << k << ".estimate.enabled = " << a.estimate.enabled << "\n";
+    v(k + ".estimate.lag", a.estimate.lag_s);
+    v(k + ".estimate.bias_p", a.estimate.bias_p_m);
+    v(k + ".estimate.bias_v", a.estimate.bias_v_mps);
+    v(k + ".estimate.noise_p", a.estimate.noise_p_m);
+    v(k + ".estimate.noise_v", a.estimate.noise_v_mps);
+    o << k << ".estimate.flow_coupling = " << a.estimate.flow_coupling << "\n";
+    d(k + ".estimate.min_height", a.estimate.min_height_m);
+  };
+  auto path = [&](const std::string& k, const Path& p) {
+    o << k << ".kind = " << static_cast<int>(p.kind) << "\n";
+    for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
+      d(k + ".waypoints[" + std::to_string(i) + "].t", p.waypoints[i].t_s);
+      v(k + ".waypoints[" + std::to_string(i) + "].p", p.waypoints[i].p);
+    }
+    v(k + ".circle.centre", p.circle.centre);
+    d(k + ".circle.radius", p.circle.radius_m);
+    d(k + ".circle.rate", p.circle.rate_rad_s);
+    d(k + ".circle.phase", p.circle.phase_rad);
+  };
+  path("formation.path", s.formation.centre);
+  for (std::size_t i = 0; i < s.drones.size(); ++i) path("drones[" + std::to_string(i) + "].path", s.drones[i].path);
+  agent("agents.default", s.agents.default_agent);
+  for (const auto& [id, a] : s.agents.overrides) agent("agents.override[" + std::to_string(id) + "]", a);
   return o.str();
 }
 
@@ -230,14 +259,15 @@ struct CaseResult {
   double inproc_s = 0.0, memory_s = 0.0;
 };
 
-CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt) {
+CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt, bool agent_models = false) {
   CaseResult res;
   auto fail = [&](const std::string& what) {
     res.ok = false;
     FAIL_CHECK("case seed " << seed << ": " << what
                             << "\n  (rerun alone: SWARMSIM_PROP_SEED=" << seed << ")");
   };
-  const Scenario s = test::random_scenario(seed, gopt);
+  const Scenario s = agent_models ? test::with_agent_models(test::random_scenario(seed, gopt), seed)
+                                  : test::random_scenario(seed, gopt);
   // What a scenario file can express: the text the launcher writes for its nodes, loaded back.
   const std::string text = scenario_to_yaml(s);
   Scenario loaded;
@@ -338,6 +368,37 @@ void run_property(std::uint64_t default_cases, const test::GeneratorOptions& gop
 
 TEST_CASE("property: lockstep over the memory bus equals inproc for random scenarios", "[dds][property]") {
   run_property(200, {});
+}
+
+TEST_CASE("property: with every agents: part on (start, gate, clock offset, estimate, compensation) and paths",
+          "[dds][property][agents]") {
+  // Same sequence of scenarios, each with with_agent_models() (scenario_generator.hpp).
+  const std::vector<std::uint64_t> seeds = case_seeds(env_number("SWARMSIM_PROP_AGENT_CASES", 40));
+  std::map<std::string, int> cov;
+  int failed = 0;
+  for (std::uint64_t seed : seeds) {
+    const Scenario s = test::with_agent_models(test::random_scenario(seed), seed);
+    for (const DroneSpec& d : s.drones) {
+      if (d.kind != DroneKind::flying) continue;
+      const AgentModel& a = s.agents.for_drone(d.id);
+      ++cov[std::string("compensation ") + std::string(to_string(a.compensation))];
+      if (a.start.init_s > 0) ++cov["init"];
+      if (a.start.gate) ++cov["gate"];
+      if (a.start.clock_offset_s != 0) ++cov["clock_offset"];
+      if (a.estimate.enabled) ++cov["estimate"];
+      if (a.estimate.flow_coupling) ++cov["flow_coupling"];
+    }
+    for (const DroneSpec& d : s.drones) if (d.path.active()) ++cov[d.path.kind == Path::Kind::circle ? "circle" : "waypoints"];
+    if (s.formation.centre.active()) ++cov["moving centre"];
+    failed += !check_case(seed, {}, true).ok;
+  }
+  if (seeds.size() >= 40)
+    for (const char* k : {"compensation none", "compensation extrapolate", "compensation model", "init", "gate",
+                          "clock_offset", "estimate", "flow_coupling", "circle", "waypoints", "moving centre"}) {
+      INFO("knob " << k);
+      CHECK(cov[k] > 0);
+    }
+  CHECK(failed == 0);
 }
 
 TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.processes][dds][process]") {

@@ -2,12 +2,17 @@
 // One agent's work for one control tick, the same in every harness (inproc, lockstep, real time):
 // publish its error state (3.81), take its neighbours' samples into its seeded links, read them and
 // run the law. Pure: the harness says when (sim or wall time) and what arrived.
+// What the agent believes and when it acts (scenario `agents:`, docs/AGENT_MODEL.md) is applied
+// here, so every harness applies it alike: its start and gate, its clock offset, its state estimate
+// and the compensation of its neighbours' delay; and its neighbours' time-varying references.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "swarmsim/agent/controller.hpp"
+#include "swarmsim/agent/estimator.hpp"
 #include "swarmsim/agent/inbox.hpp"
 #include "swarmsim/scenario/scenario.hpp"
 
@@ -22,16 +27,20 @@ class AgentStep {
   // Flying neighbours, as indices into s.drones (scenario order): the senders it hears.
   const std::vector<std::size_t>& senders() const { return senders_; }
 
-  // (3.81): what this agent sends at time t from its state x.
-  ErrorState error_state(const DroneState& x, double t) const { return controller_.error_state(x, t); }
+  // (3.81): what this agent sends at tick time t from its drone's true state x: computed from its
+  // estimate of x, against its reference on its own clock (t + clock offset). Call once per tick,
+  // before command(): it advances the estimator (once the agent is enabled).
+  ErrorState error_state(const DroneState& x, double t);
   // Neighbour `from`'s sample of its tick `seq`, sent at t_send, into the link from -> this agent.
   void receive(DroneId from, const ErrorState& e, std::int64_t seq, double t_send) { inbox_.deliver(from, e, seq, t_send); }
   // Neighbour `from` stopped answering: read as its last sample from now on (docs/FAULTS.md).
   void mark_lost(DroneId from) { inbox_.mark_lost(from); }
-  // The law at time t with what the links deliver by t_links (sim time; real time: wall time since t0).
-  ControlOutput command(const DroneState& x, double t, double t_links) {
-    return controller_.update(x, inbox_.read(t_links), t);
-  }
+  // The law at tick time t with what the links deliver by t_links (sim time; real time: wall time
+  // since t0). Before its start, and while gated, motors off (f = 0, tau = 0).
+  ControlOutput command(const DroneState& x, double t, double t_links);
+
+  // True once its law runs (started and, with a gate, every neighbour heard): the tick time it opened.
+  std::optional<double> enabled_since() const { return enabled_since_; }
 
   Controller& controller() { return controller_; }
   const Inbox& inbox() const { return inbox_; }
@@ -39,9 +48,25 @@ class AgentStep {
   nlohmann::json link_stats() const { return inbox_.stats_json(); }
 
  private:
+  struct Sender {
+    Compensation mode = Compensation::none;
+    PositionGains gains;       // the sender's (shared scenario): Compensation::model
+    double clock_offset_s = 0.0;  // its stamps are on its clock
+    Vec3 p_jr_F = Vec3::Zero();   // its reference in F (shared layout) ...
+    Path path;                    // ... and its time-varying offset, evaluated on this agent's clock
+  };
   Controller controller_;
   Inbox inbox_;
   std::vector<std::size_t> senders_;
+  AgentModel model_;
+  std::optional<StateEstimator> estimator_;
+  std::vector<Sender> incoming_;          // per inbox view (scenario order without this drone)
+  std::vector<bool> heard_;               // per inbox view: a real sample (seq >= 0) was read
+  std::vector<NeighbourView> views_;      // compensated views
+  bool any_path_ = false;                 // a neighbour's reference is time-varying
+  std::optional<double> enabled_since_;
+  DroneState believed_;                   // the estimate of this tick (error_state)
+  double believed_t_ = -1.0;
 };
 
 }  // namespace swarmsim::agent

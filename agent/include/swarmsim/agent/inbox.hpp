@@ -20,6 +20,7 @@ class Inbox {
   Inbox(const Scenario& s, std::size_t receiver_index);
 
   // Sender `from`'s sample of tick `seq`, sent at t_send (call once per sender tick, in order).
+  // Before the sender's process is initiated (agents.*.start.init) its link carries nothing.
   void deliver(DroneId from, const ErrorState& e, std::int64_t seq, double t_send);
   // Sender `from`'s agent stopped answering (dds: deadline/liveliness): from now on it is read as its
   // last sample read, whatever the link's stale policy says — the drone is still there (docs/FAULTS.md).
@@ -43,6 +44,7 @@ class Inbox {
     std::unique_ptr<netem::Link> link;  // null for a virtual sender
     bool lost = false;
     ErrorState last_read;               // value of the newest fresh reading
+    double init_s = 0.0;                // the sender's start.init: nothing sent before [s]
   };
   Incoming& incoming(DroneId from);
   DroneId receiver_;

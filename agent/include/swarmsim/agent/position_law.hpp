@@ -13,6 +13,7 @@ struct NeighbourView {
   Vec3 p_jr_F = Vec3::Zero();  // reference of j in F [m]
   Vec3 p_je_F = Vec3::Zero();  // (3.81a) as received [m]
   Vec3 v_je_F = Vec3::Zero();  // (3.81b) as received [m/s]
+  Vec3 p_jr_dot_F = Vec3::Zero();  // rate of p_jr (a time-varying reference, core/path.hpp) [m/s]
 };
 
 enum class PositionStatus { ok, neighbour_invalid, reference_coincident, neighbour_coincident };
@@ -32,13 +33,15 @@ struct OwnErrors {
   Vec3 v_e;        // (3.81b)
   Vec3 p_e_dot;    // (3.88a)
   Vec3 v_e_dot;    // (3.88b)
+  Vec3 p_r_dot_F = Vec3::Zero();  // rate of p_ir (a time-varying reference) [m/s]
 };
 
 // Below these, d_ij and d_ijr are treated as zero: the term is undefined there (reported, not applied).
 inline constexpr double kCoincidentDistance = 1e-6;  // [m]
 
 // u_ie = -kp p_ie - kv v_ie - k_avoid sum_j (d_ijr - d_ij)/(d_ijr d_ij^4) p_ij,  p_ij = p_ijr - p_ie + p_je (3.132).
-// The rate uses p_je' = -S(w_f) p_je + v_je (3.88a): only what agent i receives.
+// The rate uses p_je' = -S(w_f) p_je + v_je (3.88a): only what agent i receives; with time-varying
+// references also p_ijr' (both references are known to every agent) and so d_ijr'.
 PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
                                const PositionGains& gains, const Vec3& omega_f_F);
 

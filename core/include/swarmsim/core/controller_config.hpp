@@ -9,6 +9,7 @@ namespace swarmsim {
 struct ControllerConfig {
   DroneId id = 0;
   Vec3 p_r_F = Vec3::Zero();  // own reference in F [m]
+  Path path;                  // its time-varying offset in F (none: constant reference)
   PositionGains gains;
   AttitudeGains attitude;
   BodyParams body;

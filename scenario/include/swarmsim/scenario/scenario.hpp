@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "swarmsim/core/agent_model.hpp"
 #include "swarmsim/core/gains.hpp"
+#include "swarmsim/core/path.hpp"
 #include "swarmsim/core/types.hpp"
 #include "swarmsim/netem/link_config.hpp"
 
@@ -16,6 +18,7 @@ struct DroneSpec {
   DroneId id = 0;
   DroneKind kind = DroneKind::flying;
   Vec3 p_r_F = Vec3::Zero();   // reference position in F (3.79) [m]
+  Path path;                   // plus this offset path in F (time-varying reference; none by default)
   DroneState initial;          // state at t = 0 (W); for a virtual drone: ignored (sits at ref)
   PositionGains gains;
   AttitudeGains attitude;
@@ -27,6 +30,7 @@ struct FormationFrame {
   Vec3 rho_f_W = Vec3::Zero();   // [m]
   Quat q_f0 = Quat::Identity();  // R_f at t = 0
   Vec3 omega_f_F = Vec3::Zero(); // [rad/s]
+  Path centre;                   // rho_f(t) = rho_f + this offset path in W (none by default)
 };
 
 // Optional actuator limits; off by default so the thesis's unsaturated law is what runs.
@@ -61,6 +65,7 @@ struct Scenario {
   FormationFrame formation;
   std::vector<DroneSpec> drones;
   netem::LinksSpec links;
+  AgentsSpec agents;                // what each agent believes and when it acts (off by default)
 };
 
 }  // namespace swarmsim

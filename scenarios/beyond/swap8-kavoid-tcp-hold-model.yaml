@@ -1,0 +1,102 @@
+# Written by scripts/beyond_scenarios.py from scenarios/thesis/swap8-kavoid.yaml (docs/BEYOND.md):
+# links tcp-hold, agents: model.
+# Ours, not from the thesis: eight drones swap to the opposite side of a circle, so that every
+# straight path crosses the centre at about the same time; with repulsion (k_avoid = 0.3)
+# they must get out of each other's way.
+# It exercises the N-agent law (3.132) with all-to-all repulsion beyond the thesis's two drones.
+# Frames: W and F are NED, positions in metres; an altitude h is z = -h, so 1.5 m up is z = -1.5.
+# Geometry, for i = 0..7 (id = i + 1), angle a_i = 2 pi i / 8:
+#   start (W, on the ground): [cos a_i, sin a_i, 0] + s_i 0.001 [-sin a_i, cos a_i, 0],
+#     s_i = +1 for odd i, -1 for even i: a 1 mm tangential offset that breaks the exact symmetry
+#     (the straight start-to-reference lines of drones i and i + 4 then pass the centre 1 mm apart
+#     instead of all eight through one point);
+#   reference (F): [cos(a_i + pi), sin(a_i + pi), 0], the antipodal point, 1.5 m up (rho_f).
+# Values below are printed with 12 decimals.
+name: swap8-kavoid-tcp-hold-model
+duration: 20              # [s] long enough for the swap to settle with kp = 3, kv = 1
+control_rate: 200         # [Hz] thesis control rate
+plant_rate: 1000          # [Hz] RK4 substeps, 5 per control tick
+collision_radius: 0.09    # [m] Parrot Mambo body about 0.18 x 0.18 m (thesis 4.1)
+seed: 1                   # no random element here (ideal links); kept explicit
+feedforward: agent        # derivatives from what the agent has (docs/THESIS_NOTES.md, "The feedforward")
+formation:
+  rho_f: [0, 0, -1.5]     # [m] W: formation centre 1.5 m above the origin, as in §4.3
+  attitude_rpy: [0, 0, 0] # [rad] R_f = I
+  omega_f: [0, 0, 0]      # [rad/s] constant formation
+defaults:
+  # The thesis's position gains kp = 3, kv = 1 (k1 = 3 k2 = k3 = 3 k4 = 3, §4.2.2, §4.3).
+  gains: {kp: 3, kv: 1, k_avoid: 0.3}
+  # (4.14): K_w = 30 J, K_R = 70 J, k_1i = 0.9, k_2i = 1.0, k_3i = 1.1.
+  attitude: {k_w: 30, k_R: 70, k_att: [0.9, 1.0, 1.1]}
+  # Parrot Mambo (thesis 4.1): m = 0.068 kg, J = diag(0.069, 0.0775, 0.150) 1e-3 kg m^2.
+  body: {mass: 0.068, inertia: [0.069e-3, 0.0775e-3, 0.150e-3]}
+drones:
+  - id: 1                       # i = 0, angle 0*45 deg, offset -1 mm
+    kind: flying
+    reference: [-1, 0, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [1, -0.001, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+  - id: 2                       # i = 1, angle 1*45 deg, offset +1 mm
+    kind: flying
+    reference: [-0.707106781187, -0.707106781187, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [0.706399674405, 0.707813887968, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+  - id: 3                       # i = 2, angle 2*45 deg, offset -1 mm
+    kind: flying
+    reference: [0, -1, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [0.001, 1, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+  - id: 4                       # i = 3, angle 3*45 deg, offset +1 mm
+    kind: flying
+    reference: [0.707106781187, -0.707106781187, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [-0.707813887968, 0.706399674405, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+  - id: 5                       # i = 4, angle 4*45 deg, offset -1 mm
+    kind: flying
+    reference: [1, 0, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [-1, 0.001, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+  - id: 6                       # i = 5, angle 5*45 deg, offset +1 mm
+    kind: flying
+    reference: [0.707106781187, 0.707106781187, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [-0.706399674405, -0.707813887968, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+  - id: 7                       # i = 6, angle 6*45 deg, offset -1 mm
+    kind: flying
+    reference: [0, 1, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [-0.001, -1, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+  - id: 8                       # i = 7, angle 7*45 deg, offset +1 mm
+    kind: flying
+    reference: [-0.707106781187, 0.707106781187, 0]  # [m] F: the antipode of the start angle
+    start:
+      position: [0.707813887968, -0.706399674405, 0]  # [m] W, on the ground
+      velocity: [0, 0, 0]
+      attitude_rpy: [0, 0, 0]
+      angular_velocity: [0, 0, 0]
+links:
+  default: {preset: thesis-tcp, stale: hold}  # thesis-tcp, a stalled link read as its last sample
+agents:
+  default:
+    compensation: model
