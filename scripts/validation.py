@@ -26,7 +26,20 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from plot import InputError, read_trajectories  # noqa: E402  (the one reader of trajectories.csv)
+import swarmsim_results  # noqa: E402  (the one reader of a results directory)
+from swarmsim_results import InputError  # noqa: E402
+
+
+def read_trajectories(results_dir):
+    """{id: {"kind": "flying"|"virtual", "t": [...], column: [values per tick]}} from swarmsim_results.Run."""
+    run = swarmsim_results.Run(results_dir)
+    drones = {}
+    for j, drone_id in enumerate(run.ids):
+        d = {"kind": run.kinds[j], "t": run.t.tolist()}
+        for c in run.columns():
+            d[c] = run.col(c)[:, j].tolist()
+        drones[drone_id] = d
+    return drones
 
 REPO = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 SCENARIO_DIR = os.path.join(REPO, "scenarios", "thesis")
@@ -111,7 +124,7 @@ class Run:
             raise InputError(f"{metrics_path}:{e.lineno}:{e.colno}: not valid JSON: {e.msg}") from e
         except KeyError as e:
             raise InputError(f"{metrics_path}: key {e} missing") from e
-        self.drones = read_trajectories(os.path.join(results_dir, "trajectories.csv"))
+        self.drones = read_trajectories(results_dir)
         self.times = next(iter(self.drones.values()))["t"]
         if len(self.times) > 1 and abs(self.times[1] - self.times[0] - 1.0 / SAMPLE_RATE_HZ) > 1e-12:
             raise InputError(f"{results_dir}: ticks are not {SAMPLE_RATE_HZ} Hz; (4.15) assumes them")
