@@ -1,19 +1,13 @@
 #include "swarmsim/sim/link_record.hpp"
 
-#include <charconv>
 #include <stdexcept>
 
+#include "append_number.hpp"
 #include "swarmsim/agent/inbox.hpp"
 
 namespace swarmsim::sim {
 
 namespace {
-void put(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
-
 const char* read_name(netem::ReadSource s) {
   switch (s) {
     case netem::ReadSource::sample: return "fresh";
@@ -33,11 +27,11 @@ void LinkRecorder::close(Run& r) const {
   std::string& o = r.rows;
   o += std::to_string(r.from) + ',' + std::to_string(r.to) + ',' + std::to_string(r.k) + ',' +
        std::to_string(r.ticks) + ',';
-  put(o, r.t);
+  append_number(o, r.t);
   o += ',';
   o += read_name(r.source);
   o += ',';
-  put(o, r.age_s);
+  append_number(o, r.age_s);
   o += ',';
   if (r.seq != netem::kNoSeq) o += std::to_string(r.seq);
   o += ',' + std::to_string(r.lost) + ',' + std::to_string(r.late) + '\n';

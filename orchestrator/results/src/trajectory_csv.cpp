@@ -5,20 +5,18 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <stdexcept>
 
 #include "swarmsim/scenario/setup.hpp"
+#include "append_number.hpp"
 #include "trajectory_hdf5.hpp"
 
 namespace swarmsim::sim {
 
 namespace {
 void put(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  append_number(out, v);
   out.push_back(',');
 }
 void put(std::string& out, const Vec3& v) {
