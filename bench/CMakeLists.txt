@@ -4,6 +4,11 @@ add_executable(swarmsim_bench bench_inproc.cpp)
 target_link_libraries(swarmsim_bench PRIVATE swarmsim_inproc swarmsim_agent swarmsim_plant swarmsim_scenario benchmark::benchmark)
 target_compile_definitions(swarmsim_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The inproc tick against its floor, N = 2 ... 1024 (docs/SCALE.md). Run: build/bench/swarmsim_bench_scale
+add_executable(swarmsim_bench_scale bench_scale.cpp)
+target_link_libraries(swarmsim_bench_scale PRIVATE swarmsim_inproc swarmsim_agent swarmsim_plant swarmsim_scenario)
+target_compile_definitions(swarmsim_bench_scale PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Sweep throughput (forked runs per second). Run: build/bench/swarmsim_bench_sweep
 add_executable(swarmsim_bench_sweep bench_sweep.cpp)
 target_link_libraries(swarmsim_bench_sweep PRIVATE swarmsim_sweep swarmsim_inproc benchmark::benchmark)

@@ -8,36 +8,14 @@
 
 #include "swarmsim/agent/controller.hpp"
 #include "swarmsim/plant/dynamics.hpp"
-#include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/inproc.hpp"
+#include "circle.hpp"
 
 using namespace swarmsim;
+using swarmsim::bench::circle_swap;
+using swarmsim::bench::thesis;
 
 namespace {
-
-Scenario thesis(const char* name) {
-  return load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/" + name + ".yaml");
-}
-
-// N drones on a circle of radius 0.25 N / pi (about 0.5 m apart), antipodal swap, k_avoid 0.3.
-Scenario circle_swap(int n, double duration) {
-  Scenario s = thesis("swap8-kavoid");
-  s.name = "circle" + std::to_string(n);
-  s.duration_s = duration;
-  const DroneSpec proto = s.drones.front();
-  s.drones.clear();
-  const double r = 0.25 * n / 3.14159265358979323846 + 0.5;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * 3.14159265358979323846 * i / n;
-    DroneSpec d = proto;
-    d.id = i + 1;
-    d.initial = DroneState{};
-    d.initial.rho_W = Vec3(r * std::cos(a), r * std::sin(a), 0.0);
-    d.p_r_F = Vec3(-r * std::cos(a), -r * std::sin(a), 0.0);
-    s.drones.push_back(d);
-  }
-  return s;
-}
 
 void BM_ControllerStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));

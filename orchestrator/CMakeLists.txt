@@ -11,6 +11,7 @@ add_library(swarmsim_results
   results/src/results_dir.cpp
   results/src/results.cpp
   results/src/link_record.cpp
+  results/src/links_json.cpp
 )
 target_include_directories(swarmsim_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/results/include)
 target_link_libraries(swarmsim_results PUBLIC swarmsim_agent swarmsim_scenario nlohmann_json::nlohmann_json

@@ -16,8 +16,8 @@ const DroneSpec& flying_drone(const Scenario& s, std::size_t me) {
 }
 }  // namespace
 
-AgentStep::AgentStep(const Scenario& s, std::size_t me)
-    : controller_(controller_config(s, flying_drone(s, me))), inbox_(s, me),
+AgentStep::AgentStep(const Scenario& s, std::size_t me, SharedLinks* shared)
+    : controller_(controller_config(s, flying_drone(s, me))), inbox_(s, me, shared),
       model_(s.agents.for_drone(s.drones[me].id)) {
   for (std::size_t j : flying_indices(s))
     if (j != me) senders_.push_back(j);
@@ -46,11 +46,11 @@ ErrorState AgentStep::error_state(const DroneState& x, double t) {
 
 ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) {
   const std::vector<NeighbourView>& read = inbox_.read(t_links);  // every tick: the links run regardless
-  const std::vector<netem::Reading>& readings = inbox_.readings();
   if (!enabled_since_ && t >= model_.start.init_s) {
     bool all = true;
     for (std::size_t j = 0; j < read.size(); ++j) {
-      if (readings[j].fresh && readings[j].seq >= 0) heard_[j] = true;
+      const netem::Reading& r = inbox_.reading(j);
+      if (r.fresh && r.seq >= 0) heard_[j] = true;
       all = all && heard_[j];
     }
     if (!model_.start.gate || all) enabled_since_ = t;  // its estimator runs from the next tick
@@ -68,9 +68,10 @@ ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) 
       views_[j].p_jr_F = in.p_jr_F + P.d[0];
       views_[j].p_jr_dot_F = P.d[1];
     }
-    if (in.mode == Compensation::none || !readings[j].has_data) continue;
+    const netem::Reading& r = inbox_.reading(j);
+    if (in.mode == Compensation::none || !r.has_data) continue;
     // Age as this agent measures it: its clock now minus the sender's stamp (t_send on its clock).
-    const double age = readings[j].age_s + model_.start.clock_offset_s - in.clock_offset_s;
+    const double age = r.age_s + model_.start.clock_offset_s - in.clock_offset_s;
     const ErrorState e = compensate(ErrorState{views_[j].id, views_[j].p_je_F, views_[j].v_je_F}, age, in.mode,
                                     in.gains, w_f);
     views_[j].p_je_F = e.p_e_F;

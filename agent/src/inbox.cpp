@@ -7,22 +7,53 @@
 
 namespace swarmsim::agent {
 
-Inbox::Inbox(const Scenario& s, std::size_t receiver_index) : receiver_(s.drones.at(receiver_index).id) {
+SharedLinks::SharedLinks(const Scenario& s) : s_(s), by_sender_(s.drones.size()) {
+  for (const DroneSpec& d : s.drones) init_s_.push_back(s.agents.for_drone(d.id).start.init_s);
+}
+
+const SharedLinks::Entry& SharedLinks::link(std::size_t j, const netem::LinkConfig& cfg) {
+  for (const auto& e : by_sender_.at(j))
+    if (e->cfg == &cfg) return *e;
+  // Any seed: the link draws none (the one of the first receiver's pair, for the record).
+  const DroneId from = s_.drones[j].id;
+  auto e = std::make_unique<Entry>(Entry{&cfg, netem::Link(cfg, netem::derive_seed(s_.seed, from, from), tick_s(s_)), {}});
+  e->link.preroll(resting_error_state(s_, j));  // the links ran before t = 0
+  by_sender_[j].push_back(std::move(e));
+  return *by_sender_[j].back();
+}
+
+void SharedLinks::send(std::size_t j, const ErrorState& e, std::int64_t seq, double t_send) {
+  if (t_send < init_s_[j]) return;  // the sender's process is not up yet: nothing on the link
+  for (const auto& l : by_sender_[j]) l->link.send(netem::Sample{e, seq, t_send});
+}
+
+void SharedLinks::read(double t) {
+  for (const auto& links : by_sender_)
+    for (const auto& l : links) l->reading = l->link.read(t);
+}
+
+Inbox::Inbox(const Scenario& s, std::size_t receiver_index, SharedLinks* shared)
+    : receiver_(s.drones.at(receiver_index).id), receiver_index_(receiver_index) {
+  incoming_.reserve(s.drones.size() - 1);
+  views_.reserve(s.drones.size() - 1);
   for (std::size_t j = 0; j < s.drones.size(); ++j) {
     const DroneSpec& d = s.drones[j];
     if (j == receiver_index) continue;
-    Incoming in{d.id, !is_flying(d), nullptr, false, ErrorState{}, s.agents.for_drone(d.id).start.init_s};
+    Incoming& in = incoming_.emplace_back(Incoming{d.id, !is_flying(d), false, s.agents.for_drone(d.id).start.init_s, nullptr, nullptr});
     if (!in.is_virtual) {
-      in.link = std::make_unique<netem::Link>(s.links.for_link(d.id, receiver_),
-                                              netem::derive_seed(s.seed, d.id, receiver_), tick_s(s));
-      in.link->preroll(resting_error_state(s, j));  // the links ran before t = 0
+      const netem::LinkConfig& cfg = s.links.for_link(d.id, receiver_);
+      if (shared && netem::deterministic(cfg)) {
+        in.shared = &shared->link(j, cfg);
+      } else {
+        in.own = std::make_unique<Incoming::Own>(
+            Incoming::Own{netem::Link(cfg, netem::derive_seed(s.seed, d.id, receiver_), tick_s(s)), {}});
+        in.own->link.preroll(resting_error_state(s, j));  // the links ran before t = 0
+      }
     }
-    incoming_.push_back(std::move(in));
     NeighbourView v;
     v.id = d.id;
     v.p_jr_F = d.p_r_F;
     views_.push_back(v);
-    readings_.push_back(netem::Reading{});
   }
 }
 
@@ -35,20 +66,41 @@ Inbox::Incoming& Inbox::incoming(DroneId from) {
 void Inbox::deliver(DroneId from, const ErrorState& e, std::int64_t seq, double t_send) {
   Incoming& in = incoming(from);
   if (t_send < in.init_s) return;  // the sender's process is not up yet: nothing on the link
-  if (in.link) in.link->send(netem::Sample{e, seq, t_send});
+  if (in.own) in.own->link.send(netem::Sample{e, seq, t_send});
+}
+
+void Inbox::deliver_from(std::size_t j, const ErrorState& e, std::int64_t seq, double t_send) {
+  Incoming& in = incoming_[slot(j)];
+  if (t_send < in.init_s) return;  // the sender's process is not up yet: nothing on the link
+  if (in.own) in.own->link.send(netem::Sample{e, seq, t_send});
 }
 
 void Inbox::mark_lost(DroneId from) { incoming(from).lost = true; }
 
+const netem::Reading& Inbox::reading(std::size_t j) const {
+  static const netem::Reading none;
+  const Incoming& in = incoming_[j];
+  return in.own ? in.own->reading : in.shared ? in.shared->reading : none;
+}
+
 const std::vector<NeighbourView>& Inbox::read(double t) {
+  ErrorState held;
   for (std::size_t j = 0; j < incoming_.size(); ++j) {
     Incoming& in = incoming_[j];
-    if (!in.link) continue;  // virtual: p_je = v_je = 0 forever
-    readings_[j] = in.link->read(t);
-    if (readings_[j].fresh) in.last_read = readings_[j].value;
-    const ErrorState& e = in.lost ? in.last_read : readings_[j].value;
-    views_[j].p_je_F = e.p_e_F;
-    views_[j].v_je_F = e.v_e_F;
+    if (in.is_virtual) continue;  // p_je = v_je = 0 forever
+    const ErrorState* e = nullptr;
+    if (in.own) {
+      in.own->reading = in.own->link.read(t);
+      e = &in.own->reading.value;
+    } else {
+      e = &in.shared->reading.value;
+    }
+    if (in.lost) {
+      held = in.link().last_read();
+      e = &held;
+    }
+    views_[j].p_je_F = e->p_e_F;
+    views_[j].v_je_F = e->v_e_F;
   }
   return views_;
 }
@@ -56,13 +108,14 @@ const std::vector<NeighbourView>& Inbox::read(double t) {
 nlohmann::json Inbox::stats_json() const {
   nlohmann::json out = nlohmann::json::array();
   for (const Incoming& in : incoming_) {
-    if (!in.link) continue;
-    const netem::LinkStats st = in.link->stats();
+    if (in.is_virtual) continue;
+    const netem::Link& link = in.link();
+    const netem::LinkStats st = link.stats();
     out.push_back({{"from", in.from},
                    {"to", receiver_},
-                   {"preset", in.link->config().preset},
-                   {"mode", std::string(netem::to_string(in.link->config().mode))},
-                   {"stale", std::string(netem::to_string(in.link->config().stale))},
+                   {"preset", link.config().preset},
+                   {"mode", std::string(netem::to_string(link.config().mode))},
+                   {"stale", std::string(netem::to_string(link.config().stale))},
                    {"sent", st.sent},
                    {"delivered", st.delivered},
                    {"lost", st.lost},

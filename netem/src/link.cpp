@@ -26,7 +26,16 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 }
 
 bool finite(const ErrorState& e) { return e.p_e_F.allFinite() && e.v_e_F.allFinite(); }
+
+bool may_lose(const LinkConfig& c) {
+  return c.loss > 0.0 || (c.startup.loss > 0.0 && c.startup.duration_s > 0.0) || c.burst.loss_in_good > 0.0 ||
+         (c.burst.p_good_to_bad > 0.0 && c.burst.loss_in_bad > 0.0);
+}
 }  // namespace
+
+bool deterministic(const LinkConfig& cfg) {
+  return cfg.jitter.dist == JitterDist::none && !may_lose(cfg) && !(cfg.random_dropouts.rate_hz > 0.0);
+}
 
 Link::Link(const LinkConfig& cfg, std::uint64_t seed, double tick_s)
     : cfg_(validated(cfg, tick_s)),
@@ -36,10 +45,17 @@ Link::Link(const LinkConfig& cfg, std::uint64_t seed, double tick_s)
       rto_ns_(to_nanos(cfg.rto_s)),
       startup_end_ns_(to_nanos(cfg.startup.duration_s)),
       backlog_samples_(cfg.mode == Mode::reliable_fifo ? std::llround(cfg.backlog_s / tick_s) : 0),
-      delay_rng_(stream_seed(seed, kDelay)),
-      loss_rng_(stream_seed(seed, kLoss)),
-      burst_(cfg.burst, stream_seed(seed, kBurst)),
-      outages_(cfg.dropouts, cfg.random_dropouts, stream_seed(seed, kDropouts)) {}
+      may_lose_(may_lose(cfg)) {
+  const bool jitter = cfg.jitter.dist != JitterDist::none;
+  const bool burst = may_lose_ && cfg.burst.p_good_to_bad > 0.0;  // else the chain stays `good` for ever
+  const bool outages = !cfg.dropouts.empty() || cfg.random_dropouts.rate_hz > 0.0;
+  if (!(jitter || may_lose_ || burst || outages)) return;
+  random_ = std::make_unique<Random>();
+  if (jitter) random_->delay.emplace(stream_seed(seed, kDelay));
+  if (may_lose_) random_->loss.emplace(stream_seed(seed, kLoss));
+  if (burst) random_->burst.emplace(cfg.burst, stream_seed(seed, kBurst));
+  if (outages) random_->outages.emplace(cfg.dropouts, cfg.random_dropouts, stream_seed(seed, kDropouts));
+}
 
 bool Link::preroll(const ErrorState& resting) {
   if (prerolled_ || last_seq_sent_ != kNoSeq || !finite(resting)) {
@@ -63,7 +79,12 @@ std::int64_t Link::tick_of(Nanos t) const { return floor_div(t + tick_ns_ / 2, t
 double Link::loss_probability(Nanos t) {
   // Independent causes: i.i.d., burst state, start-up window.
   const double p_startup = (t >= 0 && t < startup_end_ns_) ? cfg_.startup.loss : 0.0;
-  return 1.0 - (1.0 - cfg_.loss) * (1.0 - burst_.loss_probability(tick_of(t))) * (1.0 - p_startup);
+  const double p_burst = random_->burst ? random_->burst->loss_probability(tick_of(t)) : cfg_.burst.loss_in_good;
+  return 1.0 - (1.0 - cfg_.loss) * (1.0 - p_burst) * (1.0 - p_startup);
+}
+
+std::optional<Nanos> Link::outage_end(Nanos t) {
+  return random_ && random_->outages ? random_->outages->outage_end(t) : std::nullopt;
 }
 
 SendResult Link::send(const Sample& s) {
@@ -82,18 +103,18 @@ SendResult Link::send(const Sample& s) {
   last_send_ns_ = t_send;
   ++counts_.sent;
   r.accepted = true;
-  burst_.forget_before(tick_of(t_send));
-  outages_.forget_before(t_send);
+  if (random_ && random_->burst) random_->burst->forget_before(tick_of(t_send));
+  if (random_ && random_->outages) random_->outages->forget_before(t_send);
 
   // Drawn for every sample, lost or not, so the delay stream does not depend on the losses.
-  const double delay_s = draw_delay(cfg_.delay_s, cfg_.jitter, delay_rng_) +
+  const double delay_s = (random_ && random_->delay ? draw_delay(cfg_.delay_s, cfg_.jitter, *random_->delay) : cfg_.delay_s) +
                          cfg_.drift * std::max(s.t_send_s, 0.0);
   const Nanos delay = std::max<Nanos>(0, to_nanos(delay_s));
 
   Nanos t_deliver = 0;
   if (cfg_.mode == Mode::best_effort) {
-    const double u = loss_rng_.uniform();  // drawn even in an outage (fixed stream use)
-    if (outages_.outage_end(t_send) || u < loss_probability(t_send)) {
+    const double u = may_lose_ ? random_->loss->uniform() : 1.0;  // drawn even in an outage (fixed stream use)
+    if (outage_end(t_send) || (may_lose_ && u < loss_probability(t_send))) {
       r.lost = true;
       ++counts_.lost;
       return r;
@@ -104,9 +125,9 @@ SendResult Link::send(const Sample& s) {
     // Transmit when the link is up; every lost transmission is repeated one RTO later.
     Nanos t_tx = t_send;
     for (;;) {
-      if (auto back = outages_.outage_end(t_tx)) t_tx = *back;
+      if (auto back = outage_end(t_tx)) t_tx = *back;
       ++r.transmissions;
-      if (!(loss_rng_.uniform() < loss_probability(t_tx))) break;
+      if (!may_lose_ || !(random_->loss->uniform() < loss_probability(t_tx))) break;
       ++counts_.retransmissions;
       t_tx += rto_ns_;
     }
@@ -136,13 +157,14 @@ Reading Link::read(double t_now_s) {
 
   // Everything delivered by now; the newest one is the candidate.
   std::optional<InFlight> newest;
-  popped_.clear();
+  std::int64_t newer = 0;  // real samples delivered now that are newer than the last one read
   while (!in_flight_.empty() && in_flight_.top().t_deliver <= now) {
     const InFlight& f = in_flight_.top();
     if (f.seq >= 0) {
       ++counts_.delivered;
       latency_ns_.add(f.t_deliver - f.t_send);
-      popped_.push_back(f.seq);
+      if (f.seq <= last_seq) ++counts_.late;
+      else ++newer;
     }
     if (!newest || f.seq > newest->seq) newest = f;
     in_flight_.pop();
@@ -153,10 +175,8 @@ Reading Link::read(double t_now_s) {
     if (!newest || m > newest->seq) newest = InFlight{m * tick_ns_ + delay_ns_, m, m * tick_ns_, resting_};
   }
   const bool fresh = newest && newest->seq > last_seq;
-  for (const std::int64_t seq : popped_) {
-    if (seq <= last_seq) ++counts_.late;
-    else if (seq != newest->seq) ++counts_.superseded;
-  }
+  // Of those, all but the newest (a real sample outranks every virtual resting one, seq < 0).
+  if (newer > 1) counts_.superseded += newer - 1;
   if (fresh) held_ = Held{newest->value, newest->seq, newest->t_send};
 
   Reading out = make_reading(now, fresh);

@@ -47,6 +47,8 @@ struct RunArgs {
   double discovery_timeout_s = 60.0;
   std::string secure_dir;
   std::string dds_flag_given;  // the first dds-only flag on the command line ("" if none)
+  int threads = 1;
+  bool threads_given = false;
 };
 
 dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
@@ -70,6 +72,10 @@ dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
 int run(const RunArgs& a) {
   if (a.backend != "dds" && !a.dds_flag_given.empty()) {
     std::cerr << "swarm run: " << a.dds_flag_given << ": needs --backend dds (inproc has no DDS)\n";
+    return kExitUsage;
+  }
+  if (a.backend == "dds" && a.threads_given) {
+    std::cerr << "swarm run: --threads: inproc only (the dds backend runs a process per agent)\n";
     return kExitUsage;
   }
   if (a.backend == "dds") {
@@ -131,6 +137,7 @@ int run(const RunArgs& a) {
       opt.trajectories = sink;
       opt.link_record = a.link_record;
       opt.stop = &g_stop;
+      opt.threads = a.threads;
       out = sim::run_inproc(s, opt);
     }
     out.metrics["results_dir"] = dir.string();
@@ -233,7 +240,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--fail-on-unphysical", a->fail_on_unphysical,
                 "Exit 7 if the sanity monitor flagged the run (flip, thrust beyond the body, ground strike, ...)");
   cmd->add_flag("--quiet", a->quiet, "No summary on stdout");
+  cmd->add_option("--threads", a->threads,
+                  "inproc: threads over the drones within a tick (default 1; the results are the same for any count)")
+      ->check(CLI::Range(1, 256));
   cmd->callback([a, cmd]() {
+    a->threads_given = cmd->get_option("--threads")->count() > 0;
     for (const char* flag : {"--vendor", "--time", "--domain", "--attach", "--network", "--fast-transport",
                              "--discovery-timeout", "--secure"})
       if (a->dds_flag_given.empty() && cmd->get_option(flag)->count() > 0) a->dds_flag_given = flag;

@@ -19,14 +19,19 @@ PlantStep::PlantStep(const Scenario& s)
 bool PlantStep::on_ground(std::size_t i) const { return resting_on_ground(x_[i], applied_[i], s_.drones[i].body); }
 
 void PlantStep::step(double t, const std::vector<std::optional<Command>>& answers) {
+  step(t, answers, 0, flying_.size());
+}
+
+void PlantStep::step(double t, const std::vector<std::optional<Command>>& answers, std::size_t begin, std::size_t end) {
   const int n = substeps_per_tick(s_);
   const double h = tick_s(s_) / n;
-  for (std::size_t i : flying_) {
+  for (std::size_t f = begin; f < end; ++f) {
+    const std::size_t i = flying_[f];
     if (answers[i]) {
       applied_[i] = limited(s_, *answers[i]);
       missing_since_[i] = -1.0;
     } else {  // the last command held for command_hold_s of sim time, then motors off
-      any_missed_ = true;
+      any_missed_.store(true, std::memory_order_relaxed);
       if (missing_since_[i] < 0) missing_since_[i] = t;
       if (t - missing_since_[i] >= s_.faults.command_hold_s) applied_[i] = Command{};
     }

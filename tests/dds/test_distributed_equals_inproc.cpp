@@ -306,7 +306,7 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt, bo
     if (rc[i] != kExitOk) fail("node " + std::to_string(i) + " (0 = plant) exited " + std::to_string(rc[i]));
   if (const std::string d = first_difference(ref_traj.text(), got_traj.text()); !d.empty())
     fail("trajectories.csv differs at " + d);
-  if (const std::string d = first_difference(ref.links.dump(2), got.links.dump(2)); !d.empty())
+  if (const std::string d = first_difference(ref.links.json().dump(2), got.links.json().dump(2)); !d.empty())
     fail("links.json differs at " + d);
   if (const std::string d = first_difference(ref.link_record, got.link_record); !d.empty())
     fail("link_record.csv differs at " + d);

@@ -33,7 +33,7 @@ TEST_CASE("lockstep over the memory bus equals inproc to the bit", "[dds]") {
     INFO(name);
     REQUIRE(ref_traj.text().size() > std::string(sim::trajectory_csv_header()).size());
     CHECK(got_traj.text() == ref_traj.text());
-    CHECK(got.links.dump() == ref.links.dump());
+    CHECK(got.links.json().dump() == ref.links.json().dump());
     CHECK(got.metrics["min_distance"].dump() == ref.metrics["min_distance"].dump());
   }
 }

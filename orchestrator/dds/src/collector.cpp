@@ -208,7 +208,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     out.metrics["events"] = events;
     out.metrics["ticks_recorded"] = next;
     out.metrics["rejected_at_edge"] = rejected;
-    out.links = nlohmann::json::array();
+    out.links = sim::LinksJson();
     for (std::size_t i : flying)
       for (auto& l : inboxes[i]->stats_json()) out.links.push_back(l);
     if (link_record) out.link_record = link_record->csv();

@@ -162,7 +162,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
       {"one_hop_latency_us",
        {{"error_state", {{"median", le.median}, {"p99", le.p99}, {"max", le.max}}},
         {"command", {{"median", lc.median}, {"p99", lc.p99}, {"max", lc.max}}}}}};
-  out.links = nlohmann::json::array();  // the agents' link statistics stay with the agents in real time
+  out.links = sim::LinksJson();  // the agents' link statistics stay with the agents in real time
   if (!failure.empty()) {
     out.metrics["ticks_recorded"] = K - frames_missing;
     throw sim::RunFailed(failure, std::move(out));

@@ -320,7 +320,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   // The nodes end by themselves after the last tick; give them a bounded grace.
   if (!children.wait_all(std::chrono::seconds(10))) children.terminate(std::chrono::seconds(3));
   annotate(out);
-  if (o.time_mode == bus::TimeMode::realtime) out.links = scratch.merged_links(s);  // lockstep: replayed, identical
+  if (o.time_mode == bus::TimeMode::realtime) out.links = sim::LinksJson(scratch.merged_links(s));  // lockstep: replayed, identical
   return out;
 }
 

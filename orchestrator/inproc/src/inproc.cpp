@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 
 #include "swarmsim/agent/agent_step.hpp"
 #include "swarmsim/core/so3.hpp"
@@ -13,14 +14,16 @@
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/sim/metrics.hpp"
+#include "thread_team.hpp"
 
 namespace swarmsim::sim {
 
 namespace {
 
-// Full information (Feedforward::full): true neighbour errors and their true rates.
+// Full information (Feedforward::full): true neighbour errors and, given every drone's thrust, their
+// true rates.
 void full_information(const Scenario& s, const Formation& F, const TickFrame& frame,
-                      const std::vector<double>& thrust, std::size_t i,
+                      const std::vector<double>* thrust, std::size_t i,
                       std::vector<agent::NeighbourView>& views, std::vector<agent::NeighbourRates>& rates) {
   views.clear();
   rates.clear();
@@ -32,8 +35,8 @@ void full_information(const Scenario& s, const Formation& F, const TickFrame& fr
     const DroneTick& dj = frame.drones[j];
     agent::NeighbourView v{d.id, d.p_r_F, dj.e.p_e_F, dj.e.v_e_F};
     agent::NeighbourRates r;
-    if (!dj.is_virtual) {
-      const Vec3 a_W = plant::derivative(dj.x, Command{thrust[j], Vec3::Zero()}, d.body).v_dot;
+    if (!dj.is_virtual && thrust) {
+      const Vec3 a_W = plant::derivative(dj.x, Command{(*thrust)[j], Vec3::Zero()}, d.body).v_dot;
       r.p_je_dot = -Sf * v.p_je_F + v.v_je_F;                                        // (3.88a)
       r.v_je_dot = -Sf * v.v_je_F + R_f.transpose() * (R_f * Sf * Sf * d.p_r_F - a_W);  // (3.88b)
     }
@@ -45,16 +48,34 @@ void full_information(const Scenario& s, const Formation& F, const TickFrame& fr
 }  // namespace
 
 // The tick protocol of docs/ARCHITECTURE.md in one process: the same agent and plant steps as the
-// swarm-agent and swarm-plant processes, composed in the order the lockstep messages impose.
+// swarm-agent and swarm-plant processes, composed in the order the lockstep messages impose. Links that
+// draw no random number are shared by their receivers (agent::SharedLinks). With threads, each phase of a
+// tick runs over disjoint ranges of drones; every drone writes only its own slots, so no result depends
+// on the thread count.
 RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
+  if (opt.threads < 1) throw std::invalid_argument("inproc: threads must be >= 1");
   const std::size_t n = s.drones.size();
   const std::int64_t K = tick_count(s);
   const Formation F = formation_of(s);
   const std::vector<std::size_t> flying = flying_indices(s);
+  const std::size_t nf = flying.size();
 
-  std::vector<std::optional<agent::AgentStep>> agents(n);  // one per flying drone
-  for (std::size_t i : flying) agents[i].emplace(s, i);
+  // The agents and their links, kept by the RunOutput until links.json is written.
+  struct Swarm {
+    explicit Swarm(const Scenario& s) : shared(s), agents(s.drones.size()) {}
+    agent::SharedLinks shared;
+    std::vector<std::optional<agent::AgentStep>> agents;  // one per flying drone
+  };
+  const auto swarm = std::make_shared<Swarm>(s);
+  agent::SharedLinks& shared = swarm->shared;
+  std::vector<std::optional<agent::AgentStep>>& agents = swarm->agents;
+  for (std::size_t i : flying) agents[i].emplace(s, i, &shared);
+  // Per receiver, the senders whose link to it is its own (the others are shared).
+  std::vector<std::vector<std::size_t>> own_from(n);
+  for (std::size_t i : flying)
+    for (std::size_t j : flying)
+      if (j != i && !agents[i]->shares_from(j)) own_from[i].push_back(j);
   plant::PlantStep plant(s);
   TickFrame frame = empty_frame(s);
   std::vector<std::optional<Command>> answers(n);
@@ -63,47 +84,67 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   RunOutput out;
   const bool full = s.feedforward == Feedforward::full;
   std::vector<double> thrust(n, 0.0);
-  std::vector<agent::NeighbourView> views;
-  std::vector<agent::NeighbourRates> rates;
+  ThreadTeam team(static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(opt.threads), std::max<std::size_t>(nf, 1))));
+  // Scratch of the full-information feedforward, one per member of the team.
+  std::vector<std::vector<agent::NeighbourView>> views(static_cast<std::size_t>(team.size()));
+  std::vector<std::vector<agent::NeighbourRates>> rates(views.size());
   std::optional<LinkRecorder> link_record;
   if (opt.link_record) link_record.emplace();
 
-  for (std::int64_t k = 0; k < K; ++k) {
-    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) throw Interrupted();
-    const double t = tick_time(s, k);
-    frame.k = k;
-    frame.t = t;
-    for (std::size_t j = 0; j < n; ++j)
-      frame.drones[j].x = agents[j] ? plant.state(j) : virtual_drone_state(s, s.drones[j], t);
-    // 1. Every agent publishes its error state (3.81); every flying neighbour's link carries it.
-    for (std::size_t j : flying) {
+  std::int64_t k = 0;
+  double t = 0.0;
+  // 1. Every agent publishes its error state (3.81).
+  const ThreadTeam::Job publish = [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t f = b; f < e; ++f) {
+      const std::size_t j = flying[f];
       DroneTick& dj = frame.drones[j];
       dj.e = agents[j]->error_state(dj.x, t);
-      for (std::size_t i : flying)
-        if (i != j) agents[i]->receive(dj.id, dj.e, k, t);
     }
-    // 2. Every agent reads its neighbours and computes its command.
-    if (full) {
-      for (std::size_t i : flying) {
-        full_information(s, F, frame, thrust, i, views, rates);  // rates unused by the preview
-        thrust[i] = agents[i]->controller().thrust_preview(frame.drones[i].x, views, t);
-      }
-    }
-    for (std::size_t i : flying) {
+  };
+  // 2. Every agent takes its neighbours' samples into its own links, reads them and computes its command.
+  const ThreadTeam::Job command = [&](std::size_t b, std::size_t e, std::size_t m) {
+    for (std::size_t f = b; f < e; ++f) {
+      const std::size_t i = flying[f];
+      for (std::size_t j : own_from[i]) agents[i]->receive_from(j, frame.drones[j].e, k, t);
       agent::ControlOutput c;
       if (full) {
-        full_information(s, F, frame, thrust, i, views, rates);
-        c = agents[i]->controller().update(frame.drones[i].x, views, t, rates);
+        full_information(s, F, frame, &thrust, i, views[m], rates[m]);
+        c = agents[i]->controller().update(frame.drones[i].x, views[m], t, rates[m]);
       } else {
         c = agents[i]->command(frame.drones[i].x, t, t);
       }
       answers[i] = c.command;
       frame.drones[i].status = c.status;
-      if (link_record && !full) link_record->add(k, t, agents[i]->inbox());
     }
-    // 3. The plant integrates [t, t + tick) with the commands (actuator policy in the plant step).
-    plant.step(t, answers);
-    for (std::size_t i : flying) frame.drones[i].u = plant.applied(i);
+  };
+  const ThreadTeam::Job preview = [&](std::size_t b, std::size_t e, std::size_t m) {
+    for (std::size_t f = b; f < e; ++f) {
+      const std::size_t i = flying[f];
+      full_information(s, F, frame, nullptr, i, views[m], rates[m]);  // the preview needs no rates
+      thrust[i] = agents[i]->controller().thrust_preview(frame.drones[i].x, views[m], t);
+    }
+  };
+  // 3. The plant integrates [t, t + tick) with the commands (actuator policy in the plant step).
+  const ThreadTeam::Job integrate = [&](std::size_t b, std::size_t e, std::size_t) {
+    plant.step(t, answers, b, e);
+    for (std::size_t f = b; f < e; ++f) frame.drones[flying[f]].u = plant.applied(flying[f]);
+  };
+
+  for (k = 0; k < K; ++k) {
+    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) throw Interrupted();
+    t = tick_time(s, k);
+    frame.k = k;
+    frame.t = t;
+    for (std::size_t j = 0; j < n; ++j)
+      frame.drones[j].x = agents[j] ? plant.state(j) : virtual_drone_state(s, s.drones[j], t);
+    team.run(nf, publish);
+    for (std::size_t j : flying) shared.send(j, frame.drones[j].e, k, t);
+    if (full) team.run(nf, preview);
+    else shared.read(t);  // full information reads no link (they are fed all the same)
+    team.run(nf, command);
+    if (link_record && !full)
+      for (std::size_t i : flying) link_record->add(k, t, agents[i]->inbox());
+    team.run(nf, integrate);
     metrics.add(frame);
     if (opt.trajectories) opt.trajectories->add(frame);
     if (opt.on_frame) opt.on_frame(frame);
@@ -111,9 +152,10 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out.metrics = metrics.finish(wall);
   out.metrics["backend"] = "inproc";
-  out.links = nlohmann::json::array();
-  for (std::size_t i : flying)
-    for (auto& l : agents[i]->link_stats()) out.links.push_back(l);
+  out.links = LinksJson([swarm, flying](const LinksJson::Visit& visit) {
+    for (std::size_t i : flying)
+      for (const auto& l : swarm->agents[i]->link_stats()) visit(l);
+  });
   if (link_record) out.link_record = link_record->csv();
   return out;
 }

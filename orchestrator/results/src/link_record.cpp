@@ -43,8 +43,7 @@ void LinkRecorder::add(std::int64_t k, double t, const agent::Inbox& inbox) {
     tick_ = k;
     next_ = 0;
   }
-  const std::vector<netem::Reading>& readings = inbox.readings();
-  for (std::size_t j = 0; j < readings.size(); ++j) {
+  for (std::size_t j = 0; j < inbox.size(); ++j) {
     const netem::Link* link = inbox.link(j);
     if (!link) continue;  // a virtual sender sends nothing
     if (next_ == runs_.size()) {
@@ -54,7 +53,7 @@ void LinkRecorder::add(std::int64_t k, double t, const agent::Inbox& inbox) {
       runs_.push_back(std::move(fresh_run));
     }
     Run& r = runs_[next_++];
-    const netem::Reading& x = readings[j];
+    const netem::Reading& x = inbox.reading(j);
     const netem::LinkStats& c = link->counts();
     // A row goes on while the reading does: fresh, each tick the next sample (so the same age);
     // otherwise the same sample (its age grows by one tick per tick) and the same kind of read.

@@ -15,22 +15,27 @@ nlohmann::json xyz(const std::array<double, 3>& a) { return {{"x", a[0]}, {"y", 
 MetricsAccumulator::MetricsAccumulator(const Scenario& s)
     : s_(s), contact_distance_(2.0 * s.collision_radius_m), sanity_(s) {
   const std::size_t n = s.drones.size();
-  pair_min_.resize(n * n);
-  open_collision_.assign(n * n, -1);
+  pair_min_.resize(n * (n - (n > 0)) / 2);
+  open_collision_.assign(pair_min_.size(), -1);
   per_drone_.resize(n);
 }
 
 void MetricsAccumulator::add(const TickFrame& f) {
   const std::size_t n = f.drones.size();
+  std::size_t pair = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const DroneTick& a = f.drones[i];
+    const DroneTick& a = f.drones[i];
+    for (std::size_t j = i + 1; j < n; ++j, ++pair) {
       const DroneTick& b = f.drones[j];
       const double d = (a.x.rho_W - b.x.rho_W).norm();
-      PairMin& pm = pair_min_[i * n + j];
-      if (d < pm.d) pm = {d, f.t, a.id, b.id};
-      if (d < overall_.d) overall_ = {d, f.t, a.id, b.id};
-      int& open = open_collision_[i * n + j];
+      PairMin& pm = pair_min_[pair];
+      if (d < pm.d) pm = {d, f.t};
+      if (d < overall_.d) {
+        overall_ = {d, f.t};
+        overall_a_ = a.id;
+        overall_b_ = b.id;
+      }
+      int& open = open_collision_[pair];
       if (d < contact_distance_) {
         if (open < 0) {
           collisions_.push_back({a.id, b.id, f.t, f.t, d});
@@ -80,16 +85,18 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
   m["simulated_s"] = tick_time(s_, tick_count(s_));  // the duration in whole control ticks (what a whole run covers)
   m["collision_distance_m"] = contact_distance_;
   if (std::isfinite(overall_.d)) {
-    m["min_distance"] = {{"value", overall_.d}, {"pair", {overall_.a, overall_.b}}, {"t", overall_.t}};
+    m["min_distance"] = {{"value", overall_.d}, {"pair", {overall_a_, overall_b_}}, {"t", overall_.t}};
   } else {
     m["min_distance"] = nullptr;  // a single drone has no pair
   }
   json pairs = json::array();
   const std::size_t n = s_.drones.size();
+  std::size_t pair = 0;
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const PairMin& pm = pair_min_[i * n + j];
-      if (std::isfinite(pm.d)) pairs.push_back({{"pair", {pm.a, pm.b}}, {"value", pm.d}, {"t", pm.t}});
+    for (std::size_t j = i + 1; j < n; ++j, ++pair) {
+      const PairMin& pm = pair_min_[pair];
+      if (std::isfinite(pm.d))
+        pairs.push_back({{"pair", {s_.drones[i].id, s_.drones[j].id}}, {"value", pm.d}, {"t", pm.t}});
     }
   m["min_distance_per_pair"] = pairs;
   json cols = json::array();

@@ -11,7 +11,10 @@ void write_results(ResultsDir& rd, const Scenario& s, const RunOutput& out, Traj
   if (trajectories) trajectories->finish();
   rd.write("scenario.yaml", scenario_to_yaml(s));
   rd.write("metrics.json", out.metrics.dump(2) + "\n");
-  rd.write("links.json", out.links.dump(2) + "\n");
+  rd.write("links.json", [&](const std::function<void(std::string_view)>& piece) {
+    out.links.write(piece);
+    piece("\n");
+  });
   if (!out.link_record.empty()) rd.write("link_record.csv", out.link_record);
   rd.commit();
 }

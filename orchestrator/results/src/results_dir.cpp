@@ -63,20 +63,39 @@ ResultsDir::~ResultsDir() {
 }
 
 void ResultsDir::write(const std::string& name, const std::string& content) {
+  write(name, [&](const std::function<void(std::string_view)>& out) { out(content); });
+}
+
+void ResultsDir::write(const std::string& name,
+                       const std::function<void(const std::function<void(std::string_view)>&)>& produce) {
   const fs::path p = staging_ / name;
   const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write '" + p.string() + "': " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      throw std::runtime_error("cannot write '" + p.string() + "': " + std::strerror(err));
+  std::string buffer;  // pieces gathered into writes of about 1 MB
+  auto flush = [&] {
+    std::size_t done = 0;
+    while (done < buffer.size()) {
+      const ssize_t w = ::write(fd, buffer.data() + done, buffer.size() - done);
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        const int err = errno;
+        ::close(fd);
+        throw std::runtime_error("cannot write '" + p.string() + "': " + std::strerror(err));
+      }
+      done += static_cast<std::size_t>(w);
     }
-    done += static_cast<std::size_t>(w);
-  }
+    buffer.clear();
+  };
+  produce([&](std::string_view piece) {
+    if (buffer.size() + piece.size() > (1u << 20) && !buffer.empty()) flush();
+    if (piece.size() > (1u << 20)) {
+      buffer.assign(piece);
+      flush();
+    } else {
+      buffer.append(piece);
+    }
+  });
+  flush();
   if (::fsync(fd) != 0 || ::close(fd) != 0)
     throw std::runtime_error("cannot flush '" + p.string() + "': " + std::strerror(errno));
 }

@@ -79,7 +79,7 @@ SCENARIO("link keys reach the default link and every override", "[sweep]") {
       }
       AND_THEN("every link of a run is at least 0.4 s late") {
         sim::InprocOptions opt;
-        const auto links = sim::run_inproc(s, opt).links;
+        const auto links = sim::run_inproc(s, opt).links.json();
         REQUIRE(links.size() == 6);
         for (const auto& l : links) {
           INFO(l.dump());

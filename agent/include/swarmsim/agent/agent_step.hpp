@@ -20,8 +20,9 @@ namespace swarmsim::agent {
 
 class AgentStep {
  public:
-  // Drone s.drones[me] (flying): its controller and its inbox, the links prerolled.
-  AgentStep(const Scenario& s, std::size_t me);
+  // Drone s.drones[me] (flying): its controller and its inbox, the links prerolled. shared: see
+  // SharedLinks (inbox.hpp), for a harness that runs every agent.
+  AgentStep(const Scenario& s, std::size_t me, SharedLinks* shared = nullptr);
 
   DroneId id() const { return controller_.config().id; }
   // Flying neighbours, as indices into s.drones (scenario order): the senders it hears.
@@ -33,6 +34,11 @@ class AgentStep {
   ErrorState error_state(const DroneState& x, double t);
   // Neighbour `from`'s sample of its tick `seq`, sent at t_send, into the link from -> this agent.
   void receive(DroneId from, const ErrorState& e, std::int64_t seq, double t_send) { inbox_.deliver(from, e, seq, t_send); }
+  // The same by the sender's index in s.drones, for a link of its own (shares_from(j) false).
+  void receive_from(std::size_t j, const ErrorState& e, std::int64_t seq, double t_send) {
+    inbox_.deliver_from(j, e, seq, t_send);
+  }
+  bool shares_from(std::size_t j) const { return inbox_.shares_from(j); }
   // Neighbour `from` stopped answering: read as its last sample from now on (docs/FAULTS.md).
   void mark_lost(DroneId from) { inbox_.mark_lost(from); }
   // The law at tick time t with what the links deliver by t_links (sim time; real time: wall time

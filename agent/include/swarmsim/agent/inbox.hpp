@@ -15,23 +15,59 @@
 
 namespace swarmsim::agent {
 
+// The links of a swarm that draw no random number (netem::deterministic: ideal, constant delay,
+// quantisation, scheduled dropouts, ...). Such a link gives every receiver that feeds it the same
+// samples and reads it at the same times the same readings and statistics, whatever its seed, so a
+// harness that runs every agent in one process keeps one per (sender, config), fed once and read
+// once per tick, instead of one per directed pair: per pair only the receiver's view remains.
+class SharedLinks {
+ public:
+  struct Entry {
+    const netem::LinkConfig* cfg;  // the scenario's (s.links.for_link)
+    netem::Link link;
+    netem::Reading reading;        // of the last read()
+  };
+  explicit SharedLinks(const Scenario& s);
+  // The shared link of sender s.drones[j] with config `cfg` (made and prerolled on first use).
+  const Entry& link(std::size_t j, const netem::LinkConfig& cfg);
+  // Sender j's sample of tick seq, sent at t_send, into each of its shared links (nothing before its
+  // start.init, as Inbox::deliver).
+  void send(std::size_t j, const ErrorState& e, std::int64_t seq, double t_send);
+  // Every shared link read at t: once per tick, after the sends, before any receiver reads.
+  void read(double t);
+
+ private:
+  const Scenario& s_;
+  std::vector<std::vector<std::unique_ptr<Entry>>> by_sender_;  // indexed like s.drones
+  std::vector<double> init_s_;                                  // each sender's start.init [s]
+};
+
 class Inbox {
  public:
-  Inbox(const Scenario& s, std::size_t receiver_index);
+  // shared (optional): take the deterministic incoming links from there instead of owning them.
+  Inbox(const Scenario& s, std::size_t receiver_index, SharedLinks* shared = nullptr);
 
   // Sender `from`'s sample of tick `seq`, sent at t_send (call once per sender tick, in order).
   // Before the sender's process is initiated (agents.*.start.init) its link carries nothing.
   void deliver(DroneId from, const ErrorState& e, std::int64_t seq, double t_send);
+  // The same for sender s.drones[j] (its index in the scenario), if its link to this agent is its
+  // own (shares_from(j) false); a shared link is fed by SharedLinks::send.
+  void deliver_from(std::size_t j, const ErrorState& e, std::int64_t seq, double t_send);
+  bool shares_from(std::size_t j) const { return incoming_[slot(j)].shared != nullptr; }
   // Sender `from`'s agent stopped answering (dds: deadline/liveliness): from now on it is read as its
   // last sample read, whatever the link's stale policy says — the drone is still there (docs/FAULTS.md).
   void mark_lost(DroneId from);
   // Neighbour views at the receiver's tick t, in scenario order without the receiver.
   const std::vector<NeighbourView>& read(double t);
-  // The readings behind the last read(), same order (age, freshness).
-  const std::vector<netem::Reading>& readings() const { return readings_; }
-  // Incoming link j of readings(): its sender, and its link (null for a virtual sender).
+  // Incoming link j (0 .. size() - 1, scenario order without the receiver): its reading at the last
+  // read(), its sender, its link (null for a virtual sender).
+  std::size_t size() const { return incoming_.size(); }
+  const netem::Reading& reading(std::size_t j) const;
   DroneId sender(std::size_t j) const { return incoming_[j].from; }
-  const netem::Link* link(std::size_t j) const { return incoming_[j].link.get(); }
+  const netem::Link* link(std::size_t j) const {
+    const Incoming& in = incoming_[j];
+    return in.own ? &in.own->link : in.shared ? &in.shared->link : nullptr;
+  }
   DroneId receiver() const { return receiver_; }
 
   // links.json entries of the incoming links.
@@ -41,16 +77,22 @@ class Inbox {
   struct Incoming {
     DroneId from;
     bool is_virtual;
-    std::unique_ptr<netem::Link> link;  // null for a virtual sender
     bool lost = false;
-    ErrorState last_read;               // value of the newest fresh reading
-    double init_s = 0.0;                // the sender's start.init: nothing sent before [s]
+    double init_s = 0.0;  // the sender's start.init: nothing sent before [s]
+    struct Own {
+      netem::Link link;
+      netem::Reading reading;  // of the last read()
+    };
+    std::unique_ptr<Own> own;                    // a link of its own, or
+    const SharedLinks::Entry* shared = nullptr;  // a shared one; neither for a virtual sender
+    const netem::Link& link() const { return own ? own->link : shared->link; }
   };
   Incoming& incoming(DroneId from);
+  std::size_t slot(std::size_t j) const { return j < receiver_index_ ? j : j - 1; }
   DroneId receiver_;
+  std::size_t receiver_index_;
   std::vector<Incoming> incoming_;
   std::vector<NeighbourView> views_;
-  std::vector<netem::Reading> readings_;
 };
 
 }  // namespace swarmsim::agent

@@ -7,6 +7,7 @@
 // An `ideal` link returns at read(t_k) the sample sent at t_k, untouched, fresh, age 0.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <vector>
@@ -74,6 +75,11 @@ struct LinkStats {
   double age_median_s = 0.0, age_max_s = 0.0;
 };
 
+// True if a link of this config draws no random number (no jitter, nothing that can lose a
+// transmission, no random dropouts): it then behaves the same for every seed, so links of this
+// config that get the same calls give the same readings and statistics.
+bool deterministic(const LinkConfig& cfg);
+
 class Link {
  public:
   // Throws std::invalid_argument for an invalid config (validate()) or tick_s not > 0.
@@ -99,6 +105,8 @@ class Link {
   // figures: cheap enough to take every tick (the per-tick link record, docs/RESULTS.md).
   const LinkStats& counts() const { return counts_; }
   const LinkConfig& config() const { return cfg_; }
+  // The value of the newest sample read so far (zeros before the first).
+  ErrorState last_read() const { return held_ ? held_->value : ErrorState{}; }
 
  private:
   struct InFlight {
@@ -118,16 +126,24 @@ class Link {
     Nanos t_send;
   };
 
-  double loss_probability(Nanos t);
+  double loss_probability(Nanos t);          // only when may_lose_
+  std::optional<Nanos> outage_end(Nanos t);  // nullopt without dropouts
   std::int64_t tick_of(Nanos t) const;
   Reading make_reading(Nanos now, bool fresh) const;
+
+  // The random elements, made only for a config that uses them (an mt19937_64 is 2.5 kB), each from
+  // its own sub-stream of the seed, so leaving one out moves no draw of the others.
+  struct Random {
+    std::optional<Rng> delay, loss;           // jitter; i.i.d., burst and start-up losses
+    std::optional<GilbertElliott> burst;      // the chain, if it can leave `good`
+    std::optional<OutageSchedule> outages;    // scheduled or random dropouts
+  };
 
   LinkConfig cfg_;
   Nanos tick_ns_, delay_ns_, service_ns_, rto_ns_, startup_end_ns_;
   std::int64_t backlog_samples_;
-  Rng delay_rng_, loss_rng_;
-  GilbertElliott burst_;
-  OutageSchedule outages_;
+  bool may_lose_;  // some transmission can be lost (else no loss draw is made: it could not matter)
+  std::unique_ptr<Random> random_;  // null: none of them
 
   bool prerolled_ = false;
   bool preroll_stream_ = false;  // initial preroll without backlog: virtual resting samples
@@ -136,7 +152,6 @@ class Link {
   Nanos last_send_ns_ = std::numeric_limits<Nanos>::min();
   std::optional<Nanos> last_fifo_deliver_;
   std::priority_queue<InFlight, std::vector<InFlight>, Later> in_flight_;
-  std::vector<std::int64_t> popped_;  // scratch of read()
 
   std::optional<Held> held_;
   std::optional<Nanos> last_read_ns_;

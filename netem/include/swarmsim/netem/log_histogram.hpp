@@ -1,9 +1,11 @@
 #pragma once
 // Bounded-memory quantiles of non-negative integers (latencies and ages in ns): log-linear
 // buckets, 128 per octave, so a quantile is within 1/256 (relative) of the nearest-rank value;
-// count, min and max are exact. Values below 128 are kept exactly.
+// count, min and max are exact. Values below 128 are kept exactly. While every value added is the
+// same (an ideal link's latency, say) it holds no bucket at all.
 #include <cstdint>
-#include <map>
+#include <utility>
+#include <vector>
 
 namespace swarmsim::netem {
 
@@ -18,7 +20,7 @@ class LogHistogram {
   std::int64_t quantile(double q) const;
 
  private:
-  std::map<std::int32_t, std::int64_t> buckets_;
+  std::vector<std::pair<std::int32_t, std::int64_t>> buckets_;  // (bucket, count) sorted by bucket; empty while min_ == max_
   std::int64_t count_ = 0, min_ = 0, max_ = 0;
 };
 

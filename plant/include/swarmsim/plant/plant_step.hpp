@@ -4,6 +4,7 @@
 // the actuator policy: limits (if the scenario enables them), and for a drone whose command did not
 // come, its last command held for faults.command_hold_s of sim time, then motors off (docs/FAULTS.md).
 // Pure: the harness says which commands came.
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -30,8 +31,10 @@ class PlantStep {
   // [t, t + tick) for every flying drone; answers[i]: the command that answered drone i's state of
   // this tick, or nullopt if none came (then the hold-then-motors-off policy). Indexed like s.drones.
   void step(double t, const std::vector<std::optional<Command>>& answers);
+  // The same for flying()[begin, end) only: disjoint ranges may run at once on different threads.
+  void step(double t, const std::vector<std::optional<Command>>& answers, std::size_t begin, std::size_t end);
   // True once any flying drone went a tick without its command.
-  bool any_missed() const { return any_missed_; }
+  bool any_missed() const { return any_missed_.load(std::memory_order_relaxed); }
 
  private:
   const Scenario& s_;
@@ -39,7 +42,7 @@ class PlantStep {
   std::vector<DroneState> x_;
   std::vector<Command> applied_;
   std::vector<double> missing_since_;  // sim time of the first tick without a command, -1: none
-  bool any_missed_ = false;
+  std::atomic<bool> any_missed_{false};
 };
 
 }  // namespace swarmsim::plant

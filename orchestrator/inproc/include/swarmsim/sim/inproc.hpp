@@ -17,6 +17,7 @@ struct InprocOptions {
   const std::atomic<bool>* stop = nullptr;        // set by a signal handler: the run throws Interrupted
   bool link_record = false;                        // RunOutput::link_record: every link, every tick
   std::function<void(const TickFrame&)> on_frame;  // optional observer (tests, progress)
+  int threads = 1;  // threads over the drones within a tick (>= 1); the results do not depend on it
 };
 
 RunOutput run_inproc(const Scenario& s, const InprocOptions& opt = {});

@@ -27,7 +27,6 @@ class MetricsAccumulator {
   struct PairMin {
     double d = std::numeric_limits<double>::infinity();
     double t = 0.0;
-    DroneId a = 0, b = 0;
   };
   struct PerDrone {
     std::array<double, 3> sum_sq{0, 0, 0};
@@ -40,10 +39,11 @@ class MetricsAccumulator {
   };
   const Scenario& s_;
   double contact_distance_;
-  std::vector<PairMin> pair_min_;  // i < j, row-major
+  std::vector<PairMin> pair_min_;  // per pair i < j (scenario order), row-major: (0,1), (0,2), ..., (1,2), ...
   PairMin overall_;
+  DroneId overall_a_ = 0, overall_b_ = 0;
   std::vector<Collision> collisions_;
-  std::vector<int> open_collision_;  // per pair: index into collisions_ or -1
+  std::vector<int> open_collision_;  // per pair, like pair_min_: index into collisions_ or -1
   std::vector<PerDrone> per_drone_;
   SanityMonitor sanity_;
   std::int64_t ticks_ = 0;

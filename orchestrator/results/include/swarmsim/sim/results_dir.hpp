@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace swarmsim::sim {
 
@@ -21,6 +22,8 @@ class ResultsDir {
 
   // Writes (and fsyncs) one file into the staging directory; throws naming the file on failure.
   void write(const std::string& name, const std::string& content);
+  // The same for content made in pieces: `produce` calls its argument with each piece in order.
+  void write(const std::string& name, const std::function<void(const std::function<void(std::string_view)>&)>& produce);
   std::filesystem::path staged(const std::string& name) const { return staging_ / name; }  // to stream into
   void commit();  // atomic rename staging -> final
   const std::filesystem::path& final_dir() const { return final_; }

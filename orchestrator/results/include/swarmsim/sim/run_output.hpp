@@ -5,12 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swarmsim/sim/links_json.hpp"
+
 namespace swarmsim::sim {
 
 // trajectories.csv is not here: it is streamed into a TrajectorySink as the run goes (trajectory_csv.hpp).
 struct RunOutput {
   nlohmann::json metrics;
-  nlohmann::json links;          // links.json
+  LinksJson links;             // links.json
   std::string link_record;       // link_record.csv (link_record.hpp); empty: not recorded
 };
 

@@ -1,0 +1,35 @@
+#pragma once
+// links.json: one entry per directed link of a run (schema in docs/RESULTS.md). The dds backend holds
+// the entries as JSON; inproc makes them when they are written, one receiver at a time, from the
+// run's links (a 1024-drone swarm has a million links, whose JSON would take gigabytes).
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace swarmsim::sim {
+
+class LinksJson {
+ public:
+  using Visit = std::function<void(const nlohmann::json&)>;
+  // Calls its argument with every entry in order.
+  using Source = std::function<void(const Visit&)>;
+
+  LinksJson() : entries_(nlohmann::json::array()) {}
+  explicit LinksJson(nlohmann::json entries);  // a JSON array
+  explicit LinksJson(Source source) : source_(std::move(source)) {}
+
+  void push_back(nlohmann::json entry);  // held as JSON (throws std::logic_error on a Source)
+  void for_each(const Visit& visit) const;
+  nlohmann::json json() const;  // every entry in one array
+  // json().dump(2), made an entry at a time.
+  void write(const std::function<void(std::string_view)>& out) const;
+
+ private:
+  nlohmann::json entries_;
+  Source source_;
+};
+
+}  // namespace swarmsim::sim
