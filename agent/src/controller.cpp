@@ -85,7 +85,8 @@ Controller::Desired Controller::desired(const DroneState& x, std::span<const Nei
   const ErrorState e = error_state(x, t);
 
   OwnErrors own{d.ref.p_r_F, e.p_e_F, e.v_e_F, -Sf * e.p_e_F + e.v_e_F, Vec3::Zero(), d.ref.p_r_dot_F};  // (3.88a)
-  // u_e does not depend on v_e_dot, so a first pass gives u_e, f, and then v_e_dot exactly.
+  // u_e does not depend on v_e_dot, so one pass over the neighbours gives u_e, f, and then v_e_dot
+  // exactly; u_e_dot follows from it without a second pass.
   PositionLawResult pos = position_law(own, nbrs, cfg_.gains, cfg_.formation.omega_f_F);
   const Mat3 Rr_T_Rf = d.ref.R_r.transpose() * R_f;
   const Vec3 T_d = d.ref.f_r_N * e3 + m * Rr_T_Rf * pos.u_e;  // (3.110), (3.112)
@@ -98,7 +99,7 @@ Controller::Desired Controller::desired(const DroneState& x, std::span<const Nei
   }
   const Vec3 u_achieved = R_f.transpose() * (R * e3 * d.f - d.ref.R_r * e3 * d.ref.f_r_N) / m;  // (3.89)
   own.v_e_dot = -Sf * e.v_e_F + u_achieved;                                              // (3.88b)
-  pos = position_law(own, nbrs, cfg_.gains, cfg_.formation.omega_f_F);
+  pos.u_e_dot = position_law_rate(own, pos, cfg_.gains);
   d.pos = pos;
   const Mat3 Rr_T_Rf_dot = -skew(d.ref.omega_r_B) * Rr_T_Rf + Rr_T_Rf * Sf;
   const Vec3 T_d_dot = d.ref.f_r_dot * e3 + m * (Rr_T_Rf_dot * pos.u_e + Rr_T_Rf * pos.u_e_dot);

@@ -54,8 +54,13 @@ PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourVi
     }
   }
   r.u_e = -g.kp * own.p_e - g.kv * own.v_e - g.k_avoid * repulsion;               // (3.132)
-  r.u_e_dot = -g.kp * own.p_e_dot - g.kv * own.v_e_dot - g.k_avoid * repulsion_dot;
+  r.repulsion_dot = repulsion_dot;
+  r.u_e_dot = position_law_rate(own, r, g);
   return r;
+}
+
+Vec3 position_law_rate(const OwnErrors& own, const PositionLawResult& r, const PositionGains& g) {
+  return -g.kp * own.p_e_dot - g.kv * own.v_e_dot - g.k_avoid * r.repulsion_dot;
 }
 
 }  // namespace swarmsim::agent

@@ -24,6 +24,7 @@ struct PositionLawResult {
   double d_min = 0.0;           // smallest d_ij over the neighbours used [m] (inf if none)
   PositionStatus status = PositionStatus::ok;
   int neighbours_dropped = 0;   // neighbours left out of the sum (non-finite, d_ij or d_ijr ~ 0)
+  Vec3 repulsion_dot = Vec3::Zero();  // d/dt of the sum over j in (3.132) [1/m^2 s] (no own rate in it)
 };
 
 // Agent i's own errors and their rates, in F.
@@ -44,5 +45,9 @@ inline constexpr double kCoincidentDistance = 1e-6;  // [m]
 // references also p_ijr' (both references are known to every agent) and so d_ijr'.
 PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
                                const PositionGains& gains, const Vec3& omega_f_F);
+
+// u_e_dot of (3.132) for the own errors `own` with the neighbours' sum of `r` (which does not depend on
+// own.v_e_dot): what position_law(own, ...) returns as u_e_dot, without its loop over the neighbours.
+Vec3 position_law_rate(const OwnErrors& own, const PositionLawResult& r, const PositionGains& gains);
 
 }  // namespace swarmsim::agent
