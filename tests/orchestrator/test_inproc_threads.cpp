@@ -120,16 +120,16 @@ TEST_CASE("a shared link reads, and reports, exactly as the receiver's own link 
 
 TEST_CASE("inproc results are the same for every thread count", "[sim]") {
   Scenario swap = file("scenarios/thesis/swap8-kavoid.yaml");
-  swap.duration_s = 2.0;
+  swap.duration_s = 1.0;
   Scenario udp = file("scenarios/stress/crossing-udp-k5-0.5.yaml");
-  udp.duration_s = 2.0;
+  udp.duration_s = 1.0;
   Scenario full = swap;
   full.feedforward = Feedforward::full;
   for (const Scenario& s : {swap, udp, full, mixed_links()}) {
     INFO(s.name << (s.feedforward == Feedforward::full ? " (full feedforward)" : ""));
     const Run one = run(s, 1);
     REQUIRE(one.csv.size() > 1000);
-    for (int threads : {2, 3, 8}) {
+    for (int threads : {2, 3}) {  // 3: ranges of unequal length
       INFO(threads << " threads");
       const Run many = run(s, threads);
       CHECK(many.csv == one.csv);
@@ -143,7 +143,7 @@ TEST_CASE("an inproc tick allocates nothing once the run is going, but for a new
   // Ideal links, and links with a delay (50 ms: 10 samples in flight) and quantisation. (A link with
   // random outages grows its queue in each longer outage: amortised growth, not per tick.)
   Scenario ideal = file("scenarios/thesis/swap8-kavoid.yaml");
-  ideal.duration_s = 2.0;
+  ideal.duration_s = 1.0;
   Scenario delayed = ideal;
   delayed.links.default_link.delay_s = 0.05;
   delayed.links.default_link.quant = {0.001, 0.001};

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <string>
 #include <stdexcept>
 
 #include "swarmsim/agent/agent_step.hpp"
@@ -166,7 +167,8 @@ std::uint64_t heap_in_use() {
   return m.uordblks + m.hblkhd;
 }
 
-// Peak heap growth while running the first m flying drones of s for at most 400 ticks.
+// Peak heap growth while running the first m flying drones of s for at most 400 ticks, and then while
+// holding its results (the swarm kept for links.json, metrics.json as JSON and as text).
 double heap_of_first_flying(const Scenario& s, std::size_t m) {
   Scenario sub = s;
   sub.drones.clear();
@@ -177,7 +179,9 @@ double heap_of_first_flying(const Scenario& s, std::size_t m) {
   std::uint64_t peak = before;
   InprocOptions o;
   o.on_frame = [&](const TickFrame&) { peak = std::max(peak, heap_in_use()); };
-  run_inproc(sub, o);
+  const RunOutput out = run_inproc(sub, o);
+  const std::string text = out.metrics.dump(2);
+  peak = std::max(peak, heap_in_use());
   return static_cast<double>(peak - before);
 }
 }  // namespace

@@ -22,10 +22,12 @@ struct InprocOptions {
 
 RunOutput run_inproc(const Scenario& s, const InprocOptions& opt = {});
 
-// Heap bytes run_inproc would hold for `s` (without trajectories): measured by running its first 4
-// and first 8 flying drones (with its links, for 400 ticks so that delayed samples are in flight)
-// and extrapolated as a n (n - 1) + b n in the number n of flying drones, since every agent keeps a
-// link per neighbour. 0 for swarms of at most 64 drones (tens of MB at most, not worth asking).
+// Heap bytes run_inproc would hold for `s` (without trajectories), up to the writing of its results:
+// measured by running its first 4 and first 8 flying drones (with its links, for 400 ticks so that
+// delayed samples are in flight, then holding the results) and extrapolated as a n (n - 1) + b n in the
+// number n of flying drones: per pair, the receiver's view of its neighbour, a link of its own if the
+// link draws random numbers (else one per sender, shared), the pair's metrics; per drone the rest.
+// 0 for swarms of at most 64 drones (tens of MB at most, not worth asking).
 std::uint64_t inproc_memory_estimate(const Scenario& s);
 
 }  // namespace swarmsim::sim
