@@ -85,7 +85,7 @@ links:
   CHECK((rows[3].k == 1000 && rows[3].ticks == 200 && rows[3].read == "fresh" && rows[3].seq == "1000"));
   CHECK(rows[3].age_s == 0.0);
   // links.json says the same: 400 lost, the longest outage 2 s.
-  for (const auto& l : out.links)
+  for (const auto& l : out.links.json())
     if (l["from"] == 1) {
       CHECK(l["lost"] == 400);
       CHECK(l["longest_outage_s"].get<double>() == Approx(2.0));
@@ -124,8 +124,8 @@ links:
       x.late += r.late;
       if (r.read == "fresh" && r.seq != "") CHECK(r.age_s == Approx(r.k * tick_s(s) - std::stoll(r.seq) * tick_s(s)).margin(1e-9));
     }
-    REQUIRE(sums.size() == out.links.size());
-    for (const auto& l : out.links) {
+    REQUIRE(sums.size() == out.links.json().size());
+    for (const auto& l : out.links.json()) {
       const Sum& x = sums[{l["from"].get<long long>(), l["to"].get<long long>()}];
       CHECK(x.next_k == K);
       CHECK(x.fresh == l["reads"]["fresh"].get<long long>());
@@ -147,5 +147,5 @@ TEST_CASE("link record: off by default, and the run is the same with it on", "[s
   CHECK(off.link_record.empty());
   CHECK(!on.link_record.empty());
   CHECK(a.text() == b.text());
-  CHECK(off.links.dump() == on.links.dump());
+  CHECK(off.links.json().dump() == on.links.json().dump());
 }
