@@ -73,7 +73,7 @@ inline std::string memory_problem(const Scenario& s, int copies) {
   const double need = static_cast<double>(one) * copies;
   if (one == 0 || avail == 0 || need <= static_cast<double>(avail)) return "";
   std::string what = "the swarm needs about " + bytes_text(static_cast<double>(one)) + " of memory (" +
-                     std::to_string(flying_count(s)) + " flying drones: per pair a view, and a link of its own where the link draws random numbers; measured on 8 of them)";
+                     std::to_string(flying_count(s)) + " flying drones: per pair a view, and a link of its own where the link draws random numbers; measured on 8, 16 and 32 of them)";
   if (copies > 1)
     what += ", " + std::to_string(copies) + " runs at a time " + bytes_text(need) + ", and " +
             bytes_text(static_cast<double>(avail)) + " are available: use fewer --jobs or fewer drones";

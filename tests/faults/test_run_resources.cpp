@@ -80,7 +80,7 @@ TEST_CASE("a swarm that cannot fit the memory is refused before the run, with wh
   INFO(r.err);
   CHECK(r.rc == kRunFailed);
   CHECK(r.err.find("the swarm needs about ") != std::string::npos);
-  CHECK(r.err.find("(10000 flying drones, a link per neighbour; measured on 8 of them)") != std::string::npos);
+  CHECK(r.err.find("(10000 flying drones: per pair a view, and a link of its own where the link draws random numbers; measured on 8, 16 and 32 of them)") != std::string::npos);
   CHECK(r.err.find(" are available: use fewer drones") != std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK_FALSE(fs::exists(dir / "out"));

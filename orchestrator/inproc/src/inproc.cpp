@@ -189,10 +189,12 @@ double heap_of_first_flying(const Scenario& s, std::size_t m) {
 std::uint64_t inproc_memory_estimate(const Scenario& s) {
   if (s.drones.size() <= 64) return 0;
   const double n = flying_count(s);
-  const double h4 = heap_of_first_flying(s, 4), h8 = heap_of_first_flying(s, 8);
-  const double a = std::max(0.0, (h8 - 2 * h4) / 32.0);  // h(m) = a m (m - 1) + b m: h8 - 2 h4 = 32 a
-  const double b = std::max(0.0, (h4 - 12 * a) / 4.0);
-  const double total = n * (n - 1) * a + static_cast<double>(s.drones.size()) * b;
+  // h(m) = a m (m - 1) + b m + c (c: what a run holds whatever its size, which hides a on two sizes)
+  const double h8 = heap_of_first_flying(s, 8), h16 = heap_of_first_flying(s, 16), h32 = heap_of_first_flying(s, 32);
+  const double a = std::max(0.0, ((h32 - 2 * h16) - (h16 - 2 * h8)) / 384.0);  // h2m - 2 hm = 2 m^2 a - c
+  const double c = std::max(0.0, 128 * a - (h16 - 2 * h8));
+  const double b = std::max(0.0, (h16 - 240 * a - c) / 16.0);
+  const double total = n * (n - 1) * a + static_cast<double>(s.drones.size()) * b + c;
   return static_cast<std::uint64_t>(std::min(total, 1.8e19));
 }
 
