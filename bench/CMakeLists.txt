@@ -26,3 +26,8 @@ endif()
 # The OS floor under a lockstep tick: one loopback datagram with a wake-up, no DDS (docs/DDS.md 8).
 # Run: build/bench/bench_loopback_floor
 add_executable(bench_loopback_floor dds/loopback_floor.cpp)
+
+# The 1000-agent double-integrator swarm on one core (docs/POINT_MASS.md). Run: build/bench/bench_point_swarm [SIM_S]
+add_executable(bench_point_swarm bench_point_swarm.cpp)
+target_link_libraries(bench_point_swarm PRIVATE swarmsim_inproc swarmsim_agent swarmsim_plant swarmsim_scenario)
+target_compile_definitions(bench_point_swarm PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

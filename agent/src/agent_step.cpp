@@ -14,10 +14,19 @@ const DroneSpec& flying_drone(const Scenario& s, std::size_t me) {
   if (!is_flying(d)) throw std::invalid_argument("drone " + std::to_string(d.id) + " is virtual: it has no agent");
   return d;
 }
+
+std::variant<Controller, PointMassLaw> law_of(const Scenario& s, std::size_t me) {
+  const ControllerConfig cfg = controller_config(s, flying_drone(s, me));
+  if (!is_point_mass(s.model.plant)) return Controller(cfg);
+  std::vector<PointReference> refs;  // the order Inbox::read gives: scenario order without me
+  for (std::size_t j = 0; j < s.drones.size(); ++j)
+    if (j != me) refs.push_back(point_reference(s.model, s.drones[j].p_r_F, s.drones[j].wave));
+  return PointMassLaw(cfg, std::move(refs));
+}
 }  // namespace
 
 AgentStep::AgentStep(const Scenario& s, std::size_t me, SharedLinks* shared)
-    : controller_(controller_config(s, flying_drone(s, me))), inbox_(s, me, shared),
+    : id_(s.drones.at(me).id), law_(law_of(s, me)), inbox_(s, me, shared),
       model_(s.agents.for_drone(s.drones[me].id)) {
   for (std::size_t j : flying_indices(s))
     if (j != me) senders_.push_back(j);
@@ -41,7 +50,8 @@ ErrorState AgentStep::error_state(const DroneState& x, double t) {
   // The estimator is enabled with the law; before, the agent knows where it sits (its start state).
   believed_ = (estimator_ && enabled_since_) ? estimator_->update(x) : x;
   believed_t_ = t;
-  return controller_.error_state(believed_, t + model_.start.clock_offset_s);
+  const double t_own = t + model_.start.clock_offset_s;
+  return std::visit([&](const auto& law) { return law.error_state(believed_, t_own); }, law_);
 }
 
 ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) {
@@ -58,9 +68,13 @@ ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) 
   if (!enabled_since_) return ControlOutput{};  // not started or gated: motors off
   const DroneState& own = (believed_t_ == t) ? believed_ : x;
   const double t_own = t + model_.start.clock_offset_s;
-  if (model_.compensation == Compensation::none && !any_path_) return controller_.update(own, read, t_own);
+  auto law_update = [&](const std::vector<NeighbourView>& views) {
+    return std::visit([&](auto& law) { return law.update(own, views, t_own); }, law_);
+  };
+  if (model_.compensation == Compensation::none && !any_path_) return law_update(read);
   views_ = read;
-  const Vec3& w_f = controller_.config().formation.omega_f_F;
+  const Vec3& w_f =
+      std::visit([](const auto& law) -> const ControllerConfig& { return law.config(); }, law_).formation.omega_f_F;
   for (std::size_t j = 0; j < views_.size(); ++j) {
     const Sender& in = incoming_[j];
     if (in.path.active()) {  // the neighbour's reference now, by this agent's clock (4.3)
@@ -77,7 +91,7 @@ ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) 
     views_[j].p_je_F = e.p_e_F;
     views_[j].v_je_F = e.v_e_F;
   }
-  return controller_.update(own, views_, t_own);
+  return law_update(views_);
 }
 
 }  // namespace swarmsim::agent

@@ -1,6 +1,7 @@
 #include "swarmsim/plant/plant_step.hpp"
 
 #include "swarmsim/plant/dynamics.hpp"
+#include "swarmsim/plant/point_mass.hpp"
 #include "swarmsim/scenario/setup.hpp"
 
 namespace swarmsim::plant {
@@ -16,7 +17,9 @@ PlantStep::PlantStep(const Scenario& s)
   for (std::size_t i : flying_) x_[i] = s.drones[i].initial;
 }
 
-bool PlantStep::on_ground(std::size_t i) const { return resting_on_ground(x_[i], applied_[i], s_.drones[i].body); }
+bool PlantStep::on_ground(std::size_t i) const {
+  return !is_point_mass(s_.model.plant) && resting_on_ground(x_[i], applied_[i], s_.drones[i].body);
+}
 
 void PlantStep::step(double t, const std::vector<std::optional<Command>>& answers) {
   step(t, answers, 0, flying_.size());
@@ -25,6 +28,7 @@ void PlantStep::step(double t, const std::vector<std::optional<Command>>& answer
 void PlantStep::step(double t, const std::vector<std::optional<Command>>& answers, std::size_t begin, std::size_t end) {
   const int n = substeps_per_tick(s_);
   const double h = tick_s(s_) / n;
+  const bool point_mass = is_point_mass(s_.model.plant);
   for (std::size_t f = begin; f < end; ++f) {
     const std::size_t i = flying_[f];
     if (answers[i]) {
@@ -34,6 +38,10 @@ void PlantStep::step(double t, const std::vector<std::optional<Command>>& answer
       any_missed_.store(true, std::memory_order_relaxed);
       if (missing_since_[i] < 0) missing_since_[i] = t;
       if (t - missing_since_[i] >= s_.faults.command_hold_s) applied_[i] = Command{};
+    }
+    if (point_mass) {  // exact over the whole tick: substeps would change nothing but the rounding
+      x_[i] = point_mass_step(x_[i], point_mass_input(applied_[i]), tick_s(s_), s_.model.plant);
+      continue;
     }
     for (int m = 0; m < n; ++m) x_[i] = rk4_step(x_[i], applied_[i], h, s_.drones[i].body);  // (3.76), RK4 substeps
   }

@@ -209,6 +209,86 @@ void check_link_ids(const Scenario& s, const Checker& c) {
   }
 }
 
+// `model:` (docs/POINT_MASS.md): what each point-mass law assumes, checked up front.
+void check_model(const Scenario& s, const Checker& c) {
+  const PointMassModel& m = s.model;
+  const auto key = [](std::size_t i) { return "drones[" + std::to_string(i) + "]"; };
+  if (!is_point_mass(m.plant)) {
+    for (std::size_t i = 0; i < s.drones.size(); ++i)
+      if (s.drones[i].wave.amplitude_F != Vec3::Zero() || s.drones[i].wave.phase_rad != 0.0)
+        c.fail(key(i) + ".reference_wave", "only for a point mass with law apf (model:)");
+    return;
+  }
+  const bool single = m.plant == PlantModel::single_integrator;
+  const bool apf = m.law == PointLaw::apf;
+  if (single && m.dim != 1)
+    c.fail("model.dim", "the single-integrator laws (3.6), (3.45) are 1D (signed distances): must be 1, got " +
+                            std::to_string(m.dim));
+  if (!single && apf) c.fail("model.law", "a double integrator runs (3.63): law clf, got apf");
+  c.finite("model.reference_velocity", m.reference_velocity_F);
+  c.non_negative("model.reference_frequency", m.reference_frequency_hz, " Hz");
+  if (!apf && (m.reference_velocity_F != Vec3::Zero() || m.reference_frequency_hz != 0.0))
+    c.fail(m.reference_velocity_F != Vec3::Zero() ? "model.reference_velocity" : "model.reference_frequency",
+           "law clf ((3.45), (3.63)) needs a constant reference: only law apf (3.6) takes a moving one");
+  if (s.feedforward != Feedforward::agent)
+    c.fail("feedforward", "is the quadcopter's attitude feedforward: a point mass has none (leave it out)");
+  if (s.limits.enabled) c.fail("actuator_limits", "bound a quadcopter's thrust and torque: a point mass has none");
+  if (s.formation.omega_f_F != Vec3::Zero())
+    c.fail("formation.omega_f", "must be 0 for a point mass: the laws (3.6), (3.45), (3.63) are stated in a fixed frame");
+  if (s.formation.centre.active())
+    c.fail("formation.centre", "not for a point mass: law apf moves its references with model.reference_velocity and reference_wave");
+  if (!(s.agents == AgentsSpec{}))
+    c.fail("agents", "is the quadcopter agents' model (docs/AGENT_MODEL.md): not for a point mass");
+  const Mat3 R_f0 = s.formation.q_f0.normalized().toRotationMatrix();
+  const double k_avoid = s.drones.front().gains.k_avoid;
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    const DroneSpec& d = s.drones[i];
+    if (d.kind != DroneKind::flying) c.fail(key(i) + ".kind", "a point-mass network has no virtual drones");
+    if (d.path.active())
+      c.fail(key(i) + ".path", "not for a point mass: law apf moves its reference with model.reference_velocity and reference_wave");
+    if (d.gains.k_avoid != k_avoid)
+      c.fail(key(i) + ".gains.k_avoid", "is one gain of every pair in (3.6), (3.45), (3.63): must equal " +
+                                            format_number(k_avoid) + " (drones[0]), got " + format_number(d.gains.k_avoid),
+             key(0) + ".gains.k_avoid");
+    c.finite(key(i) + ".reference_wave.amplitude", d.wave.amplitude_F);
+    c.finite(key(i) + ".reference_wave.phase", d.wave.phase_rad);
+    if (!apf && (d.wave.amplitude_F != Vec3::Zero() || d.wave.phase_rad != 0.0))
+      c.fail(key(i) + ".reference_wave", "law clf ((3.45), (3.63)) needs a constant reference: only law apf (3.6) takes a wave");
+    if (d.initial.q_WB.coeffs() != Quat::Identity().coeffs() || d.initial.w_B != Vec3::Zero())
+      c.fail(key(i) + ".start.attitude_rpy", "a point mass has no attitude: leave attitude and angular_velocity out");
+    // A dim-D point mass lives in the first dim axes of F: nothing beyond them, start or reference.
+    const Vec3 p0_F = R_f0.transpose() * (d.initial.rho_W - s.formation.rho_f_W);
+    const Vec3 v0_F = R_f0.transpose() * d.initial.v_W;
+    for (int a = m.dim; a < 3; ++a) {
+      const std::string axis = std::string(1, "xyz"[a]);
+      if (d.p_r_F[a] != 0.0 || d.wave.amplitude_F[a] != 0.0)
+        c.fail(key(i) + (d.p_r_F[a] != 0.0 ? ".reference" : ".reference_wave.amplitude"),
+               "a " + std::to_string(m.dim) + "D point mass moves along the first " + std::to_string(m.dim) +
+                   " axes of F: its " + axis + " component must be 0");
+      if (std::abs(p0_F[a]) > 1e-12 || std::abs(v0_F[a]) > 1e-12)
+        c.fail(key(i) + (std::abs(p0_F[a]) > 1e-12 ? ".start.position" : ".start.velocity"),
+               "a " + std::to_string(m.dim) + "D point mass starts in the first " + std::to_string(m.dim) +
+                   " axes of F (rho_f + R_f0 [.., 0]): its F " + axis + " component is " +
+                   format_number(std::abs(p0_F[a]) > 1e-12 ? p0_F[a] : v0_F[a]) + ", must be 0");
+    }
+  }
+  // (3.6) needs d_ij,r(t) != 0 for all t (3.11): with waves, d_ij,r(t) = d_ij,r(0 wave) + C sin(w t + psi) in 1D.
+  if (!apf) return;
+  for (std::size_t j = 1; j < s.drones.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      const DroneSpec& a = s.drones[i];
+      const DroneSpec& b = s.drones[j];
+      const double d0 = a.p_r_F.x() - b.p_r_F.x();
+      const double C = std::hypot(a.wave.amplitude_F.x() * std::cos(a.wave.phase_rad) - b.wave.amplitude_F.x() * std::cos(b.wave.phase_rad),
+                                  a.wave.amplitude_F.x() * std::sin(a.wave.phase_rad) - b.wave.amplitude_F.x() * std::sin(b.wave.phase_rad));
+      if (!(std::abs(d0) > C + kMinSeparation_m))
+        c.fail(key(j) + ".reference_wave", "the references of ids " + std::to_string(a.id) + " and " + std::to_string(b.id) +
+                                               " meet: |d_ij,r| = " + format_number(std::abs(d0)) + " m swings by " +
+                                               format_number(C) + " m (3.6 needs d_ij,r(t) != 0)",
+               key(i) + ".reference_wave");
+    }
+}
+
 }  // namespace
 
 void check_scenario(const Scenario& s, const ValidationFailure& fail) {
@@ -216,6 +296,7 @@ void check_scenario(const Scenario& s, const ValidationFailure& fail) {
   check_globals(s, c);
   for (std::size_t i = 0; i < s.drones.size(); ++i) check_drone(s, i, c);
   check_pairs(s, c);
+  check_model(s, c);
   check_link_ids(s, c);
   check_agents(s, fail);
 }

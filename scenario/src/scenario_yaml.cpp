@@ -101,6 +101,7 @@ class Parser {
     s.feedforward = ff == "full" ? Feedforward::full : ff == "none" ? Feedforward::none
                         : Feedforward::agent;
     note(root, "feedforward");
+    if (root.has("model")) s.model = read_model(section(root, "model"));
     if (root.has("actuator_limits")) s.limits = read_limits(section(root, "actuator_limits"));
     if (root.has("faults")) s.faults = read_faults(section(root, "faults"));
     if (root.has("formation")) s.formation = read_formation(section(root, "formation"));
@@ -208,6 +209,35 @@ class Parser {
     return Origin{key, 0, 0};
   }
 
+  // `model:` (docs/SCENARIO.md, docs/POINT_MASS.md); the semantic checks are in scenario_validate.cpp.
+  PointMassModel read_model(YamlMap m) {
+    PointMassModel p;
+    const std::string plant = m.choice("plant", {"quadcopter", "single_integrator", "double_integrator"});
+    note(m, "plant");
+    p.plant = plant == "single_integrator"   ? PlantModel::single_integrator
+              : plant == "double_integrator" ? PlantModel::double_integrator
+                                             : PlantModel::quadcopter;
+    if (!is_point_mass(p.plant))
+      for (const char* k : {"law", "dim", "reference_velocity", "reference_frequency"})
+        if (m.has(k)) m.fail(k, "only for a point mass (plant: single_integrator or double_integrator)");
+    p.law = m.choice("law", {"apf", "clf"}, std::string("clf")) == "apf" ? PointLaw::apf : PointLaw::clf;
+    note(m, "law");
+    p.dim = int(m.integer("dim", 3, 1, 3));
+    note(m, "dim");
+    p.reference_velocity_F = vec3(m, "reference_velocity", Vec3::Zero());
+    p.reference_frequency_hz = number(m, "reference_frequency", 0.0);
+    m.finish();
+    return p;
+  }
+
+  ReferenceWave read_wave(YamlMap m) {
+    ReferenceWave w;
+    w.amplitude_F = vec3(m, "amplitude", std::nullopt);
+    w.phase_rad = number(m, "phase", 0.0);
+    m.finish();
+    return w;
+  }
+
   ActuatorLimits read_limits(YamlMap m) {
     ActuatorLimits l;
     l.enabled = true;
@@ -303,6 +333,7 @@ class Parser {
     d.gains = m.has("gains") ? read_gains(section(m, "gains"), default_gains_) : default_gains_;
     d.attitude = m.has("attitude") ? read_attitude(section(m, "attitude"), default_attitude_) : default_attitude_;
     d.body = m.has("body") ? read_body(section(m, "body"), default_body_) : default_body_;
+    if (m.has("reference_wave")) d.wave = read_wave(section(m, "reference_wave"));
     m.finish();
     inherit_origins(m.path());
     return d;
@@ -498,6 +529,11 @@ std::string scenario_to_yaml(const Scenario& s) {
   os << "seed: " << s.seed << "\n";
   os << "feedforward: "
      << (s.feedforward == Feedforward::full ? "full" : s.feedforward == Feedforward::none ? "none" : "agent") << "\n";
+  if (is_point_mass(s.model.plant))  // written only for a point mass: a quadcopter's file stays as it was
+    os << "model: {plant: " << (s.model.plant == PlantModel::single_integrator ? "single_integrator" : "double_integrator")
+       << ", law: " << (s.model.law == PointLaw::apf ? "apf" : "clf") << ", dim: " << s.model.dim
+       << ", reference_velocity: " << vec(s.model.reference_velocity_F)
+       << ", reference_frequency: " << format_number(s.model.reference_frequency_hz) << "}  # [m/s] F, [Hz]\n";
   if (s.limits.enabled)
     os << "actuator_limits: {f_min: " << format_number(s.limits.f_min_N) << ", f_max: "
        << format_number(s.limits.f_max_N) << ", tau_max: " << format_number(s.limits.tau_max_Nm)
@@ -530,6 +566,9 @@ std::string scenario_to_yaml(const Scenario& s) {
        << ", k_att: " << vec(d.attitude.k_att) << "}\n";
     os << "    body: {mass: " << format_number(d.body.mass_kg) << ", inertia: " << vec(d.body.inertia_diag_kgm2)
        << ", max_thrust_to_weight: " << format_number(d.body.max_thrust_to_weight) << "}  # [kg], [kg m^2], [1]\n";
+    if (is_point_mass(s.model.plant) && s.model.law == PointLaw::apf)
+      os << "    reference_wave: {amplitude: " << vec(d.wave.amplitude_F) << ", phase: " << format_number(d.wave.phase_rad)
+         << "}  # [m] F, [rad]\n";
   }
   write_links(os, s.links);
   write_agents(os, s.agents);

@@ -28,6 +28,8 @@ ControllerConfig controller_config(const Scenario& s, const DroneSpec& d) {
   c.formation = formation_of(s);
   c.tick_s = tick_s(s);
   c.feedforward = s.feedforward;
+  c.model = s.model;
+  c.wave = d.wave;
   return c;
 }
 

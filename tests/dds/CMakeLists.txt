@@ -44,6 +44,9 @@ add_dependencies(test_distributed_equals_inproc swarm swarm_plant swarm_agent)
 set_tests_properties(test_distributed_equals_inproc PROPERTIES TIMEOUT 300)
 add_test(NAME test_distributed_equals_inproc_processes COMMAND test_distributed_equals_inproc "[processes]")
 set_tests_properties(test_distributed_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
+# The chapter-3 point-mass scenarios as processes over Cyclone and Fast DDS (domains 25..32).
+add_test(NAME test_point_mass_equals_inproc_processes COMMAND test_distributed_equals_inproc "[point_mass_processes]")
+set_tests_properties(test_point_mass_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
 
 # Documented behaviours checked as processes (domains 211..222, dds_test_support.hpp): Fast DDS udp-shm.
 foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant)

@@ -7,6 +7,9 @@
 //     the orchestrator's side runs the scenario itself while the plant and the agents run what they
 //     read from the scenario file the launcher writes: load_scenario_string(scenario_to_yaml(s)).
 //     Each case also checks that this round trip is lossless, bit for bit (a -0 stays -0).
+// (c) "[dds][point_mass]": the chapter-3 point-mass scenarios (scenarios/thesis/ch3-*.yaml; the 1000-agent
+//     swarm as its first 16 agents for 2 s) over the memory bus, and "[.point_mass_processes]" (ctest
+//     test_point_mass_equals_inproc_processes) the same as real processes over Cyclone and Fast DDS, domains 25..32.
 // (b) "[.processes]" (hidden; run with the tag, or ctest test_distributed_equals_inproc_processes): a few
 //     of those cases as files through `swarm run --backend inproc` and `--backend dds` over Cyclone,
 //     Fast DDS and mixed vendors, real processes. Domains 90..98 (dds_test_support.hpp lists the others);
@@ -134,6 +137,10 @@ std::string bits(const Scenario& s) {
     o << k << ".stale = " << netem::to_string(c.stale) << "\n" << k << ".initial = " << netem::to_string(c.initial) << "\n";
   };
   o << "name = " << s.name << "\nseed = " << s.seed << "\nfeedforward = " << static_cast<int>(s.feedforward) << "\n";
+  o << "model.plant = " << static_cast<int>(s.model.plant) << "\nmodel.law = " << static_cast<int>(s.model.law)
+    << "\nmodel.dim = " << s.model.dim << "\n";
+  v("model.reference_velocity", s.model.reference_velocity_F);
+  d("model.reference_frequency", s.model.reference_frequency_hz);
   d("duration", s.duration_s);
   d("control_rate", s.control_rate_hz);
   d("plant_rate", s.plant_rate_hz);
@@ -166,6 +173,8 @@ std::string bits(const Scenario& s) {
     v(k + ".attitude.k_att", x.attitude.k_att);
     d(k + ".body.mass", x.body.mass_kg);
     v(k + ".body.inertia", x.body.inertia_diag_kgm2);
+    v(k + ".reference_wave.amplitude", x.wave.amplitude_F);
+    d(k + ".reference_wave.phase", x.wave.phase_rad);
   }
   link("links.default", s.links.default_link);
   for (const auto& [pair, c] : s.links.overrides)
@@ -468,6 +477,73 @@ TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.p
       const std::string want = read_file(ref_h5.out_dir / "trajectories.h5");
       CHECK(want.size() > 0);
       CHECK(want == read_file(dds_h5.out_dir / "trajectories.h5"));
+    }
+  }
+}
+
+namespace {
+
+// The chapter-3 scenarios as the equality cases run them: the swarm cut to its first 16 agents for 2 s
+// (the dds backend carries at most 128 drones, and 1000 processes would not fit this machine).
+std::vector<Scenario> point_mass_scenarios() {
+  std::vector<Scenario> out;
+  for (const char* name : {"ch3-single-1d-apf", "ch3-single-1d-clf", "ch3-double-2d", "ch3-double-swarm"}) {
+    Scenario s = load_scenario_file(swarmsim::dds::test::thesis_scenario(name));
+    if (s.drones.size() > 16) {
+      s.drones.resize(16);
+      s.duration_s = 2.0;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("point masses: lockstep over the memory bus equals inproc for every chapter-3 scenario", "[dds][point_mass]") {
+  constexpr int kPointMemoryDomain = 33;
+  for (const Scenario& s : point_mass_scenarios()) {
+    INFO(s.name);
+    const Scenario loaded = load_scenario_string(scenario_to_yaml(s), s.name + "-as-run");
+    CHECK(first_difference(bits(s), bits(loaded), "scenario", "loaded").empty());
+    sim::TrajectorySink ref_traj, got_traj;
+    const sim::RunOutput ref = sim::run_inproc(s, {.trajectories = &ref_traj, .stop = nullptr, .on_frame = {}});
+    std::vector<int> rc;
+    const sim::RunOutput got = dds::test::run_memory_bus(s, loaded, "point-" + s.name, kPointMemoryDomain, rc, &got_traj);
+    for (int c : rc) CHECK(c == kExitOk);
+    CHECK(first_difference(ref_traj.text(), got_traj.text()) == "");
+    CHECK(first_difference(ref.links.dump(2), got.links.dump(2)) == "");
+    CHECK(metrics_difference(ref.metrics, got.metrics) == "");
+  }
+}
+
+TEST_CASE("point masses: real processes over cyclone and fast equal inproc for every chapter-3 scenario",
+          "[.point_mass_processes][dds][process]") {
+  using namespace swarmsim::dds::test;
+  const char* vendors[] = {"cyclone", "fast"};
+  int domain = 25;  // 25..32: two per scenario
+  for (const Scenario& s : point_mass_scenarios()) {
+    TempDir dir("point-" + s.name);
+    const fs::path file = dir / "scenario.yaml";
+    write_file(file, scenario_to_yaml(s));
+    SwarmRun ref_run;
+    const int ref_rc = run_swarm(dir, "inproc", file, {"--quiet"}, &ref_run);
+    INFO(s.name << "\n" << read_file(ref_run.stderr_file));
+    REQUIRE(ref_rc == 0);
+    const std::string ref_traj = read_file(ref_run.out_dir / "trajectories.csv");
+    const std::string ref_links = read_file(ref_run.out_dir / "links.json");
+    const auto ref_metrics = nlohmann::json::parse(read_file(ref_run.out_dir / "metrics.json"));
+    for (const char* vendor : vendors) {
+      SwarmRun r;
+      const int rc = run_swarm(dir, std::string("dds-") + vendor, file, dds_args(vendor, domain), &r);
+      INFO(s.name << " vendor " << vendor << " domain " << domain << "\n" << read_file(r.stderr_file));
+      ++domain;
+      REQUIRE(rc == 0);
+      CHECK(first_difference(ref_traj, read_file(r.out_dir / "trajectories.csv")) == "");
+      CHECK(first_difference(ref_links, read_file(r.out_dir / "links.json")) == "");
+      const auto m = nlohmann::json::parse(read_file(r.out_dir / "metrics.json"));
+      CHECK(metrics_difference(ref_metrics, m) == "");
+      CHECK(m["vendor"] == vendor);
     }
   }
 }

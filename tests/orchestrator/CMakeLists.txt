@@ -5,6 +5,9 @@ swarmsim_add_test(test_inproc SOURCES test_inproc.cpp test_thesis_scenarios.cpp 
 # At scale: shared links, results independent of the thread count, allocation-free ticks.
 swarmsim_add_test(test_inproc_threads SOURCES test_inproc_threads.cpp
                   LIBS swarmsim_inproc swarmsim_agent_step swarmsim_plant_step LABELS sim)
+# The chapter-3 point-mass scenarios against the thesis's closed forms and bounds (docs/POINT_MASS.md).
+swarmsim_add_test(test_point_mass_scenarios SOURCES test_point_mass_scenarios.cpp
+                  LIBS swarmsim_inproc swarmsim_scenario LABELS sim)
 add_subdirectory(sweep)
 # `swarm run` (inproc) as a process: metrics.json recomputed from trajectories.csv (docs/RESULTS.md).
 swarmsim_add_test(test_metrics_from_trajectories SOURCES test_metrics_from_trajectories.cpp

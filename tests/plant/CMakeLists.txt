@@ -1,5 +1,5 @@
-# The dynamics (3.76): invariants, an independent model, ground contact, saturation.
+# The dynamics (3.76): invariants, an independent model, ground contact, saturation; the point masses (3.1), (3.58).
 swarmsim_add_test(test_plant_dynamics
-  SOURCES test_rigid_body.cpp test_ground.cpp
-  LIBS swarmsim_plant
+  SOURCES test_rigid_body.cpp test_ground.cpp test_point_mass.cpp
+  LIBS swarmsim_plant swarmsim_plant_step
   LABELS unit)

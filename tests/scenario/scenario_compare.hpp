@@ -28,6 +28,11 @@ inline void require_equal(const swarmsim::Scenario& a, const swarmsim::Scenario&
   }
   CHECK(a.faults.lease_s == b.faults.lease_s);
   CHECK(a.faults.command_hold_s == b.faults.command_hold_s);
+  CHECK(a.model.plant == b.model.plant);
+  CHECK(a.model.law == b.model.law);
+  CHECK(a.model.dim == b.model.dim);
+  CHECK(a.model.reference_velocity_F == b.model.reference_velocity_F);
+  CHECK(a.model.reference_frequency_hz == b.model.reference_frequency_hz);
   CHECK(a.formation.rho_f_W == b.formation.rho_f_W);
   require_same_rotation(a.formation.q_f0, b.formation.q_f0);
   CHECK(a.formation.omega_f_F == b.formation.omega_f_F);
@@ -53,6 +58,8 @@ inline void require_equal(const swarmsim::Scenario& a, const swarmsim::Scenario&
     CHECK(x.attitude.k_att == y.attitude.k_att);
     CHECK(x.body.mass_kg == y.body.mass_kg);
     CHECK(x.body.inertia_diag_kgm2 == y.body.inertia_diag_kgm2);
+    CHECK(x.wave.amplitude_F == y.wave.amplitude_F);
+    CHECK(x.wave.phase_rad == y.wave.phase_rad);
   }
   CHECK(a.links.default_link == b.links.default_link);
   CHECK(a.links.overrides == b.links.overrides);

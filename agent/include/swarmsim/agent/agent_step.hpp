@@ -1,12 +1,14 @@
 #pragma once
 // One agent's work for one control tick, the same in every harness (inproc, lockstep, real time):
 // publish its error state (3.81), take its neighbours' samples into its seeded links, read them and
-// run the law. Pure: the harness says when (sim or wall time) and what arrived.
+// run the law (the quadcopter's Controller, or a point mass's PointMassLaw, as the scenario's `model:`
+// says). Pure: the harness says when (sim or wall time) and what arrived.
 // What the agent believes and when it acts (scenario `agents:`, docs/AGENT_MODEL.md) is applied
 // here, so every harness applies it alike: its start and gate, its clock offset, its state estimate
 // and the compensation of its neighbours' delay; and its neighbours' time-varying references.
 #include <cstdint>
 #include <optional>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "swarmsim/agent/controller.hpp"
 #include "swarmsim/agent/estimator.hpp"
 #include "swarmsim/agent/inbox.hpp"
+#include "swarmsim/agent/point_law.hpp"
 #include "swarmsim/scenario/scenario.hpp"
 
 namespace swarmsim::agent {
@@ -24,7 +27,7 @@ class AgentStep {
   // SharedLinks (inbox.hpp), for a harness that runs every agent.
   AgentStep(const Scenario& s, std::size_t me, SharedLinks* shared = nullptr);
 
-  DroneId id() const { return controller_.config().id; }
+  DroneId id() const { return id_; }
   // Flying neighbours, as indices into s.drones (scenario order): the senders it hears.
   const std::vector<std::size_t>& senders() const { return senders_; }
 
@@ -48,7 +51,8 @@ class AgentStep {
   // True once its law runs (started and, with a gate, every neighbour heard): the tick time it opened.
   std::optional<double> enabled_since() const { return enabled_since_; }
 
-  Controller& controller() { return controller_; }
+  // The quadcopter's controller (throws std::bad_variant_access for a point mass).
+  Controller& controller() { return std::get<Controller>(law_); }
   const Inbox& inbox() const { return inbox_; }
   // links.json entries of its incoming links.
   nlohmann::json link_stats() const { return inbox_.stats_json(); }
@@ -61,7 +65,8 @@ class AgentStep {
     Vec3 p_jr_F = Vec3::Zero();   // its reference in F (shared layout) ...
     Path path;                    // ... and its time-varying offset, evaluated on this agent's clock
   };
-  Controller controller_;
+  DroneId id_;
+  std::variant<Controller, PointMassLaw> law_;
   Inbox inbox_;
   std::vector<std::size_t> senders_;
   AgentModel model_;

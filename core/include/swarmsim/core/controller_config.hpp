@@ -2,6 +2,7 @@
 // What one agent's law is configured with (the scenario turns a drone into one of these).
 #include "swarmsim/core/formation.hpp"
 #include "swarmsim/core/gains.hpp"
+#include "swarmsim/core/point_mass.hpp"
 #include "swarmsim/core/types.hpp"
 
 namespace swarmsim {
@@ -16,6 +17,8 @@ struct ControllerConfig {
   Formation formation;
   double tick_s = 0.005;      // control period [s]
   Feedforward feedforward = Feedforward::agent;
+  PointMassModel model;       // quadcopter unless the scenario says `model:`
+  ReferenceWave wave;         // apf: own reference wave
 };
 
 }  // namespace swarmsim

@@ -7,6 +7,7 @@
 #include "swarmsim/core/agent_model.hpp"
 #include "swarmsim/core/gains.hpp"
 #include "swarmsim/core/path.hpp"
+#include "swarmsim/core/point_mass.hpp"
 #include "swarmsim/core/types.hpp"
 #include "swarmsim/netem/link_config.hpp"
 
@@ -23,6 +24,7 @@ struct DroneSpec {
   PositionGains gains;
   AttitudeGains attitude;
   BodyParams body;
+  ReferenceWave wave;          // point mass, apf law: its reference wave (core/point_mass.hpp)
 };
 
 // Formation frame F (3.79): rho_f and R_f(t) = R_f0 exp(S(omega_f) t), omega_f constant in F.
@@ -60,6 +62,7 @@ struct Scenario {
   double collision_radius_m = 0.09; // Mambo body 0.18 x 0.18 m: collision if d_ij < 2 r
   std::uint64_t seed = 1;
   Feedforward feedforward = Feedforward::agent;
+  PointMassModel model;             // `model:`: the quadcopter unless a point mass (docs/POINT_MASS.md)
   ActuatorLimits limits;
   FaultPolicy faults;
   FormationFrame formation;

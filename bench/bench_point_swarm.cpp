@@ -1,0 +1,95 @@
+// The 1000-agent double-integrator swarm (scenarios/thesis/ch3-double-swarm.yaml, law (3.63) all to
+// all) on one core: sim seconds per wall second and pair terms per second, (1) through the inproc
+// backend as `swarm run` runs it (agent steps with their ideal links, plant step, metrics), and (2) the
+// law and the plant alone, every agent reading every other's true error state (the floor of the
+// model's own cost, with no link or metric per pair). docs/POINT_MASS.md quotes both.
+//   bench_point_swarm [SIM_SECONDS [SCENARIO]]   (default 0.25 s of the shipped swarm)
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "swarmsim/agent/point_law.hpp"
+#include "swarmsim/plant/point_mass.hpp"
+#include "swarmsim/scenario/load.hpp"
+#include "swarmsim/scenario/setup.hpp"
+#include "swarmsim/sim/inproc.hpp"
+
+using namespace swarmsim;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void report(const char* what, const Scenario& s, double wall_s) {
+  const double n = static_cast<double>(s.drones.size());
+  const double ticks = static_cast<double>(tick_count(s));
+  std::printf("%-34s N %4.0f  %6.0f ticks  wall %8.3f s  sim/wall %7.4f  pair terms/s %.3g\n", what, n, ticks,
+              wall_s, s.duration_s / wall_s, ticks * n * (n - 1) / wall_s);
+}
+
+// (2): the laws and the plants only.
+double law_and_plant(const Scenario& s) {
+  const std::size_t n = s.drones.size();
+  std::vector<agent::PointMassLaw> laws;
+  std::vector<DroneState> x(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<PointReference> refs;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i) refs.push_back(point_reference(s.model, s.drones[j].p_r_F, s.drones[j].wave));
+    laws.emplace_back(controller_config(s, s.drones[i]), std::move(refs));
+    x[i] = s.drones[i].initial;
+  }
+  std::vector<ErrorState> e(n);
+  std::vector<agent::NeighbourView> views(n - 1);
+  std::vector<Vec3> u(n);
+  for (std::size_t i = 0, j = 0; i < n; ++i) {  // the views of agent 0; refreshed per agent below
+    if (i == 0) continue;
+    views[j++] = {s.drones[i].id, s.drones[i].p_r_F, Vec3::Zero(), Vec3::Zero()};
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t K = tick_count(s);
+  double checksum = 0.0;
+  for (std::int64_t k = 0; k < K; ++k) {
+    const double t = tick_time(s, k);
+    for (std::size_t j = 0; j < n; ++j) e[j] = laws[j].error_state(x[j], t);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t v = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        views[v].id = s.drones[j].id;
+        views[v].p_jr_F = s.drones[j].p_r_F;
+        views[v].p_je_F = e[j].p_e_F;
+        views[v].v_je_F = e[j].v_e_F;
+        ++v;
+      }
+      u[i] = point_mass_input(laws[i].update(x[i], views, t).command);
+    }
+    for (std::size_t i = 0; i < n; ++i) x[i] = plant::point_mass_step(x[i], u[i], tick_s(s), s.model.plant);
+  }
+  const double wall = seconds_since(t0);
+  for (const DroneState& y : x) checksum += y.rho_W.sum();
+  if (!std::isfinite(checksum)) std::printf("non-finite state\n");
+  return wall;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double sim_s = argc > 1 ? std::atof(argv[1]) : 0.25;
+  const std::string file =
+      argc > 2 ? argv[2] : std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/ch3-double-swarm.yaml";
+  Scenario s = load_scenario_file(file);
+  s.duration_s = sim_s;
+  std::printf("%s, %.3f s of sim time (0.5x real time = sim/wall 0.5)\n", file.c_str(), sim_s);
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::run_inproc(s);
+    report("inproc backend (ideal links)", s, seconds_since(t0));
+  }
+  report("law (3.63) + plant (3.58) only", s, law_and_plant(s));
+  return 0;
+}
