@@ -70,14 +70,14 @@ def clf(metrics, scenario, track):
 
     xs = [(t[0][0][0], t[1][0][0]) for t in track]
     Vs = [V(a, b) for a, b in xs]
-    rises = sum(1 for a, b in zip(Vs, Vs[1:]) if b > a)
+    rises = sum(1 for a, b in zip(Vs, Vs[1:]) if b > a + 1e-12 * Vs[0])  # above V's own rounding
     x1, x2 = xs[-1]
     print(f"  (A.4) d_12 = {c:.12f}   run: {x1 - x2:.12f}   (difference {abs(x1 - x2 - c):.1e} m)")
     print(f"  (A.4) x~_1 = {xt1:.12f}, x~_2 = {xt2:.12f}   run: {x1 - x1r:.12f}, {x2 - x2r:.12f}")
     print(f"  (A.2) eigenvalues there: {(tr - s) / 2:.4f}, {(tr + s) / 2:.4f} 1/s")
     print(f"  d_12 sign kept: {all((a - b) < 0 for a, b in xs) == (xs[0][0] - xs[0][1] < 0)};"
           f" min |d_12| = {min(abs(a - b) for a, b in xs):.4f} m;"
-          f" V (3.47): {Vs[0]:.4f} -> {Vs[-1]:.6f}, ticks on which it rose: {rises}")
+          f" V (3.47): {Vs[0]:.4f} -> {Vs[-1]:.6f}, ticks on which it rose by more than 1e-12 V(0): {rises}")
 
 
 def double(metrics, scenario, track):
@@ -98,7 +98,8 @@ def double(metrics, scenario, track):
     bound = 1 / (1 / r12 + math.sqrt(2 * Vs[0] / k5))
     print(f"  min d_12 = {min(d):.4f} m (at t = {metrics['min_distance']['t']} s); bound from V (3.65) <= V(0):"
           f" {bound:.4f} m; d_12(end) = {d[-1]:.6f} m (d_12,r = {r12})")
-    print(f"  V (3.65): {Vs[0]:.4f} -> {Vs[-1]:.2e}, ticks on which it rose: {sum(1 for a, b in zip(Vs, Vs[1:]) if b > a)}")
+    print(f"  V (3.65): {Vs[0]:.4f} -> {Vs[-1]:.2e}, ticks on which it rose: {sum(1 for a, b in zip(Vs, Vs[1:]) if b > a + 1e-12 * Vs[0])},"
+          f" by at most {max(b - a for a, b in zip(Vs, Vs[1:])):.1e}")
     print(f"  final position errors: {max(m['final_position_error'] for m in metrics['drones']):.2e} m")
 
 
