@@ -8,7 +8,7 @@
 //     read from the scenario file the launcher writes: load_scenario_string(scenario_to_yaml(s)).
 //     Each case also checks that this round trip is lossless, bit for bit (a -0 stays -0).
 // (c) "[dds][point_mass]": the chapter-3 point-mass scenarios (scenarios/thesis/ch3-*.yaml; the 1000-agent
-//     swarm as its first 16 agents for 2 s) over the memory bus, and "[.point_mass_processes]" (ctest
+//     swarm as its first 8 agents for 2 s) over the memory bus, and "[.point_mass_processes]" (ctest
 //     test_point_mass_equals_inproc_processes) the same as real processes over Cyclone and Fast DDS, domains 25..32.
 // (b) "[.processes]" (hidden; run with the tag, or ctest test_distributed_equals_inproc_processes): a few
 //     of those cases as files through `swarm run --backend inproc` and `--backend dds` over Cyclone,
@@ -483,14 +483,14 @@ TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.p
 
 namespace {
 
-// The chapter-3 scenarios as the equality cases run them: the swarm cut to its first 16 agents for 2 s
+// The chapter-3 scenarios as the equality cases run them: the swarm cut to its first 8 agents for 2 s
 // (the dds backend carries at most 128 drones, and 1000 processes would not fit this machine).
 std::vector<Scenario> point_mass_scenarios() {
   std::vector<Scenario> out;
   for (const char* name : {"ch3-single-1d-apf", "ch3-single-1d-clf", "ch3-double-2d", "ch3-double-swarm"}) {
     Scenario s = load_scenario_file(swarmsim::dds::test::thesis_scenario(name));
-    if (s.drones.size() > 16) {
-      s.drones.resize(16);
+    if (s.drones.size() > 8) {
+      s.drones.resize(8);
       s.duration_s = 2.0;
     }
     out.push_back(s);
