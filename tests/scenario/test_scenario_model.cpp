@@ -60,21 +60,21 @@ TEST_CASE("model: what the laws cannot take is refused with its key and line", "
   require_error(clf_1d("{plant: double_integrator, law: apf}"), "model.law", 3, "(3.63)");
   require_error(clf_1d("{plant: quadcopter, dim: 2}"), "model.dim", 3, "only for a point mass");
   require_error(clf_1d("{plant: rocket}"), "model.plant", 3, "rocket");
-  require_error(clf_1d("{plant: single_integrator, reference_velocity: [1, 0, 0]}"), "model.reference_velocity", 3,
+  require_error(clf_1d("{plant: single_integrator, dim: 1, reference_velocity: [1, 0, 0]}"), "model.reference_velocity", 3,
                 "constant reference");
-  require_error(clf_1d("{plant: single_integrator}", "    reference_wave: {amplitude: [0.1, 0, 0]}\n"),
+  require_error(clf_1d("{plant: single_integrator, dim: 1}", "    reference_wave: {amplitude: [0.1, 0, 0]}\n"),
                 "drones[0].reference_wave", 8, "constant reference");
-  require_error(clf_1d("{plant: single_integrator}", "    gains: {k_avoid: 1}\n"), "drones[1].gains.k_avoid", 9,
+  require_error(clf_1d("{plant: single_integrator, dim: 1}", "    gains: {k_avoid: 1}\n"), "drones[1].gains.k_avoid", 9,
                 "one gain of every pair");
-  require_error(clf_1d("{plant: single_integrator}", "", "", "[-1, 0.2, 0]"), "drones[1].start.position", 10,
+  require_error(clf_1d("{plant: single_integrator, dim: 1}", "", "", "[-1, 0.2, 0]"), "drones[1].start.position", 10,
                 "first 1 axes of F");
   require_error(clf_1d("{plant: double_integrator, dim: 2}", "", "", "[-1, 0, -0.3]"), "drones[1].start.position", 10,
                 "first 2 axes of F");
-  require_error("name: t\nduration: 1\nmodel: {plant: single_integrator}\ndrones:\n  - id: 1\n    reference: [0.5, 0, 0]\n"
+  require_error("name: t\nduration: 1\nmodel: {plant: single_integrator, dim: 1}\ndrones:\n  - id: 1\n    reference: [0.5, 0, 0]\n"
                 "    start: {position: [1, 0, 0]}\n  - id: 2\n    kind: virtual\n    reference: [-0.5, 0, 0]\n",
                 "drones[1].kind", 9, "no virtual drones");
   // apf: references that meet under their waves
-  require_error(clf_1d("{plant: single_integrator, law: apf, reference_frequency: 1}",
+  require_error(clf_1d("{plant: single_integrator, law: apf, dim: 1, reference_frequency: 1}",
                        "    reference_wave: {amplitude: [0.6, 0, 0]}\n", "    reference_wave: {amplitude: [-0.6, 0, 0]}\n"),
                 "drones[1].reference_wave", 12, "meet");
   // a quadcopter takes no reference wave
