@@ -512,7 +512,7 @@ TEST_CASE("point masses: lockstep over the memory bus equals inproc for every ch
     const sim::RunOutput got = dds::test::run_memory_bus(s, loaded, "point-" + s.name, kPointMemoryDomain, rc, &got_traj);
     for (int c : rc) CHECK(c == kExitOk);
     CHECK(first_difference(ref_traj.text(), got_traj.text()) == "");
-    CHECK(first_difference(ref.links.dump(2), got.links.dump(2)) == "");
+    CHECK(first_difference(ref.links.json().dump(2), got.links.json().dump(2)) == "");
     CHECK(metrics_difference(ref.metrics, got.metrics) == "");
   }
 }

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "dds_test_support.hpp"
@@ -36,6 +37,17 @@ std::vector<fs::path> base_files() {
     for (const auto& e : fs::directory_iterator(fs::path(SWARMSIM_SOURCE_DIR) / "scenarios" / sub))
       if (e.path().extension() == ".yaml") out.push_back(e.path());
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The drones of a flow-style list ("  - {id: ...}" a line each) cut to the first `keep`: the shipped
+// 1000-agent swarm runs its 0.05 s in half a minute, most of it writing a million links.json entries.
+std::string first_drones(const std::string& text, int keep) {
+  std::istringstream in(text);
+  std::string out, line;
+  int seen = 0;
+  while (std::getline(in, line))
+    if (line.rfind("  - {id:", 0) != 0 || ++seen <= keep) out += line + "\n";
   return out;
 }
 
@@ -165,7 +177,7 @@ TEST_CASE("fuzzed scenarios: swarm check and swarm run never crash or hang, ever
   TempDir dir("fuzz cases");  // a space in every path: messages must quote it whole
   std::vector<std::string> texts;
   for (const fs::path& b : bases)
-    texts.push_back(replace_line(read_file(b), "duration:", "duration: 0.05  # [s] cut for the fuzzer"));
+    texts.push_back(first_drones(replace_line(read_file(b), "duration:", "duration: 0.05  # [s] cut for the fuzzer"), 64));
 
   Tally base;
   for (std::size_t i = 0; i < bases.size(); ++i) {
