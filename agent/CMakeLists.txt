@@ -12,7 +12,7 @@ target_include_directories(swarmsim_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(swarmsim_agent PUBLIC swarmsim_core)
 
 # The agent's step (pure): its inbox of seeded incoming links and the law, one tick.
-add_library(swarmsim_agent_step src/inbox.cpp src/estimator.cpp src/agent_step.cpp)
+add_library(swarmsim_agent_step src/inbox.cpp src/estimator.cpp src/agent_step.cpp src/exchange.cpp)
 target_include_directories(swarmsim_agent_step PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_agent_step PUBLIC swarmsim_agent swarmsim_netem swarmsim_scenario nlohmann_json::nlohmann_json)
 

@@ -2,8 +2,10 @@
 // The agent process's two loops around one AgentStep: lockstep (agent_node.cpp) and real time
 // (agent_realtime.cpp); they differ only in how they wait and which clock they read.
 #include <atomic>
+#include <vector>
 
 #include "swarmsim/agent/agent_step.hpp"
+#include "swarmsim/agent/exchange.hpp"
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/node/node.hpp"
 #include "swarmsim/node/status.hpp"
@@ -20,6 +22,10 @@ struct AgentEndpoints {
   bus::Reader<bus::RunControlMsg>& ctl_r;
   node::StatusPublisher& status;
 };
+
+// The true positions of the drones in a SwarmState [m, W], into rho_W (scenario order, s.drones.size()
+// entries): what a range-limited exchange decides with (exchange.hpp). Drones absent keep their entry.
+void positions_of(const Scenario& s, const bus::SwarmStateMsg& m, std::vector<Vec3>& rho_W);
 
 int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunControlMsg& start, AgentEndpoints& io,
                         const node::NodeOptions& o, const std::atomic<bool>& stop);

@@ -16,6 +16,16 @@ namespace swarmsim::agent {
 
 using node::Clock;
 
+void positions_of(const Scenario& s, const bus::SwarmStateMsg& m, std::vector<Vec3>& rho_W) {
+  rho_W.resize(s.drones.size());
+  for (const bus::DroneStateMsg& d : m.drones)
+    for (std::size_t i = 0; i < s.drones.size(); ++i)
+      if (s.drones[i].id == d.id) {
+        rho_W[i] = node::vec(d.rho);
+        break;
+      }
+}
+
 namespace {
 
 // Lockstep: per tick k, this drone's state from the plant; publish the error state (3.81); every flying
@@ -23,6 +33,9 @@ namespace {
 int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, const node::NodeOptions& o,
                         const std::atomic<bool>& stop) {
   const DroneId id = step.id();
+  const std::size_t me = drone_index(s, id);
+  const Exchange exchange(s);  // range- and rate-limited exchange: which links carry tick k's samples
+  std::vector<Vec3> rho;       // the true positions of tick k (its SwarmState), when the exchange is limited
   std::map<std::int64_t, std::map<DroneId, ErrorState>> pending;  // error states by tick, then sender
   node::Edge edge(s);
   std::set<DroneId> lost;  // neighbours that missed a tick: not waited for again until they are back
@@ -69,7 +82,10 @@ int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, 
       io.state_r.take(states);
       for (const auto& m : states)
         if (edge.pass(m, k))
-          if (const bus::DroneStateMsg* d = node::find_drone(m, id)) x = node::to_state(*d);
+          if (const bus::DroneStateMsg* d = node::find_drone(m, id)) {
+            x = node::to_state(*d);
+            if (exchange.limited()) positions_of(s, m, rho);
+          }
     }
     if (x) last_state = Clock::now();
     if (stop.load()) rc = kExitInterrupted;
@@ -86,16 +102,18 @@ int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, 
       io.status.publish(bus::ProcessState::running);
     }
     const double t = tick_time(s, k);
-    // 2. Publish its error state (3.81).
+    // 2. Publish its error state (3.81), unless no link from it carries this tick's sample.
     const ErrorState e = step.error_state(*x, t);
-    io.err_w.write(node::error_msg(id, k, t, e));
+    if (exchange.publishes(me, k, rho)) io.err_w.write(node::error_msg(id, k, t, e));
+    auto carried = [&](std::size_t j) { return exchange.carries(j, me, k, rho); };  // j's sample of tick k comes
     // 3. Every flying neighbour's error state of tick k (reliable, in order). A neighbour whose error
     //    state misses its deadline (half a lease: before the plant's, so one dead agent is the only one
     //    the plant loses) is lost: held at its last sample and not waited for again unless it comes back.
     auto& mine = pending[k];
     auto missing_neighbours = [&] {
       std::size_t missing = 0;
-      for (std::size_t j : step.senders()) missing += !mine.count(s.drones[j].id) && !lost.count(s.drones[j].id);
+      for (std::size_t j : step.senders())
+        missing += carried(j) && !mine.count(s.drones[j].id) && !lost.count(s.drones[j].id);
       return missing;
     };
     const auto wait_start = Clock::now();
@@ -112,9 +130,9 @@ int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, 
       for (std::int64_t key : io.err_r.take_silenced()) {
         const auto from = static_cast<DroneId>(key);
         auto h = last_heard.find(from);
-        if (h == last_heard.end() || mine.count(from) || lost.count(from) ||
+        if (h == last_heard.end() || mine.count(from) || lost.count(from) || !carried(drone_index(s, from)) ||
             now - std::max(h->second, wait_start) < lease / 4)
-          continue;  // a gap the plant's pause caused, not this neighbour
+          continue;  // a gap the plant's pause caused (or a sample the exchange does not carry), not this neighbour
         lose_neighbour(from, k, t, bus::Detection::deadline, now - h->second);
       }
       const std::size_t missing = missing_neighbours();
@@ -122,6 +140,7 @@ int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, 
       io.err_r.wait(node::kPollSlice, missing);  // one wake-up for all of them
     }
     for (std::size_t j : step.senders()) {
+      if (!carried(j)) continue;
       const DroneId from = s.drones[j].id;
       auto it = mine.find(from);
       if (it != mine.end()) {

@@ -16,6 +16,13 @@ namespace swarmsim::agent {
 int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunControlMsg& start, AgentEndpoints& io,
                         const node::NodeOptions& o, const std::atomic<bool>& stop) {
   const DroneId id = step.id();
+  const std::size_t me = drone_index(s, id);
+  const Exchange exchange(s);  // range- and rate-limited exchange (exchange.hpp)
+  // The true positions of the last kKeptTicks SwarmStates taken, by tick: a sample of tick m is taken
+  // into its link if the exchange carries it with the positions of tick m (or, if that state was not
+  // taken or is gone, of the newest one).
+  constexpr std::size_t kKeptTicks = 64;
+  std::map<std::int64_t, std::vector<Vec3>> rho_of;
   const std::int64_t K = tick_count(s);
   const std::int64_t tick_ns = node::tick_ns(s);
   const std::int64_t end_wall = start.t0_wall_ns + K * tick_ns + 2'000'000'000;  // plant done + 2 s
@@ -45,7 +52,13 @@ int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunContro
     io.state_r.take(states);
     const bus::SwarmStateMsg* newest = nullptr;
     for (const auto& m : states)
-      if (edge.pass(m, 0, K) && m.tick > last_k && (!newest || m.tick > newest->tick)) newest = &m;
+      if (edge.pass(m, 0, K)) {
+        if (exchange.limited() && !rho_of.count(m.tick)) {
+          positions_of(s, m, rho_of[m.tick]);
+          if (rho_of.size() > kKeptTicks) rho_of.erase(rho_of.begin());
+        }
+        if (m.tick > last_k && (!newest || m.tick > newest->tick)) newest = &m;
+      }
     const bus::DroneStateMsg* mine = newest ? node::find_drone(*newest, id) : nullptr;
     if (!mine) {
       io.state_r.wait(std::chrono::milliseconds(20));
@@ -58,7 +71,13 @@ int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunContro
     const DroneState x = node::to_state(*mine);
     const double t = tick_time(s, k);
     const ErrorState e = step.error_state(x, t);
-    io.err_w.write(node::error_msg(id, k, t, e));
+    static const std::vector<Vec3> kUnlimited;
+    auto rho_at = [&](std::int64_t tick) -> const std::vector<Vec3>& {
+      if (!exchange.limited()) return kUnlimited;
+      auto it = rho_of.find(tick);
+      return it != rho_of.end() ? it->second : rho_of.at(k);
+    };
+    if (exchange.publishes(me, k, rho_at(k))) io.err_w.write(node::error_msg(id, k, t, e));
     errs.clear();
     io.err_r.take(errs);
     const std::int64_t now_wall = bus::wall_clock_ns();
@@ -66,6 +85,7 @@ int agent_realtime_loop(const Scenario& s, AgentStep& step, const bus::RunContro
       if (m.id == id || !edge.pass(m, 0, K)) continue;
       auto it = last_seq.find(m.id);
       if (it == last_seq.end() || m.seq <= it->second) continue;  // own, unknown, or stale
+      if (!exchange.carries(drone_index(s, m.id), me, m.seq, rho_at(m.seq))) continue;  // not on this link
       age_us.push_back(1e-3 * static_cast<double>(now_wall - m.stamp_wall_ns));
       it->second = m.seq;
       step.receive(m.id, node::to_error(m), m.seq, m.t_send);

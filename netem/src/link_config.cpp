@@ -97,6 +97,8 @@ const std::vector<std::pair<std::string, std::function<double&(LinkConfig&)>>>& 
       {"rto", [](LinkConfig& c) -> double& { return c.rto_s; }},
       {"quantisation.p_lsb", [](LinkConfig& c) -> double& { return c.quant.p_lsb_m; }},
       {"quantisation.v_lsb", [](LinkConfig& c) -> double& { return c.quant.v_lsb_mps; }},
+      {"range", [](LinkConfig& c) -> double& { return c.range_m; }},
+      {"send_every", [](LinkConfig& c) -> double& { return c.send_every; }},
   };
   return f;
 }
@@ -132,6 +134,9 @@ std::optional<ConfigError> check(const LinkConfig& c) {
   if (auto e = non_negative("rto", c.rto_s)) return e;
   if (auto e = non_negative("quantisation.p_lsb", c.quant.p_lsb_m)) return e;
   if (auto e = non_negative("quantisation.v_lsb", c.quant.v_lsb_mps)) return e;
+  if (auto e = non_negative("range", c.range_m)) return e;
+  if (!(c.send_every >= 1.0 && c.send_every <= 1e6 && c.send_every == std::floor(c.send_every)))
+    return ConfigError{"send_every", "must be a whole number of ticks in 1..1000000"};
   if (c.mode == Mode::best_effort) {
     if (c.backlog_s > 0.0) return ConfigError{"backlog", "needs mode reliable_fifo"};
     if (c.service_rate_hz > 0.0) return ConfigError{"service_rate", "needs mode reliable_fifo"};

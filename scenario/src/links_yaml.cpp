@@ -159,6 +159,8 @@ LinkConfig parse_link_map(YamlMap& m, const LinkConfig& base, const SectionDefau
       s->finish();
     }
   }
+  c.range_m = m.number("range", c.range_m, 0.0, kInf);
+  c.send_every = m.number("send_every", c.send_every, 1.0, 1e6);
   if (m.has("stale")) c.stale = *netem::parse_stale(m.choice("stale", kStales));
   else if (section.stale) c.stale = *section.stale;
   if (m.has("initial")) c.initial = *netem::parse_initial(m.choice("initial", kInitials));

@@ -453,6 +453,8 @@ void write_link(std::ostream& os, const netem::LinkConfig& c, const std::string&
      << ", v_lsb: " << format_number(c.quant.v_lsb_mps) << "}\n";
   os << indent << "stale: " << netem::to_string(c.stale) << "\n";
   os << indent << "initial: " << netem::to_string(c.initial) << "\n";
+  os << indent << "range: " << format_number(c.range_m) << "  # [m], 0 = unlimited\n";
+  os << indent << "send_every: " << format_number(c.send_every) << "  # [ticks]\n";
 }
 
 void write_links(std::ostream& os, const netem::LinksSpec& links) {

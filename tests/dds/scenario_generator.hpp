@@ -4,7 +4,7 @@
 // than the collision distance) and distinct references, random gains / limits / rates, short runs
 // (0.2..1 s), and random link models using every knob of netem::LinkConfig (docs/NETEM.md): both
 // modes, every jitter distribution, drift, i.i.d. loss, Gilbert-Elliott bursts, start-up loss,
-// scheduled and random dropouts, service rate, backlog, rto, quantisation, every stale policy and
+// scheduled and random dropouts, service rate, backlog, rto, quantisation, range, send_every, every stale policy and
 // both initial states, a default link and per-pair overrides.
 //
 // Exact zeros are frequent (on the ground, at rest, omega_f = 0), and in half of the cases they have a
@@ -174,6 +174,8 @@ inline netem::LinkConfig random_link(Rand& r) {
     }
     c.stale = static_cast<StalePolicy>(r.below(3));
     c.initial = r.chance(70) ? Initial::preroll : Initial::none;
+    if (r.chance(20)) c.range_m = r.uniform(0.3, 2.0);  // drones start within about 2 m of each other
+    if (r.chance(20)) c.send_every = static_cast<double>(r.between(1, 5));
     if (!check(c)) return c;  // else draw again (the same stream: still deterministic)
   }
 }

@@ -134,6 +134,8 @@ std::string bits(const Scenario& s) {
     d(k + ".rto", c.rto_s);
     d(k + ".quantisation.p_lsb", c.quant.p_lsb_m);
     d(k + ".quantisation.v_lsb", c.quant.v_lsb_mps);
+    d(k + ".range", c.range_m);
+    d(k + ".send_every", c.send_every);
     o << k << ".stale = " << netem::to_string(c.stale) << "\n" << k << ".initial = " << netem::to_string(c.initial) << "\n";
   };
   o << "name = " << s.name << "\nseed = " << s.seed << "\nfeedforward = " << static_cast<int>(s.feedforward) << "\n";
@@ -245,6 +247,8 @@ struct Coverage {
       if (c.service_rate_hz > 0) ++n["service_rate"];
       if (c.backlog_s > 0) ++n["backlog"];
       if (c.quant.p_lsb_m > 0 || c.quant.v_lsb_mps > 0) ++n["quantisation"];
+      if (c.range_m > 0) ++n["range"];
+      if (c.send_every > 1) ++n["send_every"];
     };
     link(s.links.default_link);
     for (const auto& [pair, c] : s.links.overrides) link(c);
@@ -363,7 +367,7 @@ void run_property(std::uint64_t default_cases, const test::GeneratorOptions& gop
                           "jitter lognormal", "jitter pareto", "stale zero", "stale hold", "stale predict",
                           "initial preroll", "initial none", "preset ideal", "preset thesis-tcp",
                           "preset thesis-tcp-backlog", "preset thesis-udp", "delay", "drift", "loss", "burst",
-                          "startup", "dropouts", "random_dropouts", "service_rate", "backlog", "quantisation",
+                          "startup", "dropouts", "random_dropouts", "service_rate", "backlog", "quantisation", "range", "send_every",
                           "overrides", "virtual drones", "2 drones", "12 drones", "actuator_limits",
                           "feedforward none", "omega_f", "a -0 value", "attitude_q"}) {
       INFO("knob " << k);

@@ -132,4 +132,10 @@ TEST_CASE("links: every error names file, line and key", "[netem][yaml]") {
   CHECK_THAT(error_of("links:\n  default: ideal\n  extra: 1\n"), Contains("links.extra: unknown key"));
   CHECK_THAT(error_of("links:\n  default:\n    dropouts: [{at: 1, duration: 0}]\n"),
              Contains("links.default.dropouts[0].duration"));
+  // The exchange's limits (docs/NETEM.md, Exchange): a range is >= 0, send_every a whole number >= 1.
+  CHECK_THAT(error_of("links:\n  default:\n    range: -1\n"), Contains("test.yaml:3:") && Contains("links.default.range"));
+  CHECK_THAT(error_of("links:\n  default:\n    send_every: 0\n"),
+             Contains("test.yaml:3:") && Contains("links.default.send_every"));
+  CHECK_THAT(error_of("links:\n  overrides:\n    - {from: 1, to: 2, send_every: 2.5}\n"),
+             Contains("test.yaml:3:") && Contains("links.overrides[0].send_every") && Contains("whole number"));
 }

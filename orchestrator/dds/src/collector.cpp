@@ -9,6 +9,7 @@
 
 #include "collector_realtime.hpp"
 #include "status_json.hpp"
+#include "swarmsim/agent/exchange.hpp"
 #include "swarmsim/agent/inbox.hpp"
 #include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/dds/collector.hpp"
@@ -160,6 +161,8 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   for (std::size_t i : flying) inboxes[i].emplace(s, i);
   std::optional<sim::LinkRecorder> link_record;
   if (o.link_record) link_record.emplace();
+  const agent::Exchange exchange(s);  // which links carried which samples (range, send_every)
+  std::vector<Vec3> rho(exchange.limited() ? N : 0);
   sim::MetricsAccumulator metrics(s);
   sim::RunOutput out;
   const std::int64_t K = tick_count(s);
@@ -256,10 +259,13 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
           d.status = static_cast<agent::Status>(c->status);
         }
       }
+      if (exchange.limited())
+        for (std::size_t i = 0; i < N; ++i) rho[i] = frame.drones[i].x.rho_W;
       for (std::size_t j : flying)
         if (find(r.commands, frame.drones[j].id))
           for (std::size_t i : flying)
-            if (i != j) inboxes[i]->deliver(frame.drones[j].id, frame.drones[j].e, next, t);
+            if (i != j && exchange.carries(j, i, next, rho))
+              inboxes[i]->deliver(frame.drones[j].id, frame.drones[j].e, next, t);
       for (std::size_t i : flying) {
         inboxes[i]->read(t);
         if (link_record) link_record->add(next, t, *inboxes[i]);

@@ -151,7 +151,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   out.metrics["discovery_s"] = in.discovery_s;
   out.metrics["events"] = in.events;
   const node::Percentiles le = node::percentiles(err_latency_us), lc = node::percentiles(cmd_latency_us);
-  const double misses = plant_report.value("command_misses", 0.0);
+  const double misses = plant_report.is_object() ? plant_report.value("command_misses", 0.0) : 0.0;  // none: failed
   const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));
   out.metrics["realtime"] = {
       {"plant", plant_report},

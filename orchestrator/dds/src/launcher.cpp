@@ -222,7 +222,8 @@ void validate_dds_scenario(const Scenario& s) {
   if (node::bus_capacity(s) > bus::kMaxParticipants || flying_count(s) > static_cast<int>(bus::kMaxSwarmDrones))
     throw std::invalid_argument(std::to_string(s.drones.size()) + " drones: the dds backend carries at most " +
                                 std::to_string(most) + " (" + std::to_string(bus::kMaxParticipants) +
-                                " DDS participants per domain; docs/DDS.md)");
+                                " DDS participants per domain, the RTPS ports of one domain: one per agent, the plant"
+                                " and the orchestrator, and room for another run; docs/DDS.md section 7)");
 }
 
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "swarmsim/agent/agent_step.hpp"
+#include "swarmsim/agent/exchange.hpp"
 #include "swarmsim/core/so3.hpp"
 #include "swarmsim/plant/dynamics.hpp"
 #include "swarmsim/plant/plant_step.hpp"
@@ -71,7 +72,10 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   const auto swarm = std::make_shared<Swarm>(s);
   agent::SharedLinks& shared = swarm->shared;
   std::vector<std::optional<agent::AgentStep>>& agents = swarm->agents;
-  for (std::size_t i : flying) agents[i].emplace(s, i, &shared);
+  // A range- or rate-limited exchange decides per directed link (exchange.hpp): no link is shared then.
+  const agent::Exchange exchange(s);
+  std::vector<Vec3> rho(exchange.limited() ? n : 0);  // true positions of the tick, for the exchange's range
+  for (std::size_t i : flying) agents[i].emplace(s, i, exchange.limited() ? nullptr : &shared);
   // Per receiver, the senders whose link to it is its own (the others are shared).
   std::vector<std::vector<std::size_t>> own_from(n);
   for (std::size_t i : flying)
@@ -106,7 +110,8 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   const ThreadTeam::Job command = [&](std::size_t b, std::size_t e, std::size_t m) {
     for (std::size_t f = b; f < e; ++f) {
       const std::size_t i = flying[f];
-      for (std::size_t j : own_from[i]) agents[i]->receive_from(j, frame.drones[j].e, k, t);
+      for (std::size_t j : own_from[i])  // the links the sender's sample reaches (exchange.hpp)
+        if (!exchange.limited() || exchange.carries(j, i, k, rho)) agents[i]->receive_from(j, frame.drones[j].e, k, t);
       agent::ControlOutput c;
       if (full) {
         full_information(s, F, frame, &thrust, i, views[m], rates[m]);
@@ -138,6 +143,8 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
     frame.t = t;
     for (std::size_t j = 0; j < n; ++j)
       frame.drones[j].x = agents[j] ? plant.state(j) : virtual_drone_state(s, s.drones[j], t);
+    if (exchange.limited())
+      for (std::size_t j = 0; j < n; ++j) rho[j] = frame.drones[j].x.rho_W;
     team.run(nf, publish);
     for (std::size_t j : flying) shared.send(j, frame.drones[j].e, k, t);
     if (full) team.run(nf, preview);

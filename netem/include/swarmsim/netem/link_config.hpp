@@ -90,6 +90,11 @@ struct LinkConfig {
   StalePolicy stale = StalePolicy::hold;  // no fresh sample: the last one stays (what most stacks do); the
                                           // thesis presets say what the thesis measured (docs/NETEM.md)
   Initial initial = Initial::preroll;
+  // Range- and rate-limited exchange, decided at the sender (docs/NETEM.md, "Exchange"): the sender's
+  // sample of tick k is sent on this link only if k = phase (mod send_every) and the two drones' true
+  // positions of tick k are at most range_m apart.
+  double range_m = 0.0;     // communication range [m], W; 0 = unlimited
+  double send_every = 1.0;  // a whole number of ticks >= 1 (a double so that sweeps can set it)
   bool operator==(const LinkConfig&) const = default;
 };
 
