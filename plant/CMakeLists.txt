@@ -4,9 +4,9 @@ target_include_directories(swarmsim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(swarmsim_plant PUBLIC swarmsim_core)
 
 # The plant's step (pure): every flying drone one tick, with the actuator policy.
-add_library(swarmsim_plant_step src/plant_step.cpp)
+add_library(swarmsim_plant_step src/plant_step.cpp src/plant_models.cpp)
 target_include_directories(swarmsim_plant_step PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarmsim_plant_step PUBLIC swarmsim_scenario PRIVATE swarmsim_plant)
+target_link_libraries(swarmsim_plant_step PUBLIC swarmsim_scenario swarmsim_plant swarmsim_netem)
 
 # The plant process's loops (lockstep, real time) on the bus.
 add_library(swarmsim_plant_node src/plant_node.cpp src/plant_realtime.cpp)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "swarmsim/agent/thrust_direction.hpp"
+#include "swarmsim/agent/thrust_saturation.hpp"
 #include "swarmsim/core/so3.hpp"
 
 namespace swarmsim::agent {
@@ -54,7 +55,8 @@ struct Controller::Desired {
   Status status = Status::ok;
 };
 
-Controller::Controller(const ControllerConfig& cfg) : cfg_(cfg), J_(cfg.body.J()) {
+Controller::Controller(const ControllerConfig& cfg)
+    : cfg_(cfg), J_(cfg.body.J()), takeoff_active_(cfg.law.takeoff.enabled) {
   auto require = [](bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("controller of drone: " + what);
   };
@@ -68,6 +70,13 @@ Controller::Controller(const ControllerConfig& cfg) : cfg_(cfg), J_(cfg.body.J()
   require(cfg.body.mass_kg > 0 && (cfg.body.inertia_diag_kgm2.array() > 0).all(), "mass and inertia must be > 0");
   require(cfg.tick_s > 0 && std::isfinite(cfg.tick_s), "tick must be > 0");
   require(cfg.p_r_F.allFinite(), "reference must be finite");
+}
+
+void Controller::update_takeoff(const DroneState& x, double t) {
+  if (!takeoff_active_) return;
+  const Reference ref = reference_at(cfg_.formation, cfg_.p_r_F, cfg_.body.mass_kg, t);
+  if (takeoff_reached_t_ < 0.0 && x.rho_W.z() <= ref.rho_r_W.z()) takeoff_reached_t_ = t;  // NED: up is -z
+  if (takeoff_reached_t_ >= 0.0 && t - takeoff_reached_t_ >= cfg_.law.takeoff.hold_s) takeoff_active_ = false;
 }
 
 ErrorState Controller::error_state(const DroneState& x, double t) const {
@@ -85,11 +94,18 @@ Controller::Desired Controller::desired(const DroneState& x, std::span<const Nei
   const ErrorState e = error_state(x, t);
 
   OwnErrors own{d.ref.p_r_F, e.p_e_F, e.v_e_F, -Sf * e.p_e_F + e.v_e_F, Vec3::Zero(), d.ref.p_r_dot_F};  // (3.88a)
+  if (takeoff_active_) {  // tracking (x0, y0, z_r) instead of rho_r: the offset R_f^T (rho_takeoff - rho_r)
+    const Vec3 offset_W(cfg_.start_W.x() - d.ref.rho_r_W.x(), cfg_.start_W.y() - d.ref.rho_r_W.y(), 0.0);
+    own.p_e_track_offset = R_f.transpose() * offset_W;
+  }
+  const double contact = cfg_.law.personal_space.enabled ? 2.0 * cfg_.law.personal_space.radius_m : 0.0;
+  const LawSaturation& sat = cfg_.law.saturation;
   // u_e does not depend on v_e_dot, so one pass over the neighbours gives u_e, f, and then v_e_dot
   // exactly; u_e_dot follows from it without a second pass.
-  PositionLawResult pos = position_law(own, nbrs, cfg_.gains, cfg_.formation.omega_f_F);
+  PositionLawResult pos = position_law(own, nbrs, cfg_.gains, cfg_.formation.omega_f_F, contact);
   const Mat3 Rr_T_Rf = d.ref.R_r.transpose() * R_f;
-  const Vec3 T_d = d.ref.f_r_N * e3 + m * Rr_T_Rf * pos.u_e;  // (3.110), (3.112)
+  Vec3 T_d = d.ref.f_r_N * e3 + m * Rr_T_Rf * pos.u_e;  // (3.110), (3.112)
+  if (sat.enabled) T_d = saturate_thrust(T_d, Vec3::Zero(), sat).T;  // §5.2
   d.f = T_d.norm();
   d.status = from_position(pos.status);
   if (!(d.f > 0.0) || !std::isfinite(d.f) || 1.0 + T_d.z() / d.f < kTiltSingular) {
@@ -102,7 +118,12 @@ Controller::Desired Controller::desired(const DroneState& x, std::span<const Nei
   pos.u_e_dot = position_law_rate(own, pos, cfg_.gains);
   d.pos = pos;
   const Mat3 Rr_T_Rf_dot = -skew(d.ref.omega_r_B) * Rr_T_Rf + Rr_T_Rf * Sf;
-  const Vec3 T_d_dot = d.ref.f_r_dot * e3 + m * (Rr_T_Rf_dot * pos.u_e + Rr_T_Rf * pos.u_e_dot);
+  Vec3 T_d_dot = d.ref.f_r_dot * e3 + m * (Rr_T_Rf_dot * pos.u_e + Rr_T_Rf * pos.u_e_dot);
+  if (sat.enabled) {
+    const SaturatedThrust st = saturate_thrust(d.ref.f_r_N * e3 + m * Rr_T_Rf * pos.u_e, T_d_dot, sat);
+    T_d = st.T;
+    T_d_dot = st.T_dot;
+  }
   d.f_d = T_d / d.f;                                                              // (3.112)
   const Vec3 f_d_dot = (T_d_dot - d.f_d * d.f_d.dot(T_d_dot)) / d.f;
   d.R_d = tilt_rotation(d.f_d);                                                   // (3.118)
@@ -160,6 +181,7 @@ ControlOutput Controller::update(const DroneState& x, std::span<const NeighbourV
     have_prev_omega_d_ = false;
     return safe_output(x, t, Status::state_invalid);
   }
+  update_takeoff(x, t);
   const Desired d = desired(x, nbrs, t);
   if (d.status == Status::thrust_singular) {
     have_prev_omega_d_ = false;

@@ -7,8 +7,17 @@
 
 namespace swarmsim::agent {
 
+RepulsionWeight body_repulsion_weight(double d, double d_r, double contact) {
+  const double s = d - contact;
+  const double s_r = d_r - contact;
+  const double s3 = s * s * s;
+  const double w = (s_r - s) / (s_r * s3 * d);
+  const double dw_dd = -1.0 / (s_r * s3 * d) - (s_r - s) * (3.0 * d + s) / (s_r * s3 * s * d * d);
+  return {w, dw_dd};
+}
+
 PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
-                               const PositionGains& g, const Vec3& omega_f_F) {
+                               const PositionGains& g, const Vec3& omega_f_F, double contact_m) {
   PositionLawResult r;
   r.d_min = std::numeric_limits<double>::infinity();
   Vec3 repulsion = Vec3::Zero();
@@ -37,9 +46,20 @@ PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourVi
       degrade(PositionStatus::neighbour_coincident);
       continue;
     }
-    const double d4 = d_ij * d_ij * d_ij * d_ij;
-    const double c = (d_ijr - d_ij) / (d_ijr * d4);                 // (3.132) weight
-    const double c_dot_dd = (3.0 * d_ij - 4.0 * d_ijr) / (d_ijr * d4 * d_ij);  // dc/dd_ij
+    double c, c_dot_dd;
+    if (contact_m > 0.0) {  // personal space (§5.2): on s_ij = d_ij - 2 r
+      if (d_ij - contact_m < kCoincidentDistance) {
+        degrade(PositionStatus::neighbour_coincident);
+        continue;
+      }
+      const RepulsionWeight rw = body_repulsion_weight(d_ij, d_ijr, contact_m);
+      c = rw.w;
+      c_dot_dd = rw.dw_dd;
+    } else {
+      const double d4 = d_ij * d_ij * d_ij * d_ij;
+      c = (d_ijr - d_ij) / (d_ijr * d4);                         // (3.132) weight
+      c_dot_dd = (3.0 * d_ij - 4.0 * d_ijr) / (d_ijr * d4 * d_ij);  // dc/dd_ij
+    }
     const Vec3 p_je_dot = -Sf * nb.p_je_F + nb.v_je_F;               // (3.88a) for j
     const Vec3 p_ij_dot = -own.p_e_dot + p_je_dot;
     const double d_ij_dot = p_ij.dot(p_ij_dot) / d_ij;               // (3.137)
@@ -53,7 +73,9 @@ PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourVi
       repulsion_dot += (c_dot_dd * d_ij_dot_r + dc_dd_ijr * d_ijr_dot) * p_ij + c * p_ijr_dot;
     }
   }
-  r.u_e = -g.kp * own.p_e - g.kv * own.v_e - g.k_avoid * repulsion;               // (3.132)
+  // the take-off's offset; none: p_e itself, so that a -0 stays what it was
+  const Vec3 p_track = own.p_e_track_offset.isZero(0.0) ? own.p_e : Vec3(own.p_e + own.p_e_track_offset);
+  r.u_e = -g.kp * p_track - g.kv * own.v_e - g.k_avoid * repulsion;  // (3.132)
   r.repulsion_dot = repulsion_dot;
   r.u_e_dot = position_law_rate(own, r, g);
   return r;

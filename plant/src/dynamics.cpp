@@ -25,7 +25,7 @@ Vec3 body_z_axis(const Quat& q) {
 
 }  // namespace
 
-StateDot free_flight_derivative(const DroneState& x, const Command& u, const BodyParams& body) {
+StateDot free_flight_derivative(const DroneState& x, const Command& u, const BodyParams& body, const Disturbance* dist) {
   const Quat q = x.q_WB.normalized();
   const Vec3& J = body.inertia_diag_kgm2;  // J is diagonal in B
   StateDot d;
@@ -37,6 +37,10 @@ StateDot free_flight_derivative(const DroneState& x, const Command& u, const Bod
   d.q_dot[2] = 0.5 * (q.w() * w.y() + q.z() * w.x() - q.x() * w.z());
   d.q_dot[3] = 0.5 * (q.w() * w.z() + q.x() * w.y() - q.y() * w.x());
   d.w_dot = (J.cwiseProduct(w).cross(w) + u.tau_B).cwiseQuotient(J);    // (3.76d): S(J w) w = (J w) x w
+  if (dist) {  // air flow: a force in W, a torque in B
+    d.v_dot += dist->force_W / body.mass_kg;
+    d.w_dot += dist->torque_B.cwiseQuotient(J);
+  }
   return d;
 }
 
@@ -46,16 +50,16 @@ bool resting_on_ground(const DroneState& x, const Command& u, const BodyParams& 
   return a_z >= 0.0 && x.v_W.z() >= 0.0;
 }
 
-StateDot derivative(const DroneState& x, const Command& u, const BodyParams& body) {
+StateDot derivative(const DroneState& x, const Command& u, const BodyParams& body, const Disturbance* dist) {
   if (resting_on_ground(x, u, body)) return StateDot{};
-  return free_flight_derivative(x, u, body);
+  return free_flight_derivative(x, u, body, dist);
 }
 
-DroneState rk4_step(const DroneState& x, const Command& u, double h, const BodyParams& body) {
-  const StateDot k1 = derivative(x, u, body);
-  const StateDot k2 = derivative(add(x, k1, 0.5 * h), u, body);
-  const StateDot k3 = derivative(add(x, k2, 0.5 * h), u, body);
-  const StateDot k4 = derivative(add(x, k3, h), u, body);
+DroneState rk4_step(const DroneState& x, const Command& u, double h, const BodyParams& body, const Disturbance* dist) {
+  const StateDot k1 = derivative(x, u, body, dist);
+  const StateDot k2 = derivative(add(x, k1, 0.5 * h), u, body, dist);
+  const StateDot k3 = derivative(add(x, k2, 0.5 * h), u, body, dist);
+  const StateDot k4 = derivative(add(x, k3, h), u, body, dist);
   StateDot k;
   k.rho_dot = (k1.rho_dot + 2.0 * k2.rho_dot + 2.0 * k3.rho_dot + k4.rho_dot) / 6.0;
   k.v_dot = (k1.v_dot + 2.0 * k2.v_dot + 2.0 * k3.v_dot + k4.v_dot) / 6.0;

@@ -13,12 +13,16 @@ Command limited(const Scenario& s, const Command& u) {
 
 PlantStep::PlantStep(const Scenario& s)
     : s_(s), flying_(flying_indices(s)), x_(s.drones.size()), applied_(s.drones.size()),
-      missing_since_(s.drones.size(), -1.0) {
+      actuator_(s.drones.size()), missing_since_(s.drones.size(), -1.0) {
   for (std::size_t i : flying_) x_[i] = s.drones[i].initial;
+  if (s.gusts.enabled) {
+    gusts_.reserve(s.drones.size());
+    for (const DroneSpec& d : s.drones) gusts_.emplace_back(s.gusts, tick_s(s), gust_seed(s.seed, d.id));
+  }
 }
 
 bool PlantStep::on_ground(std::size_t i) const {
-  return !is_point_mass(s_.model.plant) && resting_on_ground(x_[i], applied_[i], s_.drones[i].body);
+  return !is_point_mass(s_.model.plant) && resting_on_ground(x_[i], actuator_[i], s_.drones[i].body);
 }
 
 void PlantStep::step(double t, const std::vector<std::optional<Command>>& answers) {
@@ -40,10 +44,22 @@ void PlantStep::step(double t, const std::vector<std::optional<Command>>& answer
       if (t - missing_since_[i] >= s_.faults.command_hold_s) applied_[i] = Command{};
     }
     if (point_mass) {  // exact over the whole tick: substeps would change nothing but the rounding
+      actuator_[i] = applied_[i];
       x_[i] = point_mass_step(x_[i], point_mass_input(applied_[i]), tick_s(s_), s_.model.plant);
       continue;
     }
-    for (int m = 0; m < n; ++m) x_[i] = rk4_step(x_[i], applied_[i], h, s_.drones[i].body);  // (3.76), RK4 substeps
+    const Disturbance* gust = gusts_.empty() ? nullptr : &gusts_[i].value();
+    if (!s_.motors.enabled) {
+      actuator_[i] = applied_[i];
+      for (int m = 0; m < n; ++m) x_[i] = rk4_step(x_[i], applied_[i], h, s_.drones[i].body, gust);  // (3.76), RK4 substeps
+    } else {
+      for (int m = 0; m < n; ++m) {  // the motors' first-order lag, exact per substep
+        const LagStep lag = motor_lag_step(actuator_[i], applied_[i], h, s_.motors.time_constant_s);
+        x_[i] = rk4_step(x_[i], lag.mean, h, s_.drones[i].body, gust);
+        actuator_[i] = lag.y_next;
+      }
+    }
+    if (!gusts_.empty()) gusts_[i].advance();  // its own seeded stream: independent of which others fly or which thread
   }
 }
 

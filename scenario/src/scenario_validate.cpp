@@ -62,9 +62,38 @@ class Checker {
   const ValidationFailure& fail_;
 };
 
+constexpr double kHalfPi = 1.57079632679489661923;
+bool is_flying_drone(const DroneSpec& d) { return d.kind == DroneKind::flying; }
+
 bool name_char_ok(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
          c == '_' || c == '-';
+}
+
+// The law's options and the plant's models (docs/MODELS.md).
+void check_models(const Scenario& s, const Checker& c) {
+  if (s.saturation.enabled) {
+    c.positive("law.saturation.f_min", s.saturation.f_min_N, " N (f_d (3.112) needs a thrust > 0)");
+    c.finite("law.saturation.f_max", s.saturation.f_max_N);
+    if (!(s.saturation.f_max_N > s.saturation.f_min_N))
+      c.fail("law.saturation.f_max", "must be > f_min (" + format_number(s.saturation.f_min_N) + " N), got " +
+                                         format_number(s.saturation.f_max_N) + " N");
+    c.finite("law.saturation.tilt_max", s.saturation.tilt_max_rad);
+    if (!(s.saturation.tilt_max_rad > 0.0 && s.saturation.tilt_max_rad < kHalfPi))
+      c.fail("law.saturation.tilt_max", "must be in (0, pi/2) rad (then f_3d >= cos(tilt_max) > 0 and (3.118) is defined), got " +
+                                            format_number(s.saturation.tilt_max_rad));
+  }
+  if (s.takeoff.enabled) {
+    c.non_negative("takeoff.hold", s.takeoff.hold_s, " s");
+    if (s.formation.omega_f_F != Vec3::Zero())
+      c.fail("takeoff", "needs a fixed formation frame (omega_f = 0): the take-off climbs to a constant altitude");
+  }
+  if (s.motors.enabled) c.positive("motors.time_constant", s.motors.time_constant_s, " s");
+  if (s.gusts.enabled) {
+    c.non_negative("gusts.force_sigma", s.gusts.force_sigma_N, " N");
+    c.non_negative("gusts.torque_sigma", s.gusts.torque_sigma_Nm, " N m");
+    c.positive("gusts.correlation_time", s.gusts.correlation_time_s, " s");
+  }
 }
 
 void check_globals(const Scenario& s, const Checker& c) {
@@ -113,6 +142,7 @@ void check_globals(const Scenario& s, const Checker& c) {
                                           " N), got " + format_number(s.limits.f_max_N) + " N");
     c.positive("actuator_limits.tau_max", s.limits.tau_max_Nm, " N m");
   }
+  check_models(s, c);
   c.finite("formation.rho_f", s.formation.rho_f_W);
   c.unit_quaternion("formation.attitude_rpy", s.formation.q_f0);
   c.finite("formation.omega_f", s.formation.omega_f_F);
@@ -149,6 +179,13 @@ void check_drone(const Scenario& s, std::size_t i, const Checker& c) {
   if (ka.x() == ka.y() || ka.y() == ka.z() || ka.x() == ka.z())
     c.fail(k + ".attitude.k_att", "components must be pairwise distinct (4.14), got " + vec_text(ka));
   c.positive(k + ".body.mass", d.body.mass_kg, " kg");
+  if (s.saturation.enabled && d.kind == DroneKind::flying) {
+    const double w = d.body.mass_kg * kGravity;
+    if (!(s.saturation.f_min_N < w && w < s.saturation.f_max_N))
+      c.fail("law.saturation.f_max", "the thrust range [" + format_number(s.saturation.f_min_N) + ", " +
+                                         format_number(s.saturation.f_max_N) + "] N must contain the hover thrust m g = " +
+                                         format_number(w) + " N of drones[" + std::to_string(i) + "]");
+  }
   c.positive(k + ".body.max_thrust_to_weight", d.body.max_thrust_to_weight, "");
   c.finite(k + ".body.inertia", d.body.inertia_diag_kgm2);
   if (!(d.body.inertia_diag_kgm2.minCoeff() > 0.0))
@@ -181,6 +218,21 @@ void check_pairs(const Scenario& s, const Checker& c) {
                    format_number(d_ijr) + " m < 1e-9 m (the law (3.132) divides by d_ij,r)",
                key(i) + ".reference");
       const double d_ij0 = (start[i] - start[j]).norm();
+      const bool repelled = (is_flying_drone(a) && a.gains.k_avoid > 0) || (is_flying_drone(b) && b.gains.k_avoid > 0);
+      if (s.personal_space && repelled) {
+        const double contact = 2.0 * s.collision_radius_m;
+        if (!(d_ijr > contact))
+          c.fail(key(j) + ".reference",
+                 "is within 2 collision_radius (" + format_number(contact) + " m) of the reference of id " +
+                     std::to_string(a.id) + ": d_ij,r = " + format_number(d_ijr) +
+                     " m; law.repulsion: bodies needs d_ij,r - 2 r > 0",
+                 key(i) + ".reference");
+        if (!(d_ij0 > contact))
+          c.fail(start_key(s, j),
+                 "starts in contact with id " + std::to_string(a.id) + ": d_ij(0) = " + format_number(d_ij0) +
+                     " m <= 2 collision_radius; law.repulsion: bodies is singular there",
+                 start_key(s, i));
+      }
       if (d_ij0 < kMinSeparation_m)
         c.fail(start_key(s, j),
                "coincides at t = 0 with id " + std::to_string(a.id) + ": d_ij(0) = " + format_number(d_ij0) +

@@ -104,6 +104,10 @@ class Parser {
     if (root.has("model")) s.model = read_model(section(root, "model"));
     if (root.has("actuator_limits")) s.limits = read_limits(section(root, "actuator_limits"));
     if (root.has("faults")) s.faults = read_faults(section(root, "faults"));
+    if (root.has("law")) read_law(section(root, "law"), s);
+    if (root.has("takeoff")) s.takeoff = read_takeoff(section(root, "takeoff"));
+    if (root.has("motors")) s.motors = read_motors(section(root, "motors"));
+    if (root.has("gusts")) s.gusts = read_gusts(section(root, "gusts"));
     if (root.has("formation")) s.formation = read_formation(section(root, "formation"));
     if (root.has("defaults")) read_defaults(section(root, "defaults"));
     read_drones(root, s);
@@ -246,6 +250,47 @@ class Parser {
     l.tau_max_Nm = number(m, "tau_max", std::nullopt);
     m.finish();
     return l;
+  }
+
+  // docs/MODELS.md: the law's options (personal space, saturation) and the plant's models.
+  void read_law(YamlMap m, Scenario& s) {
+    s.personal_space = m.choice("repulsion", {"centres", "bodies"}, std::string("centres")) == "bodies";
+    note(m, "repulsion");
+    if (m.has("saturation")) {
+      YamlMap q = section(m, "saturation");
+      s.saturation.enabled = true;
+      s.saturation.f_min_N = number(q, "f_min", std::nullopt);
+      s.saturation.f_max_N = number(q, "f_max", std::nullopt);
+      s.saturation.tilt_max_rad = number(q, "tilt_max", std::nullopt);
+      q.finish();
+    }
+    m.finish();
+  }
+
+  TakeoffPhase read_takeoff(YamlMap m) {
+    TakeoffPhase t;
+    t.enabled = true;
+    t.hold_s = number(m, "hold", 0.0);
+    m.finish();
+    return t;
+  }
+
+  MotorLag read_motors(YamlMap m) {
+    MotorLag l;
+    l.enabled = true;
+    l.time_constant_s = number(m, "time_constant", std::nullopt);
+    m.finish();
+    return l;
+  }
+
+  Gusts read_gusts(YamlMap m) {
+    Gusts g;
+    g.enabled = true;
+    g.force_sigma_N = number(m, "force_sigma", std::nullopt);
+    g.torque_sigma_Nm = number(m, "torque_sigma", 0.0);
+    g.correlation_time_s = number(m, "correlation_time", std::nullopt);
+    m.finish();
+    return g;
   }
 
   FaultPolicy read_faults(YamlMap m) {
@@ -544,6 +589,29 @@ std::string scenario_to_yaml(const Scenario& s) {
     os << "# actuator_limits: none (the unsaturated law)\n";
   os << "faults: {lease: " << format_number(s.faults.lease_s) << ", command_hold: "
      << format_number(s.faults.command_hold_s) << "}  # [s] wall, [s] sim\n";
+  if (s.personal_space || s.saturation.enabled) {
+    os << "law:\n  repulsion: " << (s.personal_space ? "bodies" : "centres") << "\n";
+    if (s.saturation.enabled)
+      os << "  saturation: {f_min: " << format_number(s.saturation.f_min_N) << ", f_max: "
+         << format_number(s.saturation.f_max_N) << ", tilt_max: " << format_number(s.saturation.tilt_max_rad)
+         << "}  # [N], [N], [rad]\n";
+  } else {
+    os << "# law: the thesis's (3.132), repulsion between the centres, no saturation\n";
+  }
+  if (s.takeoff.enabled)
+    os << "takeoff: {hold: " << format_number(s.takeoff.hold_s) << "}  # [s]\n";
+  else
+    os << "# takeoff: none (every axis tracks the reference from t = 0)\n";
+  if (s.motors.enabled)
+    os << "motors: {time_constant: " << format_number(s.motors.time_constant_s) << "}  # [s]\n";
+  else
+    os << "# motors: none (the command is applied at once)\n";
+  if (s.gusts.enabled)
+    os << "gusts: {force_sigma: " << format_number(s.gusts.force_sigma_N) << ", torque_sigma: "
+       << format_number(s.gusts.torque_sigma_Nm) << ", correlation_time: " << format_number(s.gusts.correlation_time_s)
+       << "}  # [N], [N m], [s]\n";
+  else
+    os << "# gusts: none\n";
   os << "formation:\n";
   os << "  rho_f: " << vec(s.formation.rho_f_W) << "  # [m] W\n";
   os << "  " << attitude_line(s.formation.q_f0) << "\n";

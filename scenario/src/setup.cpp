@@ -30,6 +30,10 @@ ControllerConfig controller_config(const Scenario& s, const DroneSpec& d) {
   c.feedforward = s.feedforward;
   c.model = s.model;
   c.wave = d.wave;
+  c.law.saturation = s.saturation;
+  c.law.personal_space = PersonalSpace{s.personal_space, s.collision_radius_m};
+  c.law.takeoff = s.takeoff;
+  c.start_W = d.initial.rho_W;
   return c;
 }
 

@@ -34,6 +34,7 @@ namespace swarmsim::test {
 
 struct GeneratorOptions {
   bool attitudes = true;  // random formation and start attitudes (decimal roll/pitch/yaw)
+  bool models = false;    // every law option and plant model on (docs/MODELS.md), random parameters
 };
 
 namespace gen {
@@ -300,6 +301,28 @@ inline Scenario random_scenario(std::uint64_t case_seed, const GeneratorOptions&
   gen::Rand r(case_seed);
   for (;;) {
     Scenario s = gen::draw(r, case_seed, o);
+    if (o.models) {  // extra draws only here: the cases without models stay what they were
+      s.formation.omega_f_F = Vec3::Zero();  // the take-off needs a fixed F
+      const double hold = r.uniform(0.0, 0.2);
+      s.takeoff = TakeoffPhase{true, hold};
+      const double T = r.uniform(0.01, 0.08);
+      s.motors = MotorLag{true, T};
+      const double fs = r.uniform(0.0, 0.03), ts = r.uniform(0.0, 2e-5), tau = r.uniform(0.05, 2.0);
+      s.gusts = Gusts{true, fs, ts, tau};
+      double w_min = 1e300, w_max = 0.0;
+      for (const DroneSpec& d : s.drones) {
+        w_min = std::min(w_min, d.body.mass_kg * kGravity);
+        w_max = std::max(w_max, d.body.mass_kg * kGravity);
+      }
+      const double tilt = r.uniform(0.3, 1.2);
+      s.saturation = LawSaturation{true, 0.3 * w_min, 2.0 * w_max, tilt};
+      s.personal_space = true;
+      try {
+        validate_scenario(s);
+      } catch (const ScenarioError&) {
+        s.personal_space = false;  // references or starts within 2 r: centres
+      }
+    }
     try {
       validate_scenario(s);
       return s;

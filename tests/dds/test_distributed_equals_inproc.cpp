@@ -151,6 +151,19 @@ std::string bits(const Scenario& s) {
   d("actuator_limits.f_min", s.limits.f_min_N);
   d("actuator_limits.f_max", s.limits.f_max_N);
   d("actuator_limits.tau_max", s.limits.tau_max_Nm);
+  o << "saturation.enabled = " << s.saturation.enabled << "\n";
+  d("saturation.f_min", s.saturation.f_min_N);
+  d("saturation.f_max", s.saturation.f_max_N);
+  d("saturation.tilt_max", s.saturation.tilt_max_rad);
+  o << "personal_space = " << s.personal_space << "\n";
+  o << "takeoff.enabled = " << s.takeoff.enabled << "\n";
+  d("takeoff.hold", s.takeoff.hold_s);
+  o << "motors.enabled = " << s.motors.enabled << "\n";
+  d("motors.time_constant", s.motors.time_constant_s);
+  o << "gusts.enabled = " << s.gusts.enabled << "\n";
+  d("gusts.force_sigma", s.gusts.force_sigma_N);
+  d("gusts.torque_sigma", s.gusts.torque_sigma_Nm);
+  d("gusts.correlation_time", s.gusts.correlation_time_s);
   d("faults.lease", s.faults.lease_s);
   d("faults.command_hold", s.faults.command_hold_s);
   v("formation.rho_f", s.formation.rho_f_W);
@@ -261,6 +274,7 @@ struct Coverage {
     if (s.limits.enabled) ++n["actuator_limits"];
     if (s.feedforward == Feedforward::none) ++n["feedforward none"];
     if (s.formation.omega_f_F != Vec3::Zero()) ++n["omega_f"];
+    if (s.personal_space) ++n["personal_space"];
     if (bits(s).find("= -0x0p+0") != std::string::npos) ++n["a -0 value"];
     const std::string yaml = scenario_to_yaml(s);  // attitudes written as angles, and exactly where angles are not
     if (yaml.find("attitude_q:") != std::string::npos) ++n["attitude_q"];
@@ -412,6 +426,10 @@ TEST_CASE("property: with every agents: part on (start, gate, clock offset, esti
       CHECK(cov[k] > 0);
     }
   CHECK(failed == 0);
+TEST_CASE("property: lockstep equals inproc with every law option and plant model on", "[dds][property][models]") {
+  // take-off, motor lag, gusts, saturation in the law, and personal space where the layout allows it
+  // (docs/MODELS.md): the plant's draws and the agents' phases are the same in every harness.
+  run_property(env_number("SWARMSIM_PROP_MODEL_CASES", 40), test::GeneratorOptions{.attitudes = true, .models = true});
 }
 
 TEST_CASE("property: real processes, cyclone / fast / mixed, equal inproc", "[.processes][dds][process]") {

@@ -26,6 +26,19 @@ inline void require_equal(const swarmsim::Scenario& a, const swarmsim::Scenario&
     CHECK(a.limits.f_max_N == b.limits.f_max_N);
     CHECK(a.limits.tau_max_Nm == b.limits.tau_max_Nm);
   }
+  CHECK(a.saturation.enabled == b.saturation.enabled);
+  CHECK(a.saturation.f_min_N == b.saturation.f_min_N);
+  CHECK(a.saturation.f_max_N == b.saturation.f_max_N);
+  CHECK(a.saturation.tilt_max_rad == b.saturation.tilt_max_rad);
+  CHECK(a.personal_space == b.personal_space);
+  CHECK(a.takeoff.enabled == b.takeoff.enabled);
+  CHECK(a.takeoff.hold_s == b.takeoff.hold_s);
+  CHECK(a.motors.enabled == b.motors.enabled);
+  CHECK(a.motors.time_constant_s == b.motors.time_constant_s);
+  CHECK(a.gusts.enabled == b.gusts.enabled);
+  CHECK(a.gusts.force_sigma_N == b.gusts.force_sigma_N);
+  CHECK(a.gusts.torque_sigma_Nm == b.gusts.torque_sigma_Nm);
+  CHECK(a.gusts.correlation_time_s == b.gusts.correlation_time_s);
   CHECK(a.faults.lease_s == b.faults.lease_s);
   CHECK(a.faults.command_hold_s == b.faults.command_hold_s);
   CHECK(a.model.plant == b.model.plant);

@@ -20,7 +20,9 @@ std::map<std::string, Scenario> load_all_shipped() {
   for (const auto& e : fs::recursive_directory_iterator(fs::path(SWARMSIM_SOURCE_DIR) / "scenarios"))
     if (e.is_regular_file() && e.path().extension() == ".yaml") {
       INFO(e.path());
-      out.emplace(e.path().stem().string(), load_scenario_file(e.path().string()));
+      // scenarios/experiment/ holds the thesis's experiments under the thesis files' names: "experiment/NAME"
+      const bool experiment = e.path().parent_path().filename() == "experiment";
+      out.emplace((experiment ? "experiment/" : "") + e.path().stem().string(), load_scenario_file(e.path().string()));
     }
   return out;
 }
@@ -45,7 +47,7 @@ TEST_CASE("every shipped scenario loads, validates and round-trips through scena
     CHECK(all.count(name) == 1);
   for (const auto& [stem, s] : all) {
     INFO(stem);
-    CHECK(s.name == stem);  // the file is named after its scenario
+    CHECK(s.name == fs::path(stem).filename().string());  // the file is named after its scenario
     CHECK_NOTHROW(validate_scenario(s));
     const Scenario back = load_scenario_string(scenario_to_yaml(s), stem);
     require_equal(s, back);

@@ -12,7 +12,10 @@
 //    first tick and after a singular tick). Feedforward::full (inproc only): the exact derivative
 //    along the true flow of the whole swarm (central difference along x', with the neighbours' true
 //    v_je'), the full-information reference the agent version is measured against.
-// Deliberately left out: saturation of u_e (3.111) (the thesis runs without it).
+// Options (ControllerConfig::law, all off by default; docs/MODELS.md): saturation of the thrust vector
+// (§5.2), personal space (§5.2, in position_law), and the take-off as flown (§4.2.2): until its
+// altitude first reaches the reference's (plus hold_s), the agent tracks its start x, y at the
+// reference's altitude; what it publishes stays (3.81) against its formation reference.
 #include <span>
 #include <vector>
 
@@ -72,18 +75,24 @@ class Controller {
   // to compute every agent's true acceleration before the torques.
   double thrust_preview(const DroneState& x, std::span<const NeighbourView> neighbours, double t) const;
 
+  // True while the take-off phase lasts (always false without it).
+  bool in_takeoff() const { return takeoff_active_; }
+
  private:
   struct Desired;
   Desired desired(const DroneState& x, std::span<const NeighbourView> neighbours, double t) const;
   Vec3 omega_d_dot_full(const DroneState& x, std::span<const NeighbourView> neighbours, double t,
                         std::span<const NeighbourRates> rates, double f) const;
   ControlOutput safe_output(const DroneState& x, double t, Status s) const;
+  void update_takeoff(const DroneState& x, double t);
 
   ControllerConfig cfg_;
   Mat3 J_;
   bool have_prev_omega_d_ = false;
   Vec3 prev_omega_d_ = Vec3::Zero();
   double prev_t_ = 0.0;
+  bool takeoff_active_ = false;
+  double takeoff_reached_t_ = -1.0;  // when the altitude first reached the reference's [s], -1: not yet
 };
 
 }  // namespace swarmsim::agent

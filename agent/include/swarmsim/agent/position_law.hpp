@@ -35,6 +35,9 @@ struct OwnErrors {
   Vec3 p_e_dot;    // (3.88a)
   Vec3 v_e_dot;    // (3.88b)
   Vec3 p_r_dot_F = Vec3::Zero();  // rate of p_ir (a time-varying reference) [m/s]
+  // Added to p_e in the tracking term only (not in p_ij): the take-off's reference offset
+  // R_f^T (rho_takeoff - rho_r), constant while it lasts (docs/MODELS.md).
+  Vec3 p_e_track_offset = Vec3::Zero();
 };
 
 // Below these, d_ij and d_ijr are treated as zero: the term is undefined there (reported, not applied).
@@ -43,8 +46,19 @@ inline constexpr double kCoincidentDistance = 1e-6;  // [m]
 // u_ie = -kp p_ie - kv v_ie - k_avoid sum_j (d_ijr - d_ij)/(d_ijr d_ij^4) p_ij,  p_ij = p_ijr - p_ie + p_je (3.132).
 // The rate uses p_je' = -S(w_f) p_je + v_je (3.88a): only what agent i receives; with time-varying
 // references also p_ijr' (both references are known to every agent) and so d_ijr'.
+// contact_m = 2 r > 0: personal space (§5.2), the repulsion on s_ij = d_ij - 2 r instead of d_ij,
+// (s_ijr - s_ij)/(s_ijr s_ij^3 d_ij) p_ij, the gradient of (3.134)'s (1/s_ij - 1/s_ijr)^2 / 2; singular
+// at contact (s_ij = 0: that term left out, neighbour_coincident). contact_m = 0 is (3.132) exactly.
 PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
-                               const PositionGains& gains, const Vec3& omega_f_F);
+                               const PositionGains& gains, const Vec3& omega_f_F, double contact_m = 0.0);
+
+// The personal-space weight w(d) = (s_r - s)/(s_r s^3 d) with s = d - contact, s_r = d_r - contact,
+// and dw/dd. contact = 0 gives (3.132)'s (d_r - d)/(d_r d^4) and (3 d - 4 d_r)/(d_r d^5).
+struct RepulsionWeight {
+  double w;
+  double dw_dd;
+};
+RepulsionWeight body_repulsion_weight(double d_ij, double d_ijr, double contact_m);
 
 // u_e_dot of (3.132) for the own errors `own` with the neighbours' sum of `r` (which does not depend on
 // own.v_e_dot): what position_law(own, ...) returns as u_e_dot, without its loop over the neighbours.

@@ -3,6 +3,7 @@
 #include "swarmsim/core/formation.hpp"
 #include "swarmsim/core/gains.hpp"
 #include "swarmsim/core/point_mass.hpp"
+#include "swarmsim/core/law_options.hpp"
 #include "swarmsim/core/types.hpp"
 
 namespace swarmsim {
@@ -19,6 +20,8 @@ struct ControllerConfig {
   Feedforward feedforward = Feedforward::agent;
   PointMassModel model;       // quadcopter unless the scenario says `model:`
   ReferenceWave wave;         // apf: own reference wave
+  LawOptions law;                // all off: the thesis's law
+  Vec3 start_W = Vec3::Zero();   // the drone's start position in W [m] (the take-off climbs on its x, y)
 };
 
 }  // namespace swarmsim

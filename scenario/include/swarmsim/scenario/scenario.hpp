@@ -8,6 +8,7 @@
 #include "swarmsim/core/gains.hpp"
 #include "swarmsim/core/path.hpp"
 #include "swarmsim/core/point_mass.hpp"
+#include "swarmsim/core/law_options.hpp"
 #include "swarmsim/core/types.hpp"
 #include "swarmsim/netem/link_config.hpp"
 
@@ -43,6 +44,21 @@ struct ActuatorLimits {
   double tau_max_Nm = 0.0;  // per axis
 };
 
+// The plant's models beyond the thesis's rigid body (3.76), each off by default (docs/MODELS.md).
+// Motors: the thrust and torque applied follow the (limited) command through a first-order lag.
+struct MotorLag {
+  bool enabled = false;
+  double time_constant_s = 0.0;  // > 0 [s]
+};
+// Air flow: a force in W and a torque in B per drone, each axis an independent stationary
+// Ornstein-Uhlenbeck process (standard deviation sigma, correlation time tau), seeded per drone.
+struct Gusts {
+  bool enabled = false;
+  double force_sigma_N = 0.0;      // >= 0 [N], per W axis
+  double torque_sigma_Nm = 0.0;    // >= 0 [N m], per B axis
+  double correlation_time_s = 0.0; // > 0 [s]
+};
+
 // What the dds backend does when a process stops answering (docs/FAULTS.md).
 struct FaultPolicy {
   double lease_s = 0.5;         // DDS liveliness lease and deadline of the per-tick topics [s, wall]
@@ -65,6 +81,13 @@ struct Scenario {
   PointMassModel model;             // `model:`: the quadcopter unless a point mass (docs/POINT_MASS.md)
   ActuatorLimits limits;
   FaultPolicy faults;
+  // Law options (the agent's; all off: the thesis's law). Personal space uses collision_radius.
+  LawSaturation saturation;
+  bool personal_space = false;
+  TakeoffPhase takeoff;
+  // Plant models (all off: the thesis's rigid body).
+  MotorLag motors;
+  Gusts gusts;
   FormationFrame formation;
   std::vector<DroneSpec> drones;
   netem::LinksSpec links;

@@ -1,0 +1,93 @@
+// The scenario keys of the law's options and the plant's models (docs/SCENARIO.md, docs/MODELS.md):
+// off by default, read and written back equal, and every bound an error naming the key and line.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "scenario_compare.hpp"
+#include "swarmsim/scenario/load.hpp"
+
+using namespace swarmsim;
+
+namespace {
+const char* const kFile = "models.yaml";
+
+// Two drones 1 m apart (lines 1-9 after `top`).
+std::string two(const std::string& top) {
+  return top +
+         "name: t\n"
+         "duration: 1\n"
+         "drones:\n"
+         "  - id: 1\n"
+         "    reference: [0.5, 0, -1]\n"
+         "    start: {position: [0.3, 0, 0]}\n"
+         "    gains: {k_avoid: 0.5}\n"
+         "  - id: 2\n"
+         "    reference: [-0.5, 0, -1]\n"
+         "    start: {position: [-0.3, 0, 0]}\n";
+}
+
+void require_error(const std::string& yaml, const std::string& key, int line, const std::string& reason) {
+  INFO("yaml:\n" << yaml);
+  try {
+    load_scenario_string(yaml, kFile);
+    FAIL("no ScenarioError for " << key);
+  } catch (const ScenarioError& e) {
+    INFO("what(): " << e.what());
+    CHECK(e.key == key);
+    CHECK(e.line == line);
+    CHECK(std::string(e.what()).find(reason) != std::string::npos);
+  }
+}
+}  // namespace
+
+TEST_CASE("models: absent by default, every one read, written back and loaded equal", "[scenario][models]") {
+  const Scenario off = load_scenario_string(two(""), kFile);
+  CHECK_FALSE(off.saturation.enabled);
+  CHECK_FALSE(off.personal_space);
+  CHECK_FALSE(off.takeoff.enabled);
+  CHECK_FALSE(off.motors.enabled);
+  CHECK_FALSE(off.gusts.enabled);
+  const Scenario s = load_scenario_string(two("law: {repulsion: bodies, saturation: {f_min: 0.0261, f_max: 1.3066, tilt_max: 0.5}}\n"
+                                              "takeoff: {hold: 0.25}\n"
+                                              "motors: {time_constant: 0.03}\n"
+                                              "gusts: {force_sigma: 0.02, torque_sigma: 1e-5, correlation_time: 1.5}\n"),
+                                          kFile);
+  CHECK(s.personal_space);
+  CHECK(s.saturation.enabled);
+  CHECK(s.saturation.f_max_N == 1.3066);
+  CHECK(s.saturation.tilt_max_rad == 0.5);
+  CHECK(s.takeoff.enabled);
+  CHECK(s.takeoff.hold_s == 0.25);
+  CHECK(s.motors.time_constant_s == 0.03);
+  CHECK(s.gusts.force_sigma_N == 0.02);
+  CHECK(s.gusts.torque_sigma_Nm == 1e-5);
+  CHECK(s.gusts.correlation_time_s == 1.5);
+  const Scenario back = load_scenario_string(scenario_to_yaml(s), "back");
+  require_equal(s, back);
+  require_equal(off, load_scenario_string(scenario_to_yaml(off), "back"));
+  const Scenario defaults = load_scenario_string(two("takeoff: {}\ngusts: {force_sigma: 0.01, correlation_time: 1}\nlaw: {}\n"), kFile);
+  CHECK(defaults.takeoff.hold_s == 0.0);
+  CHECK(defaults.gusts.torque_sigma_Nm == 0.0);
+  CHECK_FALSE(defaults.personal_space);
+}
+
+TEST_CASE("models: every bound and unknown key is an error naming the key and the line", "[scenario][models]") {
+  require_error(two("law: {repulsion: skins}\n"), "law.repulsion", 1, "is not one of: centres, bodies");
+  require_error(two("law: {saturation: {f_min: 0, f_max: 1.3, tilt_max: 0.5}}\n"), "law.saturation.f_min", 1, "must be > 0");
+  require_error(two("law: {saturation: {f_min: 0.5, f_max: 0.5, tilt_max: 0.5}}\n"), "law.saturation.f_max", 1, "must be > f_min");
+  require_error(two("law: {saturation: {f_min: 0.1, f_max: 0.6, tilt_max: 0.5}}\n"), "law.saturation.f_max", 1, "hover thrust");
+  require_error(two("law: {saturation: {f_min: 0.1, f_max: 1.3, tilt_max: 1.5708}}\n"), "law.saturation.tilt_max", 1, "(0, pi/2)");
+  require_error(two("law: {saturation: {f_min: 0.1, f_max: 1.3}}\n"), "law.saturation.tilt_max", 1, "missing");
+  require_error(two("law: {saturation: {f_min: 0.1, f_max: 1.3, tilt_max: 0.5, tilt: 1}}\n"), "law.saturation.tilt", 1, "unknown key");
+  require_error(two("takeoff: {hold: -1}\n"), "takeoff.hold", 1, "must be >= 0");
+  require_error(two("takeoff: {hold: 0}\nformation: {omega_f: [0, 0, 0.1]}\n"), "takeoff", 1, "omega_f = 0");
+  require_error(two("motors: {time_constant: 0}\n"), "motors.time_constant", 1, "must be > 0");
+  require_error(two("motors: {}\n"), "motors.time_constant", 1, "missing");
+  require_error(two("gusts: {force_sigma: -0.1, correlation_time: 1}\n"), "gusts.force_sigma", 1, "must be >= 0");
+  require_error(two("gusts: {force_sigma: 0.1, correlation_time: 0}\n"), "gusts.correlation_time", 1, "must be > 0");
+  require_error(two("gusts: {force_sigma: .nan, correlation_time: 1}\n"), "gusts.force_sigma", 1, "finite");
+  // personal space: references and starts must be more than 2 r apart where the repulsion acts
+  require_error(two("law: {repulsion: bodies}\ncollision_radius: 0.3\n"), "drones[1].start.position", 12, "in contact");
+  require_error(two("law: {repulsion: bodies}\ncollision_radius: 0.5\n"), "drones[1].reference", 11, "2 collision_radius");
+}
