@@ -12,6 +12,7 @@ add_library(swarmsim_results
   results/src/results.cpp
   results/src/link_record.cpp
   results/src/links_json.cpp
+  results/src/expect_check.cpp
 )
 target_include_directories(swarmsim_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/results/include)
 target_link_libraries(swarmsim_results PUBLIC swarmsim_agent swarmsim_scenario nlohmann_json::nlohmann_json
@@ -44,6 +45,8 @@ add_executable(swarm
   cli/export_command.cpp
   cli/view/run_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.cpp
+  cli/test_command.cpp
+  cli/echo_command.cpp
 )
 target_link_libraries(swarm PRIVATE swarmsim_scenario swarmsim_inproc swarmsim_dds swarmsim_sweep CLI11::CLI11)
 

@@ -7,6 +7,8 @@ add_library(swarmsim_scenario
   src/scenario_yaml.cpp
   src/scenario_validate.cpp
   src/setup.cpp
+  src/overrides.cpp
+  src/expect_yaml.cpp
 )
 target_include_directories(swarmsim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_scenario PUBLIC swarmsim_core swarmsim_netem yaml-cpp)  # yaml_reader.hpp includes yaml-cpp

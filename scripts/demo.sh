@@ -5,5 +5,4 @@ set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 "$top/scripts/build.sh" swarm swarm_plant swarm_agent
 backend="${1:-inproc}"
-"$top/build/orchestrator/swarm" run --backend "$backend" --results-root "$top/results" \
-  "$top/scenarios/thesis/crossing-k5-0.5.yaml"
+"$top/build/orchestrator/swarm" run --backend "$backend" "$top/scenarios/thesis/crossing-k5-0.5.yaml"  # results root: docs/RESULTS.md

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libspdlog-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools libhdf5-dev
-  python3 python3-matplotlib python3-h5py python3-numpy
+  python3 python3-matplotlib python3-h5py python3-numpy python3-junitparser
   iproute2 openssl procps
 )
 [ "${1:-}" = --tests ] && packages+=(chromium chromium-driver python3-selenium)

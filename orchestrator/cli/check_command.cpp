@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "scenario_arg.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/scenario/setup.hpp"
@@ -16,16 +17,22 @@ namespace swarmsim::cli {
 void add_check_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto backend = std::make_shared<std::string>("inproc");
+  auto sets = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("check", "Validate scenario files without running them");
   cmd->add_option("FILE", *files, "Scenario files (YAML, docs/SCENARIO.md)")->required();
   cmd->add_option("--backend", *backend, "Also check what this backend needs: inproc | dds (drone limit, feedforward)")
       ->check(CLI::IsMember({"inproc", "dds"}));
-  cmd->callback([files, backend] {
+  add_set_option(cmd, *sets);
+  cmd->callback([files, backend, sets] {
     std::cout.precision(15);  // durations as written (27.995, 26.49), not rounded to 6 digits
-    bool all_ok = true;
+    int worst = 0;  // 2 for an invalid file, 3 for a bad --set
     for (const std::string& file : *files) {
+      Scenario s;
+      if (const int rc = load_scenario_arg("check", file, *sets, s); rc != 0) {
+        worst = std::max(worst, rc);
+        continue;
+      }
       try {
-        const Scenario s = load_scenario_file(file);
         if (*backend == "dds") {
           try {
             dds::validate_dds_scenario(s);
@@ -43,10 +50,10 @@ void add_check_command(CLI::App& app) {
         std::cout << "\n";
       } catch (const ScenarioError& e) {
         std::cerr << e.what() << "\n";
-        all_ok = false;
+        worst = std::max(worst, int(kExitInvalidScenario));
       }
     }
-    if (!all_ok) throw CLI::RuntimeError(kExitInvalidScenario);
+    if (worst != 0) throw CLI::RuntimeError(worst);
   });
 }
 

@@ -23,4 +23,14 @@ void add_view_command(CLI::App& app);
 // `swarm export RUN_DIR --mcap FILE`: the run as MCAP for Foxglove.
 void add_export_command(CLI::App& app);
 
+// `swarm test FILE...`: run scenarios, check their expect: sections, pass/fail table, JUnit XML.
+void add_test_command(CLI::App& app);
+
+// `swarm echo TOPIC`: print the decoded samples of a topic of a running dds run.
+void add_echo_command(CLI::App& app);
+
+// Registers the dds backend of sweeps and margins (sweep::register_backend): each run a lockstep dds
+// run in its own partition, so its result equals the inproc one of the same scenario and seed.
+void register_dds_backend();
+
 }  // namespace swarmsim::cli

@@ -6,17 +6,23 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "commands.hpp"
+#include "out_dir.hpp"
+#include "scenario_arg.hpp"
 #include "swarmsim/node/node_cli.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sweep/grid.hpp"
+#include "swarmsim/sweep/keys.hpp"
 #include "swarmsim/sweep/margin.hpp"
+#include "swarmsim/sweep/margin_report.hpp"
+#include "swarmsim/sim/results_dir.hpp"
 #include "swarmsim/sweep/pool.hpp"
 
 namespace swarmsim::cli {
@@ -27,6 +33,9 @@ struct Stopped {};
 
 struct MarginArgs {
   std::string file;
+  std::vector<std::string> sets;
+  std::vector<std::string> grid;
+  std::string out;
   std::string key;
   std::optional<double> lo, hi, tol;
   int seeds = 1;
@@ -53,30 +62,32 @@ int usable_cores() {
 }
 
 std::string kind_text(sweep::MarginKind k, const sweep::MarginOptions& o, double safe, double collides) {
-  using sweep::number_text;
+  const int d = sweep::tol_decimals(o.tol);
+  const auto t = [d](double v) { return sweep::rounded_text(v, d); };
   switch (k) {
     case sweep::MarginKind::found:
-      return "collides from " + o.key + " = " + number_text(collides) + " (not at " + number_text(safe) + ")";
+      return "collides from " + o.key + " = " + t(collides) + " (not at " + t(safe) + ")";
     case sweep::MarginKind::at_or_below_lo:
-      return "already collides at lo = " + number_text(o.lo) + ": margin <= lo";
+      return "already collides at lo = " + sweep::number_text(o.lo) + ": margin <= lo";
     case sweep::MarginKind::above_hi:
-      return "no collision up to hi = " + number_text(o.hi) + ": margin > hi";
+      return "no collision up to hi = " + sweep::number_text(o.hi) + ": margin > hi";
   }
   return "";
 }
 
+std::string point_text(const std::vector<sweep::Axis>& axes, const std::vector<double>& values) {
+  std::string t;
+  for (std::size_t i = 0; i < axes.size(); ++i) t += (i ? ", " : "") + axes[i].key + " = " + sweep::number_text(values[i]);
+  return t;
+}
+
 int margin_command(const MarginArgs& a) {
   Scenario base;
-  try {
-    base = load_scenario_file(a.file);
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitInvalidScenario;
-  }
+  if (const int rc = load_scenario_arg("margin", a.file, a.sets, base); rc != 0) return rc;
+  register_dds_backend();
   const sweep::RunOne run = sweep::find_backend(a.backend);
   if (!run) {
-    std::cerr << "swarm margin: --backend " << a.backend << ": not available yet: the " << a.backend
-              << " backend is not built\n";
+    std::cerr << "swarm margin: --backend " << a.backend << ": not built into this binary\n";
     return kExitUsage;
   }
   sweep::MarginOptions o;
@@ -92,6 +103,32 @@ int margin_command(const MarginArgs& a) {
   o.hi = a.hi.value_or(def ? def->hi : 0.0);
   o.tol = a.tol.value_or(def && !a.lo && !a.hi ? def->tol : (o.hi - o.lo) / 100.0);
 
+  std::vector<sweep::Axis> axes;
+  try {
+    for (const std::string& g : a.grid) {
+      axes.push_back(sweep::parse_axis(g));
+      if (axes.back().key == a.key) throw sweep::SweepError(a.key, "is both --vary and --grid");
+      for (const std::string& set : a.sets)
+        if (set.rfind(axes.back().key + "=", 0) == 0)
+          throw sweep::SweepError(axes.back().key, "is both --set and --grid");
+    }
+    sweep::make_plan(base, axes, o.seeds);  // every grid value checked, naming KEY=VALUE
+  } catch (const sweep::SweepError& e) {
+    std::cerr << "swarm margin: --grid " << e.what() << "\n";
+    return kExitUsage;
+  }
+  for (const std::string& set : a.sets)
+    if (set.rfind(a.key + "=", 0) == 0) {
+      std::cerr << "swarm margin: --set " << set << ": " << a.key << " is what --vary varies\n";
+      return kExitUsage;
+    }
+  const std::filesystem::path dir = normal_out_dir(a.out);
+  if (!a.out.empty())
+    if (const std::string why = out_dir_problem(dir); !why.empty()) {
+      std::cerr << "swarm margin: --out: '" << dir.string() << "' " << why << "\n";
+      return kExitUsage;
+    }
+
   const std::atomic<bool>& g_stop = install_stop_signal();
   sweep::PoolOptions pool;
   pool.jobs = a.jobs > 0 ? a.jobs : usable_cores();
@@ -103,27 +140,58 @@ int margin_command(const MarginArgs& a) {
       throw Stopped{};
     return out;
   };
-  sweep::MarginResult res;
+  sweep::MarginReport report;
+  report.scenario = base.name;
+  report.scenario_file = a.file;
+  report.sets = a.sets;
+  report.options = o;
+  report.base_seed = base.seed;
+  report.axes = axes;
+  std::cout << "margin of " << base.name << " in " << o.key << " over [" << sweep::number_text(o.lo) << ", "
+            << sweep::number_text(o.hi) << "], tol " << sweep::number_text(o.tol) << ", " << o.probes
+            << " probes, seeds " << base.seed << ".." << base.seed + std::uint64_t(o.seeds - 1) << "\n";
+  for (const std::vector<double>& values : sweep::expand_grid(axes)) {
+    Scenario point = base;
+    std::vector<std::pair<std::string, double>> keys;
+    for (std::size_t i = 0; i < axes.size(); ++i) keys.emplace_back(axes[i].key, values[i]);
+    sweep::MarginResult res;
+    try {
+      sweep::apply_keys(point, keys);
+      res = sweep::find_margin(point, o, batch);
+    } catch (const Stopped&) {
+      std::cerr << "swarm margin: interrupted\n";
+      return kExitInterrupted;
+    } catch (const sweep::SweepError& e) {
+      std::cerr << "swarm margin: " << e.what() << "\n";
+      return kExitUsage;
+    } catch (const std::exception& e) {
+      std::cerr << "swarm margin: " << (axes.empty() ? "" : point_text(axes, values) + ": ") << e.what() << "\n";
+      return kExitFailed;
+    }
+    const std::string indent = axes.empty() ? "" : "  ";
+    if (!axes.empty()) std::cout << point_text(axes, values) << ":\n";
+    for (const sweep::SeedMargin& m : res.per_seed)
+      std::cout << indent << "  seed " << std::setw(6) << std::left << m.seed << kind_text(m.kind, o, m.safe, m.collides)
+                << "\n";
+    std::cout << indent << "any seed: " << kind_text(res.kind, o, res.safe, res.collides) << "; " << res.runs << " runs\n";
+    for (const std::string& v : res.violations)
+      std::cerr << "swarm margin: warning: " << (axes.empty() ? "" : point_text(axes, values) + ": ") << "not monotone in "
+                << o.key << ": " << v << "\n";
+    report.points.push_back({values, std::move(res)});
+  }
+  if (a.out.empty()) return 0;
   try {
-    res = sweep::find_margin(base, o, batch);
-  } catch (const Stopped&) {
-    std::cerr << "swarm margin: interrupted\n";
-    return kExitInterrupted;
-  } catch (const sweep::SweepError& e) {
-    std::cerr << "swarm margin: " << e.what() << "\n";
-    return kExitUsage;
+    sim::ResultsDir rd(dir);
+    rd.write("scenario.yaml", scenario_to_yaml(base));
+    rd.write("margin.json", sweep::margin_json(report).dump(2) + "\n");
+    rd.write("margin.csv", sweep::margin_csv(report));
+    if (!axes.empty()) rd.write("margin.svg", sweep::margin_svg(report));
+    rd.commit();
   } catch (const std::exception& e) {
     std::cerr << "swarm margin: " << e.what() << "\n";
     return kExitFailed;
   }
-  std::cout << "margin of " << base.name << " in " << o.key << " over [" << sweep::number_text(o.lo) << ", "
-            << sweep::number_text(o.hi) << "], tol " << sweep::number_text(o.tol) << ", " << o.probes
-            << " probes, seeds " << base.seed << ".." << base.seed + std::uint64_t(o.seeds - 1) << "\n";
-  for (const sweep::SeedMargin& m : res.per_seed)
-    std::cout << "  seed " << std::setw(6) << std::left << m.seed << kind_text(m.kind, o, m.safe, m.collides) << "\n";
-  std::cout << "any seed: " << kind_text(res.kind, o, res.safe, res.collides) << "; " << res.runs << " runs\n";
-  for (const std::string& v : res.violations)
-    std::cerr << "swarm margin: warning: not monotone in " << o.key << ": " << v << "\n";
+  std::cout << "results: " << dir.string() << "\n";
   return 0;
 }
 }  // namespace
@@ -132,17 +200,25 @@ void add_margin_command(CLI::App& app) {
   auto a = std::make_shared<MarginArgs>();
   CLI::App* cmd = app.add_subcommand("margin", "Bisect for the smallest value of a key at which the scenario collides");
   cmd->add_option("file", a->file, "Scenario file (YAML)")->required();
+  add_set_option(cmd, a->sets);
   cmd->add_option("--vary", a->key, "The sweep key to vary: delay, loss, or any key of `swarm sweep`")->required();
+  cmd->add_option("--grid", a->grid,
+                  "KEY=v1,v2,... (repeatable; cartesian product): one margin per grid point, any sweep key but --vary's")
+      ->expected(1, -1);
+  cmd->add_option("--out", a->out, "Write margin.json, margin.csv (one row per grid point) and, with --grid, margin.svg "
+                                   "into this new directory");
   cmd->add_option("--lo", a->lo, "Lower end of the search interval (default for delay 0, loss 0)");
   cmd->add_option("--hi", a->hi, "Upper end (default for delay 1 s, loss 0.95)");
-  cmd->add_option("--tol", a->tol, "Final bracket width (default delay 0.005 s, loss 0.01, else (hi - lo) / 100)");
+  cmd->add_option("--tol", a->tol, "Final bracket width; values are printed rounded to it (default: delay 0.005 s and loss 0.01 over their default "
+                 "interval, else (hi - lo) / 100)");
   cmd->add_option("--seeds", a->seeds, "Seeds scenario seed + 0..N-1; collides = any seed collides")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--probe", a->probes, "Evenly spaced interior points evaluated before bisecting (default 3)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none)")->check(node::seconds_in(0.0));
-  cmd->add_option("--backend", a->backend, "inproc, or dds (once built)")->check(CLI::IsMember({"inproc", "dds"}));
+  cmd->add_option("--backend", a->backend, "inproc, or dds (each run a lockstep dds run: slow, equal to inproc)")
+      ->check(CLI::IsMember({"inproc", "dds"}));
   cmd->callback([a]() {
     const int rc = margin_command(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -10,6 +10,23 @@
 
 namespace swarmsim::cli {
 
+// Where results go when neither --out nor --results-root is given: $SWARMSIM_RESULTS, else
+// $XDG_DATA_HOME/swarmsim/results, else ~/.local/share/swarmsim/results: outside any checkout of the
+// repository wherever the command runs. "" if none of these variables is set.
+inline std::string default_results_root() {
+  for (const char* var : {"SWARMSIM_RESULTS", "XDG_DATA_HOME", "HOME"}) {
+    const char* v = ::getenv(var);
+    if (!v || !*v) continue;
+    const std::string base(v);
+    if (std::string(var) == "SWARMSIM_RESULTS") return base;
+    return base + (std::string(var) == "HOME" ? "/.local/share" : "") + "/swarmsim/results";
+  }
+  return "";
+}
+inline constexpr const char* kResultsRootHelp =
+    "Parent of the default results directory (default: $SWARMSIM_RESULTS, else $XDG_DATA_HOME/swarmsim/results, "
+    "else ~/.local/share/swarmsim/results)";
+
 // `--out` as given, without a trailing separator or "/." (results/ts/ is results/ts).
 inline std::filesystem::path normal_out_dir(const std::filesystem::path& given) {
   std::filesystem::path p = given.lexically_normal();

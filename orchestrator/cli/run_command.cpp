@@ -10,12 +10,15 @@
 #include "commands.hpp"
 #include "fits.hpp"
 #include "out_dir.hpp"
+#include "run_status.hpp"
+#include "scenario_arg.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/collector.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/node/node_cli.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/scenario/setup.hpp"
+#include "swarmsim/sim/expect_check.hpp"
 #include "swarmsim/sim/inproc.hpp"
 #include "swarmsim/sim/results.hpp"
 #include "swarmsim/sim/results_dir.hpp"
@@ -26,9 +29,10 @@ namespace {
 
 struct RunArgs {
   std::string file;
+  std::vector<std::string> sets;
   std::string backend = "inproc";
   std::string out;
-  std::string results_root = "results";
+  std::string results_root;  // "": default_results_root()
   std::string feedforward;
   bool no_trajectories = false;
   std::string trajectories_format = "csv";
@@ -87,8 +91,8 @@ int run(const RunArgs& a) {
     }
   }
   Scenario s;
+  if (const int rc = load_scenario_arg("run", a.file, a.sets, s); rc != 0) return rc;
   try {
-    s = load_scenario_file(a.file);
     if (a.seed) s.seed = *a.seed;
     if (a.feedforward == "full") s.feedforward = Feedforward::full;
     if (a.feedforward == "none") s.feedforward = Feedforward::none;
@@ -107,8 +111,12 @@ int run(const RunArgs& a) {
     }
   }
   const std::string run_id = sim::make_run_id(s.name, a.backend);
-  const std::filesystem::path dir =
-      a.out.empty() ? std::filesystem::path(a.results_root) / run_id : normal_out_dir(a.out);
+  const std::string root = a.results_root.empty() ? default_results_root() : a.results_root;
+  if (a.out.empty() && root.empty()) {
+    std::cerr << "swarm run: no results directory: give --out DIR or --results-root DIR (HOME is not set)\n";
+    return kExitUsage;
+  }
+  const std::filesystem::path dir = a.out.empty() ? std::filesystem::path(root) / run_id : normal_out_dir(a.out);
   if (const std::string why = out_dir_problem(dir); !why.empty()) {
     std::cerr << "swarm run: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
@@ -131,6 +139,10 @@ int run(const RunArgs& a) {
     if (a.backend == "dds") {
       dds::LaunchOptions opt = launch_options(a, run_id);
       opt.trajectories = sink;
+      if (!a.quiet)  // where to watch it: swarm echo, ddsperf, tshark (docs/DDS.md, live topics)
+        std::cerr << "swarm run: dds domain " << dds::domain_of(opt) << ", partition " << dds::partition_of(run_id)
+                  << " (swarm echo --domain " << dds::domain_of(opt) << " --partition " << dds::partition_of(run_id)
+                  << " TOPIC)\n";
       out = dds::run_dds(s, opt, g_stop);
     } else {
       sim::InprocOptions opt;
@@ -140,12 +152,8 @@ int run(const RunArgs& a) {
       opt.threads = a.threads;
       out = sim::run_inproc(s, opt);
     }
-    out.metrics["results_dir"] = dir.string();
-    const bool sane = out.metrics["sanity"]["events"].empty();
-    out.metrics["sane"] = sane;
-    out.metrics["run_status"] = sane ? "complete" : "unphysical";
-    for (const auto& ev : out.metrics.value("events", nlohmann::json::array()))
-      if (ev.value("event", "") == "agent_lost") out.metrics["run_status"] = "agent_lost";
+    set_run_status(out.metrics, dir.string());
+    if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s.expect, out.metrics, out.links));
     sim::write_results(*rd, s, out, sink);
   } catch (const sim::Interrupted&) {
     std::cerr << "swarm run: interrupted; no results written\n";
@@ -174,8 +182,20 @@ int run(const RunArgs& a) {
     std::cerr << "swarm run: " << e.what() << "\n";
     return kExitFailed;
   }
-  if (!a.quiet)
-    std::cout << sim::format_summary(out.metrics) << sim::links_summary(s) << "results: " << dir.string() << "\n";
+  if (!a.quiet) {
+    std::cout << sim::format_summary(out.metrics) << sim::links_summary(s);
+    if (out.metrics.contains("expect")) {
+      const auto& e = out.metrics["expect"];
+      std::size_t ok = 0;
+      for (const auto& c : e["checks"]) ok += c["ok"].get<bool>();
+      std::cout << "expect: " << ok << " of " << e["checks"].size() << " met\n";
+      for (const auto& c : e["checks"])
+        if (!c["ok"].get<bool>())
+          std::cout << "  not met: " << c["name"].get<std::string>() << ": expected " << c["expected"].get<std::string>()
+                    << ", got " << c["actual"].get<std::string>() << "\n";
+    }
+    std::cout << "results: " << dir.string() << "\n";
+  }
   if (a.fail_on_collision && !out.metrics["collisions"].empty()) return kExitCollision;
   if (a.fail_on_unphysical && !out.metrics["sane"].get<bool>()) return kExitUnphysical;
   if (out.metrics["run_status"] == "agent_lost") {
@@ -189,8 +209,9 @@ int run(const RunArgs& a) {
 
 void add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "Run a scenario and write results/<run-id>/");
+  CLI::App* cmd = app.add_subcommand("run", "Run a scenario and write its results directory (<results root>/<run-id>/ or --out)");
   cmd->add_option("file", a->file, "Scenario file (YAML)")->required();
+  add_set_option(cmd, a->sets);
   cmd->add_option("--backend", a->backend, "inproc (all in one process) or dds (processes over DDS)")
       ->check(CLI::IsMember({"inproc", "dds"}));
   cmd->add_option("--vendor", a->vendor, "dds: fast | cyclone | mixed (agents alternate vendors)")
@@ -208,8 +229,8 @@ void add_run_command(CLI::App& app) {
       ->check(node::seconds_in(1e-3));
   cmd->add_option("--secure", a->secure_dir, "dds: DDS-Security with the files of scripts/make-security.sh DIR N")
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<run-id>");
-  cmd->add_option("--results-root", a->results_root, "Parent of results/<run-id> when --out is not given");
+  cmd->add_option("--out", a->out, "Results directory (must not exist); default <results root>/<run-id>");
+  cmd->add_option("--results-root", a->results_root, kResultsRootHelp);
   cmd->add_option("--feedforward", a->feedforward, "Override the scenario's feedforward: agent | full | none (ablation)")
       ->check(CLI::IsMember({"agent", "full", "none"}));
   cmd->add_option("--seed", a->seed, "Override the scenario's seed (0 .. 2^63 - 1, as in a file)")

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   swarmsim::cli::add_margin_command(app);
   swarmsim::cli::add_view_command(app);
   swarmsim::cli::add_export_command(app);
+  swarmsim::cli::add_test_command(app);
+  swarmsim::cli::add_echo_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -18,10 +19,14 @@
 #include "commands.hpp"
 #include "fits.hpp"
 #include "out_dir.hpp"
+#include "run_status.hpp"
+#include "scenario_arg.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/launcher.hpp"
 #include "swarmsim/node/node_cli.hpp"
 #include "swarmsim/scenario/load.hpp"
+#include "swarmsim/sim/inproc.hpp"
+#include "swarmsim/sim/results.hpp"
 #include "swarmsim/sim/results_dir.hpp"
 #include "swarmsim/sweep/sweep.hpp"
 
@@ -31,13 +36,15 @@ namespace {
 
 struct SweepArgs {
   std::string file;
+  std::vector<std::string> sets;
   std::vector<std::string> grid;
+  std::string keep;  // "" or "collided": also write the results directory of every run that collided or was flagged
   int seeds = 1;
   int jobs = 0;  // 0: the cores this process may use
   double timeout_s = 600.0;
   std::string backend = "inproc";
   std::string out;
-  std::string results_root = "results";
+  std::string results_root;  // "": default_results_root()
 };
 
 std::string duration_text(double s) {
@@ -130,8 +137,8 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   f.close_synced();
 }
 
-// The dds backend for sweeps: each run is a whole lockstep dds run (its own partition; the domain
-// from the child's pid), so its row equals the inproc row of the same point and seed.
+}  // namespace
+
 void register_dds_backend() {
   sweep::register_backend("dds", [](const Scenario& s) {
     static const std::atomic<bool> never{false};
@@ -143,14 +150,66 @@ void register_dds_backend() {
   });
 }
 
+namespace {
+
+// --keep collided: a run again, inproc (a lockstep dds run equals it to the bit), with its whole
+// results directory written into runs_dir/.keep-PID; the caller names it.
+sweep::RunResult keep_run(const Scenario& s, const std::filesystem::path& runs_dir) {
+  const std::filesystem::path dir = runs_dir / (".keep-" + std::to_string(::getpid()));
+  sim::ResultsDir rd(dir);
+  sim::TrajectorySink traj(rd.staged("trajectories.csv"));
+  sim::InprocOptions opt;
+  opt.trajectories = &traj;
+  sim::RunOutput out = sim::run_inproc(s, opt);
+  set_run_status(out.metrics, dir.string());
+  sim::write_results(rd, s, out, &traj);
+  sweep::RunResult r = sweep::result_from_metrics(out.metrics);
+  r.ok = true;
+  r.kept_dir = dir.string();
+  return r;
+}
+
+// runs/<point>-<key>=<value>...-seed<seed>: which run of the sweep a kept directory is.
+std::string kept_name(const sweep::SweepPlan& plan, std::size_t i) {
+  const sweep::RunSpec& r = plan.runs[i];
+  std::string n = "p" + std::to_string(r.point);
+  for (std::size_t k = 0; k < plan.axes.size(); ++k) n += "-" + plan.axes[k].key + "=" + sweep::number_text(r.values[k]);
+  return n + "-seed" + std::to_string(r.seed);
+}
+
+// The runs to keep, again in forked children; each directory renamed to kept_name(). Returns how many.
+std::size_t keep_runs(const sweep::SweepPlan& plan, const sweep::Results& results, const std::filesystem::path& dir,
+                      const sweep::PoolOptions& pool) {
+  std::vector<std::size_t> which;
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (results[i] && results[i]->ok && (results[i]->collided() || !results[i]->sane())) which.push_back(i);
+  if (which.empty()) return 0;
+  const std::filesystem::path runs_dir = dir / "runs";
+  std::filesystem::create_directories(runs_dir);
+  std::vector<Scenario> again;
+  for (std::size_t i : which) again.push_back(plan.runs[i].scenario);
+  std::size_t kept = 0;
+  const auto run = [&runs_dir](const Scenario& s) { return keep_run(s, runs_dir); };
+  sweep::run_forked(again, run, pool, [&](std::size_t k, const sweep::RunResult& r) {
+    const std::size_t i = which[k];
+    if (!r.ok || r.kept_dir.empty()) {
+      std::cerr << "swarm sweep: --keep: run " << kept_name(plan, i) << " could not be written again: " << r.error << "\n";
+      return;
+    }
+    std::filesystem::rename(r.kept_dir, runs_dir / kept_name(plan, i));
+    const sweep::RunResult& first = *results[i];
+    if (!(r.collisions == first.collisions && r.unphysical == first.unphysical &&
+          (r.min_distance == first.min_distance || (std::isnan(r.min_distance) && std::isnan(first.min_distance)))))
+      std::cerr << "swarm sweep: --keep: warning: run " << kept_name(plan, i)
+                << " gave other figures when run again inproc than in the sweep\n";
+    ++kept;
+  });
+  return kept;
+}
+
 int sweep_command(const SweepArgs& a) {
   Scenario base;
-  try {
-    base = load_scenario_file(a.file);
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitInvalidScenario;
-  }
+  if (const int rc = load_scenario_arg("sweep", a.file, a.sets, base); rc != 0) return rc;
   register_dds_backend();
   const sweep::RunOne run = sweep::find_backend(a.backend);
   if (!run) {
@@ -161,15 +220,24 @@ int sweep_command(const SweepArgs& a) {
   sweep::SweepPlan plan;
   try {
     std::vector<sweep::Axis> axes;
-    for (const std::string& g : a.grid) axes.push_back(sweep::parse_axis(g));
+    for (const std::string& g : a.grid) {
+      axes.push_back(sweep::parse_axis(g));
+      for (const std::string& set : a.sets)
+        if (set.rfind(axes.back().key + "=", 0) == 0) throw sweep::SweepError(axes.back().key, "is both --set and --grid");
+    }
     plan = sweep::make_plan(base, std::move(axes), a.seeds);
   } catch (const sweep::SweepError& e) {
     std::cerr << "swarm sweep: " << e.what() << "\n";
     return kExitUsage;
   }
-  const std::filesystem::path dir =
-      a.out.empty() ? std::filesystem::path(a.results_root) / sim::make_run_id(base.name + "-sweep", a.backend)
-                    : normal_out_dir(a.out);
+  const std::string root = a.results_root.empty() ? default_results_root() : a.results_root;
+  if (a.out.empty() && root.empty()) {
+    std::cerr << "swarm sweep: no results directory: give --out DIR or --results-root DIR (HOME is not set)\n";
+    return kExitUsage;
+  }
+  const std::filesystem::path dir = a.out.empty()
+                                        ? std::filesystem::path(root) / sim::make_run_id(base.name + "-sweep", a.backend)
+                                        : normal_out_dir(a.out);
   if (const std::string why = out_dir_problem(dir); !why.empty()) {
     std::cerr << "swarm sweep: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
@@ -188,6 +256,8 @@ int sweep_command(const SweepArgs& a) {
     meta["schema"] = "swarmsim.sweep/1";
     meta["scenario_file"] = a.file;
     meta["backend"] = a.backend;
+    meta["set"] = a.sets;
+    meta["keep"] = a.keep;
     meta["base_seed"] = base.seed;
     meta["seeds"] = a.seeds;
     meta["jobs"] = jobs;
@@ -233,6 +303,20 @@ int sweep_command(const SweepArgs& a) {
               << " runs; their rows are in " << (dir / "sweep.csv").string() << " (summary.csv covers them)\n";
     return kExitInterrupted;
   }
+  std::size_t kept = 0;
+  if (!a.keep.empty()) {
+    try {
+      kept = keep_runs(plan, results, dir, pool);
+    } catch (const std::exception& e) {
+      std::cerr << "swarm sweep: --keep: " << e.what() << "\n";
+      return kExitFailed;
+    }
+    if (g_stop.load()) {
+      std::cerr << "swarm sweep: interrupted while keeping the collided runs; sweep.csv and summary.csv are whole\n";
+      return kExitInterrupted;
+    }
+  }
+  if (!a.keep.empty()) std::cout << kept << " runs kept in " << (dir / "runs").string() << "\n";
   std::cout << plan.runs.size() << " runs (" << plan.points << " grid points x " << a.seeds << " seeds), " << failed
             << " failed, " << collided << " collided, " << unphysical << " unphysical (sanity monitor)\nresults: " << dir.string() << "\n";
   return 0;
@@ -243,17 +327,22 @@ void add_sweep_command(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand("sweep", "Run a scenario over a grid of parameter values and seeds");
   cmd->add_option("file", a->file, "Scenario file (YAML)")->required();
+  add_set_option(cmd, a->sets);
   cmd->add_option("--grid", a->grid,
                   "KEY=v1,v2,... (repeatable; cartesian product). Keys: kp, kv, k_avoid, drones[ID].kp|kv|k_avoid, "
-                  "duration, collision_radius, and the link keys of docs/NETEM.md (delay, loss, ...)")
+                  "duration, collision_radius, the link keys of docs/NETEM.md (delay, loss, ...) and "
+                  "links[FROMtoTO].<link key> (one directed link)")
       ->expected(1, -1);
   cmd->add_option("--seeds", a->seeds, "Runs per grid point, seeds = scenario seed + 0..N-1")->check(CLI::PositiveNumber);
   cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none); a run past it is killed")
       ->check(node::seconds_in(0.0));
   cmd->add_option("--backend", a->backend, "inproc, or dds (each run a lockstep dds run: slow, equal to inproc)")->check(CLI::IsMember({"inproc", "dds"}));
-  cmd->add_option("--out", a->out, "Results directory (must not exist); default results/<scenario>-sweep-<run-id>");
-  cmd->add_option("--results-root", a->results_root, "Parent of the default results directory");
+  cmd->add_option("--out", a->out, "Results directory (must not exist); default <results root>/<scenario>-sweep-<run-id>");
+  cmd->add_option("--results-root", a->results_root, kResultsRootHelp);
+  cmd->add_option("--keep", a->keep, "collided: also write the whole results directory (trajectories included) of "
+                                     "every run that collided or that the sanity monitor flagged, into DIR/runs/")
+      ->check(CLI::IsMember({"collided"}));
   cmd->callback([a]() {
     const int rc = sweep_command(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

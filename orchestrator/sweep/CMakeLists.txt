@@ -8,6 +8,8 @@ add_library(swarmsim_sweep
   src/stats.cpp
   src/sweep.cpp
   src/margin.cpp
+  src/set_args.cpp
+  src/margin_report.cpp
 )
 target_include_directories(swarmsim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_sweep PUBLIC swarmsim_results swarmsim_scenario swarmsim_netem nlohmann_json::nlohmann_json PRIVATE swarmsim_inproc)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "expect_yaml.hpp"
 #include "swarmsim/scenario/load.hpp"
 
 namespace swarmsim {
@@ -351,6 +352,7 @@ void check_scenario(const Scenario& s, const ValidationFailure& fail) {
   check_model(s, c);
   check_link_ids(s, c);
   check_agents(s, fail);
+  check_expect(s, fail);
 }
 
 }  // namespace detail

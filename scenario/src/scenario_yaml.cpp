@@ -13,6 +13,8 @@
 #include <map>
 #include <sstream>
 
+#include "expect_yaml.hpp"
+#include "scenario_load.hpp"
 #include "scenario_validate.hpp"
 #include "swarmsim/netem/presets.hpp"
 #include "swarmsim/scenario/agents_yaml.hpp"
@@ -119,6 +121,7 @@ class Parser {
       s.agents = parse_agents(section(root, "agents"), s.drones);
       note_tree(root.self()["agents"], "agents");
     }
+    if (root.has("expect")) s.expect = detail::read_expect(section(root, "expect"));
     root.finish();
     return s;
   }
@@ -515,7 +518,9 @@ void write_links(std::ostream& os, const netem::LinksSpec& links) {
 
 }  // namespace
 
-Scenario load_scenario_string(const std::string& yaml, const std::string& name_for_errors) {
+namespace detail {
+
+Scenario load_scenario_string(const std::string& yaml, const std::string& name_for_errors, const DocumentEdit& edit) {
   YAML::Node doc;
   try {
     doc = YAML::Load(yaml);
@@ -526,6 +531,7 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& name_f
     throw ScenarioError(name_for_errors, 1, 1, "", "empty scenario (expected a map with name, duration, drones)");
   std::size_t visited = 0;
   reject_duplicate_keys(doc, name_for_errors, "", visited);
+  if (edit) edit(doc);
   Parser parser(name_for_errors);
   Scenario s = parser.parse(doc);
   detail::check_scenario(s, [&parser](const std::string& key, const std::string& reason, const std::string& other) {
@@ -534,7 +540,7 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& name_f
   return s;
 }
 
-Scenario load_scenario_file(const std::string& path) {
+Scenario load_scenario_file(const std::string& path, const DocumentEdit& edit) {
   // Opened without blocking (a FIFO would wait for a writer), then checked on the open file itself.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw ScenarioError(path, 0, 0, "", std::string("cannot read scenario file: ") + std::strerror(errno));
@@ -560,8 +566,16 @@ Scenario load_scenario_file(const std::string& path) {
     got += static_cast<std::size_t>(n);
   }
   text.resize(got);
-  return load_scenario_string(text, path);
+  return load_scenario_string(text, path, edit);
 }
+
+}  // namespace detail
+
+Scenario load_scenario_string(const std::string& yaml, const std::string& name_for_errors) {
+  return detail::load_scenario_string(yaml, name_for_errors, nullptr);
+}
+
+Scenario load_scenario_file(const std::string& path) { return detail::load_scenario_file(path, nullptr); }
 
 std::string scenario_to_yaml(const Scenario& s) {
   validate_scenario(s);  // an invalid scenario would write a file that does not load
@@ -642,6 +656,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   }
   write_links(os, s.links);
   write_agents(os, s.agents);
+  detail::write_expect(os, s.expect);
   return os.str();
 }
 

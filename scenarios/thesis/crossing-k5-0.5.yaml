@@ -43,3 +43,11 @@ drones:
       angular_velocity: [0, 0, 0]
 links:
   default: ideal          # the thesis's simulations have no channel
+expect:
+  # Thesis 4.3: min(d_12) = 0.2757 m = d_12(t_0) in simulation (0.275 m in the experiment): the
+  # drones never come closer than they started, so no collision.
+  collision: false
+  min_distance_at_least: 0.2757
+  # Converged: near rest (3.132) is p_e'' = -kp p_e - kv p_e' (kp = 3, kv = 1), poles -0.5 +- 1.66j,
+  # so |p_e| <= 1.05 |p_e(0)| e^(-t/2): below 1e-3 m by the end; 0.01 m leaves room for the attitude loop.
+  final_position_error_below: 0.01

@@ -43,3 +43,6 @@ drones:
       angular_velocity: [0, 0, 0]
 links:
   default: ideal          # the thesis's simulations have no channel
+expect:
+  # Thesis 4.3: min(d_12) = 0.0156 m in simulation: a collision (d_12 < 2 r = 0.18 m).
+  collision: true

@@ -34,3 +34,8 @@ drones:
       angular_velocity: [0, 0, 0]  # [rad/s] B
 links:
   default: ideal          # a single drone exchanges nothing
+expect:
+  # Thesis 4.2.2: the step is tracked (the position subsystem (3.102) is GAS and LES, thesis 3.4).
+  # Converged: near rest (3.132) is p_e'' = -kp p_e - kv p_e' (kp = 3, kv = 1), poles -0.5 +- 1.66j,
+  # so |p_e| <= 1.05 |p_e(0)| e^(-t/2): below 1e-3 m by the end; 0.01 m leaves room for the attitude loop.
+  final_position_error_below: 0.01

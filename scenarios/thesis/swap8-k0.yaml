@@ -95,3 +95,7 @@ drones:
       angular_velocity: [0, 0, 0]
 links:
   default: ideal
+expect:
+  # Ours: without repulsion the straight paths of drones i and i + 4 pass the centre 1 mm apart (the
+  # geometry above), far inside 2 r = 0.18 m.
+  collision: true

@@ -95,3 +95,11 @@ drones:
       angular_velocity: [0, 0, 0]
 links:
   default: ideal
+expect:
+  # Not a thesis value: the thesis proves only that with k_avoid > 0 d_ij stays away from 0 (3.4),
+  # not by how much; that it clears 2 r = 0.18 m is our run's finding (docs/VALIDATION.md: min d
+  # 0.2200 m, 0 of 28 pairs), kept as a regression guard.
+  collision: false
+  # Converged: near rest (3.132) is p_e'' = -kp p_e - kv p_e' (kp = 3, kv = 1), poles -0.5 +- 1.66j,
+  # so |p_e| <= 1.05 |p_e(0)| e^(-t/2): below 1e-3 m by the end; 0.01 m leaves room for the attitude loop.
+  final_position_error_below: 0.01

@@ -36,3 +36,11 @@ drones:
     reference: [0, 0, -1]     # [m] F (= W)
 links:
   default: ideal          # the thesis's simulations have no channel
+expect:
+  # Thesis 4.2.2: min(d_12) = 0.3360 m in simulation, no collision; at least that less the ~10 % by
+  # which our plant's step differs from the thesis's (docs/VALIDATION.md, Tables 4.1, 4.3).
+  collision: false
+  min_distance_at_least: 0.302
+  # Converged: near rest (3.132) is p_e'' = -kp p_e - kv p_e' (kp = 3, kv = 1), poles -0.5 +- 1.66j,
+  # so |p_e| <= 1.05 |p_e(0)| e^(-t/2): below 1e-3 m by the end; 0.01 m leaves room for the attitude loop.
+  final_position_error_below: 0.01

@@ -56,6 +56,11 @@ foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant)
   set_tests_properties(test_dds_${t} PROPERTIES TIMEOUT 240)
 endforeach()
 set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_SERIAL TRUE)  # wall clock
+# `swarm echo` beside a 6 s real-time run (domain 49).
+swarmsim_add_test(test_dds_echo SOURCES test_dds_echo.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
+target_compile_definitions(test_dds_echo PRIVATE ${SWARMSIM_DDS_EXES})
+add_dependencies(test_dds_echo swarm swarm_plant swarm_agent)
+set_tests_properties(test_dds_echo PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 # A lost neighbour is read as its last sample (docs/FAULTS.md), at the agent's Inbox: no DDS.
 swarmsim_add_test(test_dds_lost_neighbour SOURCES test_dds_lost_neighbour.cpp LIBS swarmsim_agent_step LABELS dds)
 # After a kill -9 of the orchestrator (domains 192..196): nodes exit at once, scratch and /dev/shm cleaned.

@@ -76,4 +76,5 @@ inline void require_equal(const swarmsim::Scenario& a, const swarmsim::Scenario&
   }
   CHECK(a.links.default_link == b.links.default_link);
   CHECK(a.links.overrides == b.links.overrides);
+  CHECK(a.expect == b.expect);
 }

@@ -51,3 +51,17 @@ set_tests_properties(scripts_stress PROPERTIES LABELS scripts TIMEOUT 600)
 add_test(NAME scripts_trajectories_hdf5
          COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_trajectories_hdf5.py --swarm $<TARGET_FILE:swarm>)
 set_tests_properties(scripts_trajectories_hdf5 PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Margins and overrides as data (--set, margin --grid --out, sweep --keep collided) and `swarm test`
+# with its JUnit report read by Debian's python3-junitparser (SKIPPED without it), one dds run on domain 50.
+add_test(NAME scripts_cli_data
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_data.py
+                 --swarm $<TARGET_FILE:swarm> --scenarios ${PROJECT_SOURCE_DIR}/scenarios)
+set_tests_properties(scripts_cli_data PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Every option a --help lists is in the docs, every option the docs give a command is in its --help,
+# and the help texts say nothing the tool no longer does.
+add_test(NAME scripts_help
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_help.py
+                 --swarm $<TARGET_FILE:swarm> --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts_help PROPERTIES LABELS scripts TIMEOUT 120)

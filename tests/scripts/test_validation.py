@@ -206,7 +206,7 @@ def check_fresh(check, committed_path, fresh_path):
                                      f"{fresh_path} (this build)"))
     shown = "".join(diff[:80]) + (f"... ({len(diff) - 80} more diff lines)\n" if len(diff) > 80 else "")
     check(not diff, f"docs/VALIDATION.md is stale: it differs from the report this build's swarm "
-                    f"gives; rerun scripts/validation.py and commit docs/VALIDATION.md:\n{shown}")
+                    f"gives; rerun scripts/validation.py --write and commit docs/VALIDATION.md:\n{shown}")
 
 
 def main():

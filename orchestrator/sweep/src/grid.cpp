@@ -109,7 +109,9 @@ SweepPlan make_plan(const Scenario& base, std::vector<Axis> axes, int seeds) {
   plan.runs.reserve(grid.size() * std::size_t(seeds));
   for (std::size_t p = 0; p < grid.size(); ++p) {
     Scenario s = base;
-    for (std::size_t i = 0; i < axes.size(); ++i) apply_key(s, axes[i].key, grid[p][i]);
+    std::vector<std::pair<std::string, double>> keys;
+    for (std::size_t i = 0; i < axes.size(); ++i) keys.emplace_back(axes[i].key, grid[p][i]);
+    apply_keys(s, keys);
     try {
       validate_run(s);
     } catch (const std::exception& e) {

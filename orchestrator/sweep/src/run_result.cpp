@@ -74,6 +74,7 @@ std::string encode(const RunResult& r) {
   j["rms_modified"] = rms;
   j["max_tilt_deg"] = number_or_null(r.max_tilt_deg);
   j["wall_time_s"] = r.wall_time_s;
+  if (!r.kept_dir.empty()) j["kept_dir"] = r.kept_dir;
   return j.dump();  // doubles as 17 significant digits: they read back to the same bits
 }
 
@@ -91,6 +92,7 @@ RunResult decode(std::string_view line) {
       r.rms_modified.push_back({d.at(0).get<DroneId>(), number_of(d.at(1)), number_of(d.at(2)), number_of(d.at(3))});
     r.max_tilt_deg = number_of(j.at("max_tilt_deg"));
     r.wall_time_s = j.at("wall_time_s").get<double>();
+    r.kept_dir = j.value("kept_dir", "");
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("malformed run result: ") + e.what());

@@ -99,5 +99,6 @@ TEST_CASE("duration and collision_radius are keys; unknown keys are errors", "[s
   CHECK(s.collision_radius_m == 0.05);
   CHECK_THROWS_WITH(apply_key(s, "dely", 1), Contains("dely: unknown sweep key"));
   for (const std::string& k : key_names())
-    if (k.find("[ID]") == std::string::npos) CHECK_NOTHROW(apply_key(s, k, 0.01));
+    if (k.find("[ID]") == std::string::npos && k.find("FROMtoTO") == std::string::npos)  // patterns, not keys
+      CHECK_NOTHROW(apply_key(s, k, 0.01));
 }

@@ -11,6 +11,7 @@
 #include "swarmsim/core/law_options.hpp"
 #include "swarmsim/core/types.hpp"
 #include "swarmsim/netem/link_config.hpp"
+#include "swarmsim/scenario/expect.hpp"
 
 namespace swarmsim {
 
@@ -92,6 +93,7 @@ struct Scenario {
   std::vector<DroneSpec> drones;
   netem::LinksSpec links;
   AgentsSpec agents;                // what each agent believes and when it acts (off by default)
+  Expectations expect;              // `expect:`, checked after a run (expect.hpp); empty: none
 };
 
 }  // namespace swarmsim

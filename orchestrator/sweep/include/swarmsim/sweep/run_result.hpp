@@ -30,6 +30,7 @@ struct RunResult {
   std::vector<DroneRms> rms_modified; // per flying drone, scenario order
   double max_tilt_deg = 0.0;          // over all flying drones
   double wall_time_s = 0.0;           // launch to result, as measured by the caller
+  std::string kept_dir;               // a results directory the run wrote (swarm sweep --keep), else ""
   bool collided() const { return collisions > 0; }
   bool sane() const { return unphysical == 0; }
 };

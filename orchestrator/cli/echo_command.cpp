@@ -1,0 +1,285 @@
+// `swarm echo [--domain D] [--partition P] TOPIC`: joins a running dds run and prints the samples of
+// one of its topics, decoded (like `ros2 topic echo`). Through bus/ only (docs/DDS.md, live topics).
+#include <dirent.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "stop_signal.hpp"
+#include "swarmsim/bus/bus.hpp"
+#include "swarmsim/node/node_cli.hpp"
+
+namespace swarmsim::cli {
+
+namespace {
+
+using nlohmann::json;
+
+struct EchoArgs {
+  std::string topic;
+  int domain = -1;
+  std::string partition;
+  std::string vendor = "cyclone";
+  std::string network = "loopback";
+  long long count = 0;       // 0: until interrupted
+  double wait_s = 30.0;      // for the run and for the first sample
+  bool json_lines = false;
+};
+
+json as_json(const bus::ErrorStateMsg& m);
+json as_json(const bus::DroneStateMsg& d);
+json as_json(const bus::CommandMsg& m);
+json as_json(const bus::ActuationMsg& m);
+
+template <class A>
+json arr(const A& a) {
+  return json(std::vector<typename A::value_type>(a.begin(), a.end()));
+}
+
+json as_json(const bus::ErrorStateMsg& m) {
+  return {{"id", m.id}, {"seq", m.seq}, {"t_send", m.t_send}, {"stamp_wall_ns", m.stamp_wall_ns}, {"p_e", arr(m.p_e)},
+          {"v_e", arr(m.v_e)}};
+}
+json as_json(const bus::DroneStateMsg& d) {
+  return {{"id", d.id}, {"rho", arr(d.rho)}, {"v", arr(d.v)}, {"q", arr(d.q)}, {"w", arr(d.w)}, {"on_ground", d.on_ground}};
+}
+template <class T>
+json list(const std::vector<T>& v) {
+  json j = json::array();
+  for (const T& x : v) j.push_back(as_json(x));
+  return j;
+}
+json as_json(const bus::SwarmStateMsg& m) { return {{"tick", m.tick}, {"t", m.t}, {"drones", list(m.drones)}}; }
+json as_json(const bus::CommandMsg& m) {
+  return {{"id", m.id},         {"tick", m.tick},   {"f", m.f},           {"tau", arr(m.tau)}, {"status", m.status},
+          {"stamp_wall_ns", m.stamp_wall_ns}, {"p_e", arr(m.p_e)}, {"v_e", arr(m.v_e)}};
+}
+json as_json(const bus::ActuationMsg& m) { return {{"id", m.id}, {"f", m.f}, {"tau", arr(m.tau)}}; }
+json as_json(const bus::TickRecordMsg& m) {
+  return {{"tick", m.tick}, {"t", m.t}, {"drones", list(m.drones)}, {"commands", list(m.commands)}, {"applied", list(m.applied)}};
+}
+json as_json(const bus::ClockMsg& m) { return {{"tick", m.tick}, {"t", m.t}}; }
+json as_json(const bus::RunControlMsg& m) {
+  return {{"run_id", m.run_id},         {"command", bus::to_string(m.command)}, {"time_mode", bus::to_string(m.time_mode)},
+          {"t0_wall_ns", m.t0_wall_ns}, {"duration_s", m.duration_s},           {"n_drones", m.n_drones},
+          {"seed", m.seed}};
+}
+json as_json(const bus::StatusMsg& m) {
+  return {{"kind", bus::to_string(m.kind)},
+          {"id", m.id},
+          {"run_id", m.run_id},
+          {"pid", m.pid},
+          {"vendor", bus::to_string(m.vendor)},
+          {"participant_guid", m.participant_guid},
+          {"state", bus::to_string(m.state)},
+          {"message", m.message},
+          {"event", {{"kind", bus::to_string(m.event.kind)}, {"drone", m.event.drone}, {"tick", m.event.tick},
+                     {"t", m.event.t}, {"detected_by", bus::to_string(m.event.detected_by)}, {"silent_s", m.event.silent_s},
+                     {"writers_not_alive", m.event.writers_not_alive}}},
+          {"report", {{"rejected", arr(m.report.rejected)}, {"ticks", m.report.ticks}, {"skipped", m.report.skipped},
+                      {"late", m.report.late}, {"command_misses", m.report.command_misses},
+                      {"late_wakeups", m.report.late_wakeups}, {"age_us", arr(m.report.age_us)}}},
+          {"tick", m.tick},
+          {"samples_sent", m.samples_sent},
+          {"samples_received", m.samples_received},
+          {"deadline_misses", m.deadline_misses},
+          {"stamp_wall_ns", m.stamp_wall_ns}};
+}
+
+bool scalar_list(const json& j) {
+  if (!j.is_array()) return false;
+  for (const json& e : j)
+    if (e.is_structured()) return false;
+  return true;
+}
+
+// A sample as YAML, the way `ros2 topic echo` prints one: scalars and lists of numbers on one line.
+void yaml(std::ostream& os, const json& j, const std::string& indent) {
+  for (const auto& [k, v] : j.items()) {
+    if (v.is_object()) {
+      os << indent << k << ":\n";
+      yaml(os, v, indent + "  ");
+    } else if (v.is_array() && !scalar_list(v)) {
+      os << indent << k << ":\n";
+      for (const json& e : v) {
+        std::ostringstream inner;
+        yaml(inner, e, indent + "  ");
+        std::string t = inner.str();
+        t.replace(indent.size(), 2, "- ");  // the first line's indent becomes the list marker
+        os << t;
+      }
+    } else {
+      os << indent << k << ": " << v.dump() << "\n";
+    }
+  }
+}
+
+// The topics by the names people type; the DDS topic names are swarmsim_<snake case>.
+const std::vector<std::pair<std::string, std::string>>& topics() {
+  static const std::vector<std::pair<std::string, std::string>> t{
+      {"ErrorState", "error_state"}, {"SwarmState", "swarm_state"}, {"Command", "command"}, {"TickRecord", "tick_record"},
+      {"Clock", "clock"},           {"RunControl", "run_control"}, {"Status", "status"}};
+  return t;
+}
+std::string canonical_topic(const std::string& given) {
+  for (const auto& [camel, snake] : topics())
+    if (given == camel || given == snake || given == "swarmsim_" + snake) return camel;
+  return "";
+}
+
+// The runs on this host: the --domain and --partition of every swarm-plant process (its command line).
+std::vector<std::pair<int, std::string>> local_runs() {
+  std::vector<std::pair<int, std::string>> runs;
+  DIR* proc = ::opendir("/proc");
+  if (!proc) return runs;
+  while (const dirent* e = ::readdir(proc)) {
+    const std::string pid = e->d_name;
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream f("/proc/" + pid + "/cmdline", std::ios::binary);
+    std::vector<std::string> argv;
+    for (std::string a; std::getline(f, a, '\0');) argv.push_back(a);
+    if (argv.empty() || argv[0].size() < 11 || argv[0].compare(argv[0].size() - 11, 11, "swarm-plant") != 0) continue;
+    int domain = -1;
+    std::string partition;
+    for (std::size_t i = 0; i + 1 < argv.size(); ++i) {
+      if (argv[i] == "--domain") domain = std::atoi(argv[i + 1].c_str());
+      if (argv[i] == "--partition") partition = argv[i + 1];
+    }
+    if (domain > 0 && !partition.empty()) runs.emplace_back(domain, partition);
+  }
+  ::closedir(proc);
+  return runs;
+}
+
+template <class T>
+int echo_topic(bus::Participant& p, const EchoArgs& a, const std::atomic<bool>& stop) {
+  // best effort, deep: matches the run's reliable and best-effort writers and never holds them back.
+  auto r = p.reader<T>(bus::QosProfile{bus::Reliability::best_effort, 256});
+  std::vector<T> got;
+  long long n = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (!stop.load()) {
+    r->wait(std::chrono::milliseconds(100));
+    got.clear();
+    r->take(got);
+    for (const T& m : got) {
+      const json j = as_json(m);
+      if (a.json_lines) {
+        std::cout << j.dump() << "\n";
+      } else {
+        yaml(std::cout, j, "");
+        std::cout << "---\n";
+      }
+      std::cout << std::flush;
+      if (a.count > 0 && ++n >= a.count) return 0;
+    }
+    if (a.count > 0 && n == 0 && std::chrono::steady_clock::now() - start > std::chrono::duration<double>(a.wait_s)) {
+        std::cerr << "swarm echo: no " << a.topic << " sample within " << a.wait_s << " s (" << r->matched()
+                  << " writers matched)\n";
+      return kExitDiscoveryTimeout;
+    }
+  }
+  return kExitInterrupted;
+}
+
+int echo_command(EchoArgs a) {
+  const std::string topic = canonical_topic(a.topic);
+  if (topic.empty()) {
+    std::string names;
+    for (const auto& [camel, snake] : topics()) names += (names.empty() ? "" : ", ") + camel;
+    std::cerr << "swarm echo: TOPIC: unknown topic '" << a.topic << "' (one of " << names << ")\n";
+    return kExitUsage;
+  }
+  a.topic = topic;
+  if (a.domain < 0 || a.partition.empty()) {
+    const auto runs = local_runs();
+    std::vector<std::pair<int, std::string>> fit;
+    for (const auto& r : runs)
+      if ((a.domain < 0 || r.first == a.domain) && (a.partition.empty() || r.second == a.partition)) fit.push_back(r);
+    if (fit.size() != 1) {
+      std::cerr << "swarm echo: give --domain and --partition (`swarm run --backend dds` prints them at start): "
+                << (fit.empty() ? "no dds run on this host" : std::to_string(fit.size()) + " dds runs on this host") << "\n";
+      for (const auto& r : fit) std::cerr << "  --domain " << r.first << " --partition " << r.second << "\n";
+      return kExitUsage;
+    }
+    a.domain = fit[0].first;
+    a.partition = fit[0].second;
+  }
+  std::cerr << "swarm echo: " << topic << " on domain " << a.domain << ", partition " << a.partition << "\n";
+  const std::atomic<bool>& stop = install_stop_signal();
+  std::unique_ptr<bus::Participant> p;
+  try {
+    bus::BusConfig cfg;
+    cfg.vendor = bus::parse_vendor(a.vendor);
+    cfg.domain_id = a.domain;
+    cfg.partition = a.partition;
+    cfg.max_participants = bus::kMaxParticipants;  // announce to every index a run may hold
+    cfg.network = a.network == "system" ? bus::Network::system : bus::Network::loopback;
+    p = bus::make_participant(cfg);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "swarm echo: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm echo: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  // A data reader that matched during the run's discovery could stand in for a peer the run waits
+  // for: join the data topics only once a process of the run says it is running.
+  if (topic != "Status" && topic != "RunControl") {
+    auto status = p->reader<bus::StatusMsg>();
+    std::vector<bus::StatusMsg> got;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.wait_s);
+    bool running = false;
+    while (!running && !stop.load()) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        std::cerr << "swarm echo: no process of the run reported running within " << a.wait_s << " s\n";
+        return kExitDiscoveryTimeout;
+      }
+      status->wait(std::chrono::milliseconds(100));
+      got.clear();
+      status->take(got);
+      for (const auto& m : got) running = running || m.state == bus::ProcessState::running;
+    }
+  }
+  if (topic == "ErrorState") return echo_topic<bus::ErrorStateMsg>(*p, a, stop);
+  if (topic == "SwarmState") return echo_topic<bus::SwarmStateMsg>(*p, a, stop);
+  if (topic == "Command") return echo_topic<bus::CommandMsg>(*p, a, stop);
+  if (topic == "TickRecord") return echo_topic<bus::TickRecordMsg>(*p, a, stop);
+  if (topic == "Clock") return echo_topic<bus::ClockMsg>(*p, a, stop);
+  if (topic == "RunControl") return echo_topic<bus::RunControlMsg>(*p, a, stop);
+  return echo_topic<bus::StatusMsg>(*p, a, stop);
+}
+
+}  // namespace
+
+void add_echo_command(CLI::App& app) {
+  auto a = std::make_shared<EchoArgs>();
+  CLI::App* cmd = app.add_subcommand("echo", "Print the decoded samples of a topic of a running dds run (like ros2 topic echo)");
+  cmd->add_option("TOPIC", a->topic, "ErrorState | SwarmState | Command | TickRecord | Clock | RunControl | Status")->required();
+  cmd->add_option("--domain", a->domain, "The run's DDS domain (default: that of the one dds run on this host)")
+      ->check(CLI::Range(1, 230));
+  cmd->add_option("--partition", a->partition, "The run's partition, swarmsim.<run-id> (default: as --domain)");
+  cmd->add_option("--vendor", a->vendor, "fast | cyclone: this reader's DDS (either reads every run over UDP)")
+      ->check(CLI::IsMember({"fast", "cyclone"}));
+  cmd->add_option("--network", a->network, "loopback | system, as the run's --network")->check(CLI::IsMember({"loopback", "system"}));
+  cmd->add_option("--count", a->count, "Exit 0 after N samples (default: until Ctrl-C, exit 130)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--wait", a->wait_s, "Seconds to wait for the run to be running, and with --count for the first sample (exit 6)")
+      ->check(node::seconds_in(1e-3));
+  cmd->add_flag("--json", a->json_lines, "One JSON object per line instead of YAML documents");
+  cmd->callback([a]() {
+    const int rc = echo_command(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace swarmsim::cli

@@ -1,0 +1,84 @@
+#include "swarmsim/sweep/set_args.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <set>
+
+#include "swarmsim/scenario/load.hpp"
+#include "swarmsim/scenario/overrides.hpp"
+#include "swarmsim/sweep/grid.hpp"
+#include "swarmsim/sweep/keys.hpp"
+
+namespace swarmsim::sweep {
+
+namespace {
+
+// "FILE:LINE:COL: KEY: REASON" -> "KEY: REASON" (the value came from the command line, not the file).
+std::string without_file(const ScenarioError& e) {
+  std::string w = e.what();
+  const std::string key = ": " + (e.key.empty() ? std::string("<root>") : e.key) + ": ";
+  const auto at = w.find(key);
+  return at == std::string::npos ? w : w.substr(at + 2);
+}
+
+double number_of(const SetArg& a) {
+  double v = 0.0;
+  const auto r = std::from_chars(a.value.data(), a.value.data() + a.value.size(), v);
+  if (a.value.empty() || r.ec != std::errc() || r.ptr != a.value.data() + a.value.size() || !std::isfinite(v))
+    throw SweepError("--set " + a.text(), "'" + a.value + "' is not a finite number (" + a.key + " is a sweep key)");
+  return v;
+}
+
+}  // namespace
+
+SetArg parse_set(std::string_view arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw SweepError("--set", "expected KEY=VALUE (e.g. duration=5, seed=7, links.default=thesis-udp), got '" +
+                                  std::string(arg) + "'");
+  return SetArg{std::string(arg.substr(0, eq)), std::string(arg.substr(eq + 1))};
+}
+
+Scenario load_with_sets(const std::string& file, const std::vector<std::string>& sets) {
+  const Scenario base = load_scenario_file(file);  // the file's own errors first, with its lines
+  std::vector<PathOverride> paths;
+  std::vector<std::pair<std::string, double>> keys;
+  std::set<std::string> seen;
+  std::string all;
+  for (const std::string& text : sets) {
+    const SetArg a = parse_set(text);
+    if (!seen.insert(a.key).second) throw SweepError("--set " + a.text(), a.key + " given twice");
+    all += (all.empty() ? "" : " ") + a.text();
+    try {
+      if (is_sweep_key(a.key)) {
+        Scenario s = base;
+        keys.emplace_back(a.key, number_of(a));
+        apply_key(s, a.key, keys.back().second);
+        validate_run(s);
+      } else {
+        paths.push_back({a.key, a.value});
+        load_scenario_file(file, {paths.back()});
+      }
+    } catch (const SweepError& e) {
+      if (e.key.rfind("--set", 0) == 0) throw;
+      throw SweepError("--set " + a.text(), e.what());
+    } catch (const ScenarioError& e) {
+      throw SweepError("--set " + a.text(), without_file(e));
+    } catch (const std::invalid_argument& e) {
+      throw SweepError("--set " + a.text(), e.what());
+    }
+  }
+  if (sets.empty()) return base;
+  try {
+    Scenario s = paths.empty() ? base : load_scenario_file(file, paths);
+    apply_keys(s, keys);
+    validate_run(s);
+    return s;
+  } catch (const ScenarioError& e) {
+    throw SweepError("--set " + all, "invalid together: " + without_file(e));
+  } catch (const std::exception& e) {
+    throw SweepError("--set " + all, std::string("invalid together: ") + e.what());
+  }
+}
+
+}  // namespace swarmsim::sweep
