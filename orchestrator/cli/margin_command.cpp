@@ -122,6 +122,13 @@ int margin_command(const MarginArgs& a) {
       std::cerr << "swarm margin: --set " << set << ": " << a.key << " is what --vary varies\n";
       return kExitUsage;
     }
+  try {  // the varied key named and applicable before anything is printed
+    Scenario probe = base;
+    sweep::apply_keys(probe, {{o.key, o.lo}});
+  } catch (const sweep::SweepError& e) {
+    std::cerr << "swarm margin: " << e.what() << "\n";
+    return kExitUsage;
+  }
   const std::filesystem::path dir = normal_out_dir(a.out);
   if (!a.out.empty())
     if (const std::string why = out_dir_problem(dir); !why.empty()) {

@@ -200,7 +200,9 @@ int run(const RunArgs& a) {
   if (a.fail_on_unphysical && !out.metrics["sane"].get<bool>()) return kExitUnphysical;
   if (out.metrics["run_status"] == "agent_lost") {
     for (const auto& ev : out.metrics["events"])
-      if (ev.value("event", "") == "agent_lost") std::cerr << "swarm run: " << ev.value("message", "") << "\n";
+      if (lost_event(ev))
+        std::cerr << "swarm run: " << (ev.value("event", "") == "neighbour_lost" ? ev.value("process", "") + ": " : "")
+                  << ev.value("message", "") << "\n";
     return kExitPeerLost;
   }
   return 0;

@@ -27,3 +27,10 @@ drones:
     start: {position: [-0.5, -0.01, -1.5]}
 links:
   default: ideal
+expect:
+  # (3.65)-(3.69): V <= V(0) = 3.0003 bounds d_12 >= 1 / (1/d_12,r + sqrt(2 V(0) / k5)) = 0.2240 m
+  # (docs/POINT_MASS.md); the equilibrium is asymptotically stable (poles of s^2 + s + 3: e^(-t/2)),
+  # so after 20 s the errors are far below 0.01 m.
+  collision: false
+  min_distance_at_least: 0.224  # [m]
+  final_position_error_below: 0.01  # [m]

@@ -41,3 +41,8 @@ drones:
     start: {position: [-2.5, 0, 0]}
 links:
   default: ideal
+expect:
+  # Proposition 3.1.1: d_ij >= min(d_ij(0), eps_1), eps_1 = 0.3708 m of (3.13) with M1, M2, M3 of (3.11)
+  # for these reference waves (docs/POINT_MASS.md): no car reaches another.
+  collision: false
+  min_distance_at_least: 0.37   # [m]

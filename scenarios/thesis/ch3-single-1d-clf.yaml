@@ -28,3 +28,8 @@ drones:
     start: {position: [1, 0, 0]}         # d_12(0) = -2 m
 links:
   default: ideal
+expect:
+  # (3.47)-(3.50): V never rises, V >= k3/2 (1/d_12 - 1/d_12,r)^2, so V <= V(0) = 4.5 bounds |d_12| >=
+  # 1 / (1/|d_12,r| + sqrt(2 V(0) / k3)) = 1 / (1 + 3) = 0.25 m (docs/POINT_MASS.md): the agents never pass.
+  collision: false
+  min_distance_at_least: 0.25   # [m]

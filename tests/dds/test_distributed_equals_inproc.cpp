@@ -426,6 +426,8 @@ TEST_CASE("property: with every agents: part on (start, gate, clock offset, esti
       CHECK(cov[k] > 0);
     }
   CHECK(failed == 0);
+}
+
 TEST_CASE("property: lockstep equals inproc with every law option and plant model on", "[dds][property][models]") {
   // take-off, motor lag, gusts, saturation in the law, and personal space where the layout allows it
   // (docs/MODELS.md): the plant's draws and the agents' phases are the same in every harness.
@@ -507,6 +509,10 @@ namespace {
 
 // The chapter-3 scenarios as the equality cases run them: the swarm cut to its first 8 agents for 2 s
 // (the dds backend carries at most 128 drones, and 1000 processes would not fit this machine).
+// faults.lease 5 s instead of 0.5 s: in lockstep the lease only decides how long (wall time) a silent
+// peer is waited for before it is read as its last sample, never at which tick; with 0.5 s an agent
+// starved for 125-250 ms on a loaded 2-core machine is named lost although alive (Fast DDS, 16 agents:
+// 4 of 27 runs, each diverging at the first neighbour_lost tick), and equality is what is tested here.
 std::vector<Scenario> point_mass_scenarios() {
   std::vector<Scenario> out;
   for (const char* name : {"ch3-single-1d-apf", "ch3-single-1d-clf", "ch3-double-2d", "ch3-double-swarm"}) {
@@ -515,6 +521,7 @@ std::vector<Scenario> point_mass_scenarios() {
       s.drones.resize(8);
       s.duration_s = 2.0;
     }
+    s.faults.lease_s = 5.0;
     out.push_back(s);
   }
   return out;

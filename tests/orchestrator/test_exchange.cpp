@@ -96,7 +96,7 @@ TEST_CASE("exchange, inproc: a link sends what the exchange carries; the rest is
   REQUIRE(tick_count(s) == 100);
   const sim::RunOutput out = sim::run_inproc(s, {});
   int checked = 0;
-  for (const auto& l : out.links) {
+  for (const auto& l : out.links.json()) {
     const int from = l["from"], to = l["to"];
     if (from == 9 || to == 9) continue;
     const bool far = (from == 1 && to == 3) || (from == 3 && to == 1);

@@ -33,7 +33,7 @@ json links() {
 }
 std::vector<bool> oks(const Expectations& e, const json& m, const json& l = links()) {
   std::vector<bool> v;
-  for (const auto& c : sim::check_expectations(e, m, l)) v.push_back(c.ok);
+  for (const auto& c : sim::check_expectations(e, m, sim::LinksJson(l))) v.push_back(c.ok);
   return v;
 }
 
@@ -68,7 +68,7 @@ TEST_CASE("each expectation passes exactly when its figure is within its bound",
   flagged["sanity"]["counts"]["flip"] = 1;
   flagged["run_status"] = "unphysical";
   CHECK(oks(e, metrics(1, 0)) == std::vector<bool>{true, true});
-  const auto c = sim::check_expectations(e, flagged, links());
+  const auto c = sim::check_expectations(e, flagged, sim::LinksJson(links()));
   CHECK((!c[0].ok && !c[1].ok));
   CHECK_THAT(c[0].actual, Contains("1 sanity events (flip)"));
   CHECK(c[1].actual == "unphysical");
@@ -88,9 +88,9 @@ TEST_CASE("link expectations: one link or every link, any figure of links.json o
   CHECK(oks(one(false, 1, 2, "lost_fraction", std::nullopt, 0.09), m) == std::vector<bool>{false});      // 10 / 100
   CHECK(oks(one(true, 0, 0, "latency_s.max", std::nullopt, 0.25), m) == std::vector<bool>{true});
   CHECK(oks(one(true, 0, 0, "delivered_fraction", 0.95, std::nullopt), m) == std::vector<bool>{false});  // 1 -> 2
-  const auto missing = sim::check_expectations(one(false, 1, 3, "lost", 0.0, std::nullopt), m, links());
+  const auto missing = sim::check_expectations(one(false, 1, 3, "lost", 0.0, std::nullopt), m, sim::LinksJson(links()));
   CHECK((!missing[0].ok && missing[0].actual == "no such link in links.json"));
-  const auto absent = sim::check_expectations(one(false, 1, 2, "reads.fresh", 0.0, std::nullopt), m, links());
+  const auto absent = sim::check_expectations(one(false, 1, 2, "reads.fresh", 0.0, std::nullopt), m, sim::LinksJson(links()));
   CHECK_FALSE(absent[0].ok);  // the figure is not in this links.json: fails, never passes silently
 }
 
@@ -98,7 +98,7 @@ TEST_CASE("every figure an expectation may name is in the links.json of a real r
   Scenario s = load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/stress/crossing-tcp-k5-0.5.yaml");
   s.duration_s = 0.5;
   const sim::RunOutput out = sim::run_inproc(s);
-  REQUIRE(out.links.size() == 2);
+  REQUIRE(out.links.json().size() == 2);
   for (const std::string& stat : link_stat_names()) {
     INFO(stat);
     Expectations e;

@@ -144,7 +144,11 @@ def main():
             xml = junitparser.JUnitXml.fromfile(junit)
             cases = [c for suite in xml for c in suite]
             check(len(cases) == len(thesis), f"{len(cases)} testcases for {len(thesis)} files")
-            check(all(c.is_passed for c in cases), "every thesis testcase passed: " +
+            # ch3-double-swarm (1000 agents) carries no expect: section (the thesis gives no bound for it;
+            # it is the bench's scenario, docs/POINT_MASS.md): skipped, not run. Every other file passes.
+            skipped = [c.name for c in cases if any(isinstance(r, junitparser.Skipped) for r in c.result)]
+            check(skipped == ["ch3-double-swarm"], f"only the 1000-agent swarm is skipped: {skipped}")
+            check(all(c.is_passed for c in cases if c.name not in skipped), "every thesis testcase passed: " +
                   ", ".join(f"{c.name}: {[r.message for r in c.result]}" for c in cases if not c.is_passed))
         failing = os.path.join(tmp, "failing.yaml")
         with open(crossing) as f:

@@ -58,7 +58,7 @@ std::string pair_text(const json& p) {
 
 }  // namespace
 
-std::vector<ExpectCheck> check_expectations(const Expectations& e, const json& m, const json& links) {
+std::vector<ExpectCheck> check_expectations(const Expectations& e, const json& m, const LinksJson& links) {
   std::vector<ExpectCheck> out;
   if (e.collision) {
     const std::size_t n = m.value("collisions", json::array()).size();
@@ -135,8 +135,8 @@ std::vector<ExpectCheck> check_expectations(const Expectations& e, const json& m
                  l.stat + " " + bounds_text(l);
     std::size_t seen = 0;
     std::string worst;
-    for (const json& x : links.is_array() ? links : json::array()) {
-      if (!l.every && !(x.value("from", -1) == l.from && x.value("to", -1) == l.to)) continue;
+    links.for_each([&](const json& x) {
+      if (!l.every && !(x.value("from", -1) == l.from && x.value("to", -1) == l.to)) return;
       ++seen;
       const double v = link_stat(x, l.stat);
       if (!within(l, v)) {
@@ -147,7 +147,7 @@ std::vector<ExpectCheck> check_expectations(const Expectations& e, const json& m
       } else if (!l.every) {
         c.actual = num(v);
       }
-    }
+    });
     if (seen == 0) c.ok = false, c.actual = l.every ? "no links in the run" : "no such link in links.json";
     else if (!c.ok) c.actual = worst;
     else if (l.every) c.actual = "all " + std::to_string(seen) + " links within";

@@ -72,7 +72,7 @@ TEST_CASE("a per-link sweep varies that link only: its receiver's data arrives l
   CHECK(plan.runs[1].scenario.links.default_link.delay_s == 0.0);
   Scenario run = plan.runs[1].scenario;
   run.duration_s = 1.0;
-  const auto links = sim::run_inproc(run, sim::InprocOptions{}).links;
+  const auto links = sim::run_inproc(run, sim::InprocOptions{}).links.json();
   int seen = 0;
   for (const auto& l : links) {
     const double lo = l["latency_s"]["min"].get<double>(), hi = l["latency_s"]["max"].get<double>();

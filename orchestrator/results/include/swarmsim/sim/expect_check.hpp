@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swarmsim/sim/links_json.hpp"
+
 #include "swarmsim/scenario/expect.hpp"
 
 namespace swarmsim::sim {
@@ -20,7 +22,7 @@ struct ExpectCheck {
 // `metrics` needs run_status and sane as `swarm run` writes them. A figure the results lack (a
 // link that did not exist, no pair in a one-drone run) fails its check and says so.
 std::vector<ExpectCheck> check_expectations(const Expectations& e, const nlohmann::json& metrics,
-                                            const nlohmann::json& links);
+                                            const LinksJson& links);
 
 // {"passed": bool, "checks": [{name, ok, expected, actual}, ...]}: metrics.json `expect`.
 nlohmann::json expect_json(const std::vector<ExpectCheck>& checks);
