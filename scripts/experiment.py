@@ -33,8 +33,9 @@ BLOCKS = {
     "saturation": "law: {saturation: {f_min: 0.0261, f_max: 1.3066, tilt_max: 0.5}}\n",
     "personal": "law: {repulsion: bodies}\n",
     "both": "law: {repulsion: bodies, saturation: {f_min: 0.0261, f_max: 1.3066, tilt_max: 0.5}}\n",
+    "gate": "agents: {default: {start: {gate: true}}}\n",
 }
-FLOWN = ("takeoff", "gusts", "lag", "limits")
+FLOWN = ("takeoff", "gusts", "lag", "limits", "gate")
 
 # Variants: (label, parts, overrides of a block's text or the link)
 VARIANTS = [
@@ -42,10 +43,12 @@ VARIANTS = [
     ("+ take-off", ("takeoff",), {}),
     ("+ gusts", ("gusts",), {}),
     ("+ motor lag and limits", ("lag", "limits"), {}),
-    ("as flown (take-off, gusts, motors)", FLOWN, {}),
-    ("as flown - take-off", ("gusts", "lag", "limits"), {}),
-    ("as flown - gusts", ("takeoff", "lag", "limits"), {}),
-    ("as flown - motors", ("takeoff", "gusts"), {}),
+    ("+ gate", ("gate",), {}),
+    ("as flown (take-off, gusts, motors, gate)", FLOWN, {}),
+    ("as flown - take-off", ("gusts", "lag", "limits", "gate"), {}),
+    ("as flown - gusts", ("takeoff", "lag", "limits", "gate"), {}),
+    ("as flown - motors", ("takeoff", "gusts", "gate"), {}),
+    ("as flown - gate", ("takeoff", "gusts", "lag", "limits"), {}),
     ("as flown, lag T = 0.015 s", FLOWN, {"lag": "motors: {time_constant: 0.015}\n"}),
     ("as flown, lag T = 0.06 s", FLOWN, {"lag": "motors: {time_constant: 0.06}\n"}),
     ("as flown, gusts tau = 0.5 s (sigma 0.0226 N)", FLOWN,
@@ -56,7 +59,7 @@ VARIANTS = [
     ("as flown, ideal link", FLOWN, {"link": "ideal"}),
 ]
 
-MODEL_LINE = re.compile(r"^(takeoff:|motors:|actuator_limits:|law:)")
+MODEL_LINE = re.compile(r"^(takeoff:|motors:|actuator_limits:|law:|agents:)")
 
 
 def strip_models(text):
@@ -145,7 +148,11 @@ def main():
     jobs, keys = [], []
     for name in names:
         text = open(os.path.join(EXP, name + ".yaml")).read()
-        variants = VARIANTS if name.startswith("crossing") else VARIANTS[:5] + VARIANTS[11:14]
+        # Without a flying neighbour the gate and the link change nothing: one flight, the parts and the law.
+        single = ("thesis model (no part)", "+ take-off", "+ gusts", "+ motor lag and limits",
+                  "as flown (take-off, gusts, motors, gate)", "as flown + saturation in the law",
+                  "as flown + personal space", "as flown + saturation + personal space")
+        variants = VARIANTS if name.startswith("crossing") else [v for v in VARIANTS if v[0] in single]
         for vi, (label, parts, over) in enumerate(variants):
             path = os.path.join(tmp, "%s-v%02d.yaml" % (name, vi))
             with open(path, "w") as f:

@@ -16,6 +16,7 @@ gusts:                    # §4.2.2 "strong winds ... air treatment system": OU 
   correlation_time: 1     # [s] assumed
 motors: {time_constant: 0.03}   # [s] first-order motor lag: assumed (no figure for the Mambo)
 actuator_limits: {f_min: 0.0261, f_max: 1.3066, tau_max: 0.0282}  # [N], [N], [N m] Mambo motor limits (vendor model)
+agents: {default: {start: {gate: true}}}  # §4.2.3: law, estimator and send block enabled once the link carries data
 formation:
   rho_f: [0, 0, -1.5]     # [m] W: "1.5 meters above the origin", rho_f = [0 0 1.5] (§4.3)
   attitude_rpy: [0, 0, 0] # [rad] R_f = I

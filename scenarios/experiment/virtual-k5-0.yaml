@@ -17,6 +17,7 @@ gusts:                    # §4.2.2 "strong winds ... air treatment system": OU 
   correlation_time: 1     # [s] assumed
 motors: {time_constant: 0.03}   # [s] first-order motor lag: assumed (no figure for the Mambo)
 actuator_limits: {f_min: 0.0261, f_max: 1.3066, tau_max: 0.0282}  # [N], [N], [N m] Mambo motor limits (vendor model)
+agents: {default: {start: {gate: true}}}  # §4.2.3 (no flying neighbour to wait for: opens at once)
 formation:
   rho_f: [0, 0, 0]        # [m] F = W: references below are W positions
   attitude_rpy: [0, 0, 0] # [rad]
