@@ -1,8 +1,9 @@
 // The 1000-agent double-integrator swarm (scenarios/thesis/ch3-double-swarm.yaml, law (3.63) all to
 // all) on one core: sim seconds per wall second and pair terms per second, (1) through the inproc
-// backend as `swarm run` runs it (agent steps with their ideal links, plant step, metrics), and (2) the
-// law and the plant alone, every agent reading every other's true error state (the floor of the
-// model's own cost, with no link or metric per pair). docs/POINT_MASS.md quotes both.
+// backend as `swarm run` runs it (agent steps with their ideal links, plant step, metrics), split into
+// making the swarm, the ticks and the results, and (2) the law and the plant alone, every agent
+// reading the others' p_e from one array (the floor of the model's own cost, with no link or metric
+// per pair). docs/POINT_MASS.md quotes both.
 //   bench_point_swarm [SIM_SECONDS [SCENARIO]]   (default 0.25 s of the shipped swarm)
 #include <chrono>
 #include <cstdio>
@@ -43,31 +44,15 @@ double law_and_plant(const Scenario& s) {
     laws.emplace_back(controller_config(s, s.drones[i]), std::move(refs));
     x[i] = s.drones[i].initial;
   }
-  std::vector<ErrorState> e(n);
-  std::vector<agent::NeighbourView> views(n - 1);
+  std::vector<Vec3> p_e(n);  // every agent's published p_e: each reads the others' from here, as inproc does
   std::vector<Vec3> u(n);
-  for (std::size_t i = 0, j = 0; i < n; ++i) {  // the views of agent 0; refreshed per agent below
-    if (i == 0) continue;
-    views[j++] = {s.drones[i].id, s.drones[i].p_r_F, Vec3::Zero(), Vec3::Zero()};
-  }
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t K = tick_count(s);
   double checksum = 0.0;
   for (std::int64_t k = 0; k < K; ++k) {
     const double t = tick_time(s, k);
-    for (std::size_t j = 0; j < n; ++j) e[j] = laws[j].error_state(x[j], t);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::size_t v = 0;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (j == i) continue;
-        views[v].id = s.drones[j].id;
-        views[v].p_jr_F = s.drones[j].p_r_F;
-        views[v].p_je_F = e[j].p_e_F;
-        views[v].v_je_F = e[j].v_e_F;
-        ++v;
-      }
-      u[i] = point_mass_input(laws[i].update(x[i], views, t).command);
-    }
+    for (std::size_t j = 0; j < n; ++j) p_e[j] = laws[j].error_state(x[j], t).p_e_F;
+    for (std::size_t i = 0; i < n; ++i) u[i] = point_mass_input(laws[i].update(x[i], p_e, i, t).command);
     for (std::size_t i = 0; i < n; ++i) x[i] = plant::point_mass_step(x[i], u[i], tick_s(s), s.model.plant);
   }
   const double wall = seconds_since(t0);
@@ -86,9 +71,22 @@ int main(int argc, char** argv) {
   s.duration_s = sim_s;
   std::printf("%s, %.3f s of sim time (0.5x real time = sim/wall 0.5)\n", file.c_str(), sim_s);
   {
+    // Where the wall time goes: making the swarm (t0 to the first frame), the ticks, the results.
+    sim::InprocOptions o;
+    std::chrono::steady_clock::time_point first, last;
+    o.on_frame = [&](const sim::TickFrame& f) {
+      last = std::chrono::steady_clock::now();
+      if (f.k == 0) first = last;
+    };
     const auto t0 = std::chrono::steady_clock::now();
-    sim::run_inproc(s);
-    report("inproc backend (ideal links)", s, seconds_since(t0));
+    sim::run_inproc(s, o);
+    const double wall = seconds_since(t0);
+    report("inproc backend (ideal links)", s, wall);
+    const double n = static_cast<double>(s.drones.size()), ticks = static_cast<double>(tick_count(s));
+    const double tick_wall = std::chrono::duration<double>(last - first).count() / (ticks - 1);
+    std::printf("  of which: setup %.3f s, %.3f ms per tick (sim/wall %.4f, pair terms/s %.3g), results %.3f s\n",
+                std::chrono::duration<double>(first - t0).count(), 1e3 * tick_wall, tick_s(s) / tick_wall,
+                n * (n - 1) / tick_wall, seconds_since(last));
   }
   report("law (3.63) + plant (3.58) only", s, law_and_plant(s));
   return 0;

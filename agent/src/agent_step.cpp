@@ -33,6 +33,13 @@ AgentStep::AgentStep(const Scenario& s, std::size_t me, SharedLinks* shared)
   if (model_.estimate.enabled) estimator_.emplace(model_.estimate, estimator_seed(s.seed, id()), tick_s(s));
   for (std::size_t j = 0; j < s.drones.size(); ++j) {
     if (j == me) continue;
+    any_path_ = any_path_ || s.drones[j].path.active();
+    heard_.push_back(!is_flying(s.drones[j]));
+  }
+  if (model_.compensation == Compensation::none && !any_path_) return;  // command() reads the views as they come
+  incoming_.reserve(heard_.size());
+  for (std::size_t j = 0; j < s.drones.size(); ++j) {
+    if (j == me) continue;
     const DroneSpec& d = s.drones[j];
     Sender in;
     in.mode = is_flying(d) ? model_.compensation : Compensation::none;  // a virtual drone is never late
@@ -40,9 +47,7 @@ AgentStep::AgentStep(const Scenario& s, std::size_t me, SharedLinks* shared)
     in.clock_offset_s = s.agents.for_drone(d.id).start.clock_offset_s;
     in.p_jr_F = d.p_r_F;
     in.path = d.path;
-    any_path_ = any_path_ || d.path.active();
     incoming_.push_back(in);
-    heard_.push_back(!is_flying(d));
   }
 }
 
@@ -55,10 +60,15 @@ ErrorState AgentStep::error_state(const DroneState& x, double t) {
 }
 
 ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) {
-  const std::vector<NeighbourView>& read = inbox_.read(t_links);  // every tick: the links run regardless
+  // A point mass whose links are all shared reads its neighbours' p_je from the shared array, with
+  // nothing to compensate or move: the same numbers as through the views, without a copy per pair.
+  const bool from_shared = inbox_.reads_shared_only() && std::holds_alternative<PointMassLaw>(law_) &&
+                           model_.compensation == Compensation::none && !any_path_;
+  static const std::vector<NeighbourView> no_views;
+  const std::vector<NeighbourView>& read = from_shared ? no_views : inbox_.read(t_links);  // own links run every tick
   if (!enabled_since_ && t >= model_.start.init_s) {
     bool all = true;
-    for (std::size_t j = 0; j < read.size(); ++j) {
+    for (std::size_t j = 0; j < inbox_.size(); ++j) {
       const netem::Reading& r = inbox_.reading(j);
       if (r.fresh && r.seq >= 0) heard_[j] = true;
       all = all && heard_[j];
@@ -71,6 +81,7 @@ ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) 
   auto law_update = [&](const std::vector<NeighbourView>& views) {
     return std::visit([&](auto& law) { return law.update(own, views, t_own); }, law_);
   };
+  if (from_shared) return std::get<PointMassLaw>(law_).update(own, inbox_.shared_p_je(), inbox_.receiver_index(), t_own);
   if (model_.compensation == Compensation::none && !any_path_) return law_update(read);
   views_ = read;
   const Vec3& w_f =

@@ -7,7 +7,8 @@
 
 namespace swarmsim::agent {
 
-SharedLinks::SharedLinks(const Scenario& s) : s_(s), by_sender_(s.drones.size()) {
+SharedLinks::SharedLinks(const Scenario& s)
+    : s_(s), by_sender_(s.drones.size()), p_je_(s.drones.size(), Vec3::Zero()) {
   for (const DroneSpec& d : s.drones) init_s_.push_back(s.agents.for_drone(d.id).start.init_s);
 }
 
@@ -19,6 +20,7 @@ const SharedLinks::Entry& SharedLinks::link(std::size_t j, const netem::LinkConf
   auto e = std::make_unique<Entry>(Entry{&cfg, netem::Link(cfg, netem::derive_seed(s_.seed, from, from), tick_s(s_)), {}});
   e->link.preroll(resting_error_state(s_, j));  // the links ran before t = 0
   by_sender_[j].push_back(std::move(e));
+  one_per_sender_ = one_per_sender_ && by_sender_[j].size() == 1;
   return *by_sender_[j].back();
 }
 
@@ -28,32 +30,36 @@ void SharedLinks::send(std::size_t j, const ErrorState& e, std::int64_t seq, dou
 }
 
 void SharedLinks::read(double t) {
-  for (const auto& links : by_sender_)
-    for (const auto& l : links) l->reading = l->link.read(t);
+  for (std::size_t j = 0; j < by_sender_.size(); ++j)
+    for (const auto& l : by_sender_[j]) {
+      l->reading = l->link.read(t);
+      p_je_[j] = l->reading.value.p_e_F;  // the only one while one_per_sender_
+    }
+}
+
+std::span<const Vec3> SharedLinks::p_je_by_sender() const {
+  return one_per_sender_ ? std::span<const Vec3>(p_je_) : std::span<const Vec3>();
 }
 
 Inbox::Inbox(const Scenario& s, std::size_t receiver_index, SharedLinks* shared)
-    : receiver_(s.drones.at(receiver_index).id), receiver_index_(receiver_index) {
+    : receiver_(s.drones.at(receiver_index).id), receiver_index_(receiver_index), shared_(shared),
+      shared_only_(shared != nullptr) {
   incoming_.reserve(s.drones.size() - 1);
-  views_.reserve(s.drones.size() - 1);
   for (std::size_t j = 0; j < s.drones.size(); ++j) {
     const DroneSpec& d = s.drones[j];
     if (j == receiver_index) continue;
-    Incoming& in = incoming_.emplace_back(Incoming{d.id, !is_flying(d), false, s.agents.for_drone(d.id).start.init_s, nullptr, nullptr});
+    Incoming& in = incoming_.emplace_back(Incoming{d.id, d.p_r_F, !is_flying(d), false, s.agents.for_drone(d.id).start.init_s, nullptr, nullptr});
     if (!in.is_virtual) {
       const netem::LinkConfig& cfg = s.links.for_link(d.id, receiver_);
       if (shared && netem::deterministic(cfg)) {
         in.shared = &shared->link(j, cfg);
       } else {
+        shared_only_ = false;
         in.own = std::make_unique<Incoming::Own>(
             Incoming::Own{netem::Link(cfg, netem::derive_seed(s.seed, d.id, receiver_), tick_s(s)), {}});
         in.own->link.preroll(resting_error_state(s, j));  // the links ran before t = 0
       }
     }
-    NeighbourView v;
-    v.id = d.id;
-    v.p_jr_F = d.p_r_F;
-    views_.push_back(v);
   }
 }
 
@@ -75,7 +81,10 @@ void Inbox::deliver_from(std::size_t j, const ErrorState& e, std::int64_t seq, d
   if (in.own) in.own->link.send(netem::Sample{e, seq, t_send});
 }
 
-void Inbox::mark_lost(DroneId from) { incoming(from).lost = true; }
+void Inbox::mark_lost(DroneId from) {
+  incoming(from).lost = true;
+  shared_only_ = false;
+}
 
 const netem::Reading& Inbox::reading(std::size_t j) const {
   static const netem::Reading none;
@@ -84,6 +93,16 @@ const netem::Reading& Inbox::reading(std::size_t j) const {
 }
 
 const std::vector<NeighbourView>& Inbox::read(double t) {
+  if (views_.size() != incoming_.size()) {  // on the first read: a receiver that reads shared_p_je() needs none
+    views_.clear();
+    views_.reserve(incoming_.size());
+    for (const Incoming& in : incoming_) {
+      NeighbourView v;
+      v.id = in.from;
+      v.p_jr_F = in.p_jr_F;
+      views_.push_back(v);
+    }
+  }
   ErrorState held;
   for (std::size_t j = 0; j < incoming_.size(); ++j) {
     Incoming& in = incoming_[j];

@@ -355,3 +355,76 @@ TEST_CASE("point-mass law: bad neighbours are left out and reported, never a NaN
   CHECK(out.status == agent::Status::state_invalid);
   CHECK(out.command.tau_B == Vec3::Zero());
 }
+
+// (3.63) over 150 neighbours (three blocks of the law's 64, the last partial) in 1D, 2D and 3D: the
+// views and the array of every drone's p_je give the same bits; the sum equals (3.63) written out here
+// pair by pair to rounding; a neighbour with a non-finite p_je (in any axis) or on top of agent 0 is
+// left out of exactly its own term (the same bits as a network without it) and reported.
+TEST_CASE("(3.63) for 150 neighbours: both neighbour forms agree to the bit, bad pairs cost only their term",
+          "[point_mass][clf]") {
+  const int N = 151;
+  for (int dim = 1; dim <= 3; ++dim) {
+    Network n;
+    n.model.plant = PlantModel::double_integrator;
+    n.model.law = PointLaw::clf;
+    n.model.dim = dim;
+    std::mt19937_64 rng(7 + static_cast<unsigned>(dim));
+    std::uniform_real_distribution<double> U(-5.0, 5.0), E(-0.2, 0.2);
+    std::vector<Vec3> p_e(N);
+    for (int j = 0; j < N; ++j) {
+      Vec3 r(U(rng), dim > 1 ? U(rng) : 0.0, dim > 2 ? U(rng) : 0.0);
+      if (dim == 1) r.x() = 0.5 * j;  // distinct references on the line
+      n.refs.push_back(r);
+      n.gains.push_back(gains(3, 1, 0.5));
+      p_e[j] = Vec3(E(rng), dim > 1 ? E(rng) : 0.0, dim > 2 ? E(rng) : 0.0);
+    }
+    DroneState x;
+    x.rho_W = n.refs[0] - p_e[0];  // (3.81a) with F = W, rho_f = 0, constant references
+    x.v_W = Vec3(0.1, -0.2, 0.3);
+    for (int a = dim; a < 3; ++a) x.v_W[a] = 0.0;
+    auto views_of = [&](const std::vector<Vec3>& pe) {
+      std::vector<NeighbourView> v;
+      for (int j = 1; j < N; ++j) v.push_back({static_cast<DroneId>(j + 1), n.refs[j], pe[j], Vec3::Zero()});
+      return v;
+    };
+    const PointMassLaw L = n.law(0);
+    const agent::ControlOutput by_views = L.update(x, views_of(p_e), 0.0);
+    const agent::ControlOutput by_array = L.update(x, p_e, 0, 0.0);
+    REQUIRE(by_views.status == agent::Status::ok);
+    CHECK(by_array.status == agent::Status::ok);
+    CHECK(by_views.u_e == by_array.u_e);
+    CHECK(by_views.d_min == by_array.d_min);
+
+    Vec3 sum = Vec3::Zero();  // (3.63) pair by pair: rho_ij = rho_i - rho_j, d_ij,r = |p_ir - p_jr|
+    double d_min = 1e300;
+    for (int j = 1; j < N; ++j) {
+      const Vec3 rho_ij = x.rho_W - (n.refs[j] - p_e[j]);
+      const double d = rho_ij.norm(), dr = (n.refs[0] - n.refs[j]).norm();
+      d_min = std::min(d_min, d);
+      sum += (dr - d) / (dr * std::pow(d, 4)) * rho_ij;
+    }
+    const Vec3 want = 3.0 * p_e[0] + 1.0 * (-x.v_W) + 0.5 * sum;  // v_e = v_r - v = -v
+    for (int a = 0; a < dim; ++a) CHECK(by_array.u_e[a] == Approx(want[a]).epsilon(1e-12).margin(1e-12));
+    CHECK(by_array.d_min == Approx(d_min).epsilon(1e-14));
+
+    for (int bad : {5, 64, 149}) {  // in the first, the second (its first lane) and the last block
+      for (int kind = 0; kind < 2; ++kind) {
+        std::vector<Vec3> pe = p_e;
+        if (kind == 0) pe[bad][dim - 1] = std::nan("");  // non-finite in the last axis of the model
+        else pe[bad] = n.refs[bad] - x.rho_W;            // drone `bad` on agent 0
+        Network without = n;
+        without.refs.erase(without.refs.begin() + bad);
+        without.gains.erase(without.gains.begin() + bad);
+        std::vector<Vec3> pe_without = p_e;
+        pe_without.erase(pe_without.begin() + bad);
+        const agent::ControlOutput out = L.update(x, pe, 0, 0.0);
+        const agent::ControlOutput ref = without.law(0).update(x, pe_without, 0, 0.0);
+        CHECK(out.status == (kind == 0 ? agent::Status::neighbour_invalid : agent::Status::neighbour_coincident));
+        CHECK(out.neighbours_dropped == 1);
+        CHECK(out.u_e == ref.u_e);
+        CHECK(L.update(x, views_of(pe), 0.0).u_e == out.u_e);
+        if (kind == 0) CHECK(out.d_min == ref.d_min);
+      }
+    }
+  }
+}

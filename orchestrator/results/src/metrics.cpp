@@ -98,11 +98,11 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
       if (std::isfinite(pm.d))
         pairs.push_back({{"pair", {s_.drones[i].id, s_.drones[j].id}}, {"value", pm.d}, {"t", pm.t}});
     }
-  m["min_distance_per_pair"] = pairs;
+  m["min_distance_per_pair"] = std::move(pairs);
   json cols = json::array();
   for (const Collision& c : collisions_)
     cols.push_back({{"pair", {c.a, c.b}}, {"t", c.t_start}, {"distance", c.distance}, {"t_min", c.t_min}});
-  m["collisions"] = cols;
+  m["collisions"] = std::move(cols);
   json drones = json::array();
   for (std::size_t i = 0; i < n; ++i) {
     const DroneSpec& spec = s_.drones[i];
@@ -130,7 +130,7 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
                       {"thrust_range_N", {p.samples ? p.f_min : 0.0, p.f_max}},
                       {"controller_status_ticks", status}});
   }
-  m["drones"] = drones;
+  m["drones"] = std::move(drones);
   m["sanity"] = sanity_.json();
   m["wall_time_s"] = wall_time_s;
   m["realtime_factor"] = wall_time_s > 0 ? json(Dt / wall_time_s) : json(nullptr);

@@ -71,7 +71,8 @@ class AgentStep {
   std::vector<std::size_t> senders_;
   AgentModel model_;
   std::optional<StateEstimator> estimator_;
-  std::vector<Sender> incoming_;          // per inbox view (scenario order without this drone)
+  std::vector<Sender> incoming_;          // per inbox view (scenario order without this drone); empty
+                                          // without compensation and time-varying references
   std::vector<bool> heard_;               // per inbox view: a real sample (seq >= 0) was read
   std::vector<NeighbourView> views_;      // compensated views
   bool any_path_ = false;                 // a neighbour's reference is time-varying

@@ -5,6 +5,7 @@
 // The links ran while the drones sat on the ground: each is prerolled with its sender's resting
 // error state (scenario/setup.hpp) when the inbox is made.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -35,11 +36,17 @@ class SharedLinks {
   void send(std::size_t j, const ErrorState& e, std::int64_t seq, double t_send);
   // Every shared link read at t: once per tick, after the sends, before any receiver reads.
   void read(double t);
+  // With at most one shared link per sender: every drone's p_je as its shared link last read it
+  // (scenario order; 0 for a virtual drone, as Inbox::read gives it), so a receiver reads its
+  // neighbours from one array instead of a view per pair. Empty while a sender has two.
+  std::span<const Vec3> p_je_by_sender() const;
 
  private:
   const Scenario& s_;
   std::vector<std::vector<std::unique_ptr<Entry>>> by_sender_;  // indexed like s.drones
   std::vector<double> init_s_;                                  // each sender's start.init [s]
+  std::vector<Vec3> p_je_;                                      // p_je_by_sender() [m, F]
+  bool one_per_sender_ = true;
 };
 
 class Inbox {
@@ -59,6 +66,12 @@ class Inbox {
   void mark_lost(DroneId from);
   // Neighbour views at the receiver's tick t, in scenario order without the receiver.
   const std::vector<NeighbourView>& read(double t);
+  // Every incoming link shared (SharedLinks::p_je_by_sender non-empty), none lost: the neighbours'
+  // p_je at the last SharedLinks::read are shared_p_je() without the receiver's own slot, exactly what
+  // read() would copy into the views (the point-mass laws read nothing else: PointMassLaw::update).
+  bool reads_shared_only() const { return shared_only_ && !shared_->p_je_by_sender().empty(); }
+  std::span<const Vec3> shared_p_je() const { return shared_->p_je_by_sender(); }
+  std::size_t receiver_index() const { return receiver_index_; }
   // Incoming link j (0 .. size() - 1, scenario order without the receiver): its reading at the last
   // read(), its sender, its link (null for a virtual sender).
   std::size_t size() const { return incoming_.size(); }
@@ -76,6 +89,7 @@ class Inbox {
  private:
   struct Incoming {
     DroneId from;
+    Vec3 p_jr_F;  // the sender's reference in F [m] (its view's)
     bool is_virtual;
     bool lost = false;
     double init_s = 0.0;  // the sender's start.init: nothing sent before [s]
@@ -91,8 +105,10 @@ class Inbox {
   std::size_t slot(std::size_t j) const { return j < receiver_index_ ? j : j - 1; }
   DroneId receiver_;
   std::size_t receiver_index_;
+  const SharedLinks* shared_ = nullptr;
+  bool shared_only_ = false;  // every incoming link shared (or from a virtual drone), none lost
   std::vector<Incoming> incoming_;
-  std::vector<NeighbourView> views_;
+  std::vector<NeighbourView> views_;  // made on the first read()
 };
 
 }  // namespace swarmsim::agent

@@ -34,14 +34,21 @@ class PointMassLaw {
   // One control tick: u_i in F (ControlOutput::u_e) and as the Command the plant integrates (u in W).
   // Never throws; a non-finite own state gives u = 0 and Status::state_invalid.
   ControlOutput update(const DroneState& x, std::span<const NeighbourView> neighbours, double t) const;
+  // The same law, bit for bit, reading neighbour j's p_je from p_je_by_drone (every drone's, in
+  // scenario order; this drone's own slot `me` skipped): no view per pair. The law reads nothing
+  // else of a neighbour (its reference is the law's; v_je enters neither (3.6), (3.45) nor (3.63)).
+  ControlOutput update(const DroneState& x, std::span<const Vec3> p_je_by_drone, std::size_t me, double t) const;
 
  private:
+  template <class PjeOf>  // PjeOf(j) -> const Vec3&: neighbour j's p_je (the order of the constructor's list)
+  ControlOutput update_with(const DroneState& x, std::size_t n_nbrs, const PjeOf& p_je_of, double t) const;
   ControllerConfig cfg_;
   Mat3 R_f_;                         // F -> W (constant)
   PointReference own_;
   std::vector<PointReference> nbr_;  // apf: neighbours' references
   std::vector<Vec3> p_ijr_;          // clf: rho_ij,r = p_ir - p_jr per neighbour (constant) [m]
   std::vector<double> d_ijr_;        // clf: d_ij,r per neighbour (signed in 1D) [m]
+  bool reference_coincident_ = false;  // clf: some |d_ij,r| < kCoincidentDistance
 };
 
 }  // namespace swarmsim::agent
