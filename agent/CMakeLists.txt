@@ -11,9 +11,9 @@ add_library(swarmsim_agent
 )
 target_include_directories(swarmsim_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarmsim_agent PUBLIC swarmsim_core)
-# (3.63)'s pair weights in blocks (point_law.cpp): sqrt without errno lets the compiler vectorize them;
-# it changes no result (every sqrt there is of a sum of squares).
-set_source_files_properties(src/point_law.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ftree-loop-vectorize")
+# (3.63)'s and (3.132)'s pair weights in blocks (point_law.cpp, position_law.cpp): sqrt without errno
+# lets the compiler vectorize them; it changes no result (every sqrt there is of a sum of squares).
+set_source_files_properties(src/point_law.cpp src/position_law.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ftree-loop-vectorize")
 
 # The agent's step (pure): its inbox of seeded incoming links and the law, one tick.
 add_library(swarmsim_agent_step src/inbox.cpp src/estimator.cpp src/agent_step.cpp src/exchange.cpp)
