@@ -8,13 +8,13 @@ if(NOT SWARMSIM_PYTHON3)
 endif()
 
 # swarmsim_results.py loads a 6 s run of two drones and a virtual one with a 2 s link outage
-# (--link-record); plot.py draws it as one figure.
+# (--link-record); plot.py draws it as one figure; the same for two chapter-3 point-mass runs.
 add_test(NAME scripts_plot
          COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py
                  --swarm $<TARGET_FILE:swarm> --scripts ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(scripts_plot PROPERTIES LABELS scripts SKIP_RETURN_CODE 77)
 
-# swarm view: the pages of the crossing, the 8-drone swap and the link outage in headless Chromium (Debian's
+# swarm view: the pages of the crossing, the 8-drone swap, the link outage and a point-mass swap in headless Chromium (Debian's
 # chromium, chromium-driver, python3-selenium); screenshots in the build tree (view-*.png, the artefacts).
 # SKIPPED (77) without them, a failure under CI.
 add_test(NAME scripts_view

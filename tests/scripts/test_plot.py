@@ -10,7 +10,8 @@ them, and the link record's outage of link 1 -> 2 exactly [2, 4) s, its age grow
 2 s over it (the scenario's no-delay, stale-hold link: derived, not measured); pandas frames when
 pandas is installed. plot.py: one PNG at --out, of the figure's pixel size, not blank, with the
 drones' colours, the fresh and held colours of the link timeline and the collision line drawn;
-without trajectories.csv it exits 2 naming the file. `--link-record --time realtime` is refused (exit 3). Exits 77 (CTest SKIP_RETURN_CODE) when this
+without trajectories.csv it exits 2 naming the file. The same for the point masses of chapter 3 (the 1D
+and 2D scenarios of scenarios/thesis/, 2 s each): the loader's smallest d_12 and both agents drawn. `--link-record --time realtime` is refused (exit 3). Exits 77 (CTest SKIP_RETURN_CODE) when this
 interpreter has no matplotlib or numpy.
 """
 
@@ -157,6 +158,33 @@ def main():
                 ref = np.array([c / 255 for c in colour])
                 n = int((np.abs(rgb - ref).max(axis=2) < COLOUR_TOL).sum())
                 check(n >= MIN_PIXELS, f"{out}: {what} not drawn ({n} pixels of its colour)")
+
+        # The point masses of chapter 3 (docs/POINT_MASS.md), 1D and 2D, 2 s each: the loader's smallest
+        # d_12 equals metrics.json's, and plot.py draws both agents.
+        scenarios = os.path.join(args.scripts, "..", "scenarios", "thesis")
+        for name in ("ch3-single-1d-clf", "ch3-double-2d"):
+            run_dir = os.path.join(tmp, name)
+            proc = subprocess.run([args.swarm, "run", os.path.join(scenarios, f"{name}.yaml"), "--set", "duration=2",
+                                   "--out", run_dir, "--quiet"], capture_output=True, text=True, check=False)
+            if not check(proc.returncode == 0, f"{name}: swarm run exited {proc.returncode}: {proc.stderr}"):
+                continue
+            pm = sr.load(run_dir)
+            _, d = pm.distances()
+            check(pm.ids == [1, 2] and len(pm.t) == 400 and abs(d.min() - pm.metrics["min_distance"]["value"]) < 1e-12,
+                  f"{name}: ids {pm.ids}, {len(pm.t)} rows, loader min d {d.min()} vs {pm.metrics['min_distance']}")
+            png = os.path.join(tmp, f"{name}.png")
+            proc = subprocess.run([sys.executable, plot, run_dir, "--out", png], capture_output=True, text=True, check=False)
+            if not check(proc.returncode == 0 and os.path.isfile(png), f"{name}: plot.py exited {proc.returncode}: {proc.stderr}"):
+                continue
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.image
+            rgb = matplotlib.image.imread(png)[..., :3]
+            check(float((rgb.min(axis=2) < 0.99).mean()) > 0.05, f"{png}: looks blank")
+            for what in ("drone 1 (C0)", "drone 2 (C1)"):
+                ref = np.array([c / 255 for c in COLOURS[what]])
+                n = int((np.abs(rgb - ref).max(axis=2) < COLOUR_TOL).sum())
+                check(n >= MIN_PIXELS, f"{png}: {what} not drawn ({n} pixels of its colour)")
 
         # --link-record in real time is refused before anything starts (exit 3, naming the option).
         proc = subprocess.run([args.swarm, "run", scenario, "--backend", "dds", "--time", "realtime", "--link-record",

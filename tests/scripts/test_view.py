@@ -6,7 +6,7 @@ chromium-driver, python3-selenium).
 
 For the crossing without repulsion (scenarios/thesis/crossing-k5-0.yaml, 8 s: it collides), the 8-drone swap
 (swap8-kavoid.yaml, 6 s) and the link outage (scenarios/faults/crossing-outage.yaml, with
---link-record), each page: loads from disk without a console error or warning, draws (every canvas
+--link-record) and the point masses' 2D swap (ch3-double-2d.yaml, 6 s), each page: loads from disk without a console error or warning, draws (every canvas
 has ink), the drones it places on the top view lie where trajectories.csv puts them (read with
 scripts/swarmsim_results.py, mapped through the view's scale), and moving the slider with the
 keyboard moves them; the outage page's link timeline has the lane 1 -> 2 and shows the 2 s hole
@@ -31,6 +31,7 @@ RUNS = (  # name, scenario (relative to --scenarios), duration override, extra s
     ("crossing", "thesis/crossing-k5-0.yaml", 8.0, []),
     ("swap8", "thesis/swap8-kavoid.yaml", 6.0, []),
     ("outage", "faults/crossing-outage.yaml", None, ["--link-record"]),
+    ("ch3-double-2d", "thesis/ch3-double-2d.yaml", 6.0, []),  # a point mass (docs/POINT_MASS.md)
 )
 
 
