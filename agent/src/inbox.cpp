@@ -152,4 +152,71 @@ nlohmann::json Inbox::stats_json() const {
   return out;
 }
 
+void Inbox::write_stats(const std::function<void(std::string_view)>& entry) const {
+  // stats_json()'s entries as nlohmann's dump(2) writes them (keys in std::map's order, numbers and
+  // strings through nlohmann itself), without making the JSON objects: a large swarm has N (N - 1).
+  std::string t;
+  auto key = [&t](int depth, const char* k) {
+    t.append(static_cast<std::size_t>(2 * depth), ' ');
+    t += '"';
+    t += k;
+    t += "\": ";
+  };
+  auto integer = [&](int depth, const char* k, std::int64_t v, bool last = false) {
+    key(depth, k);
+    t += std::to_string(v);
+    t += last ? "\n" : ",\n";
+  };
+  auto number = [&](int depth, const char* k, double v, bool last = false) {
+    key(depth, k);
+    t += nlohmann::json(v).dump();
+    t += last ? "\n" : ",\n";
+  };
+  auto text = [&](int depth, const char* k, const std::string& v) {
+    key(depth, k);
+    t += nlohmann::json(v).dump();
+    t += ",\n";
+  };
+  for (const Incoming& in : incoming_) {
+    if (in.is_virtual) continue;
+    const netem::Link& link = in.link();
+    const netem::LinkStats st = link.stats();
+    t = "{\n";
+    key(1, "age_used_s");
+    t += "{\n";
+    number(2, "max", st.age_max_s);
+    number(2, "median", st.age_median_s, true);
+    t += "  },\n";
+    integer(1, "delivered", st.delivered);
+    integer(1, "from", in.from);
+    integer(1, "late", st.late);
+    key(1, "latency_s");
+    t += "{\n";
+    number(2, "max", st.latency_max_s);
+    number(2, "median", st.latency_median_s);
+    number(2, "min", st.latency_min_s);
+    number(2, "p99", st.latency_p99_s, true);
+    t += "  },\n";
+    number(1, "longest_outage_s", st.longest_outage_s);
+    integer(1, "lost", st.lost);
+    text(1, "mode", std::string(netem::to_string(link.config().mode)));
+    text(1, "preset", link.config().preset);
+    key(1, "reads");
+    t += "{\n";
+    integer(2, "fresh", st.fresh_reads);
+    integer(2, "no_data", st.no_data_reads);
+    integer(2, "stale", st.stale_reads);
+    integer(2, "total", st.reads, true);
+    t += "  },\n";
+    integer(1, "rejected", st.rejected);
+    integer(1, "retransmissions", st.retransmissions);
+    integer(1, "sent", st.sent);
+    text(1, "stale", std::string(netem::to_string(link.config().stale)));
+    integer(1, "superseded", st.superseded);
+    integer(1, "to", receiver_, true);
+    t += "}";
+    entry(t);
+  }
+}
+
 }  // namespace swarmsim::agent

@@ -115,3 +115,20 @@ TEST_CASE("a run checks its stop flag every tick", "[sim]") {
   CHECK_THROWS_AS(sim::run_inproc(s, opt), sim::Interrupted);
   CHECK(frames == 10);
 }
+
+TEST_CASE("links.json written from the links' text is the dump(2) of their JSON, byte for byte", "[sim]") {
+  // Links of several kinds: the measured TCP link (losses, retransmissions, a start-up, zeros read while
+  // it stalls), a scheduled outage, ideal links shared by their receivers, a stale: zero link.
+  for (const char* file : {"/scenarios/stress/crossing-tcp-k5-0.5.yaml", "/scenarios/faults/crossing-outage.yaml",
+                           "/scenarios/thesis/swap8-kavoid.yaml", "/scenarios/stress/hexagon-swap-stale-zero.yaml"}) {
+    Scenario s = load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + file);
+    s.duration_s = 3.0;
+    const sim::RunOutput run = sim::run_inproc(s);
+    std::string written;
+    run.links.write([&](std::string_view piece) { written += piece; });
+    const nlohmann::json entries = run.links.json();
+    REQUIRE(entries.size() >= 2);
+    CHECK(written == entries.dump(2));
+    CHECK(nlohmann::json::parse(written) == entries);
+  }
+}

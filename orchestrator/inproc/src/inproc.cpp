@@ -160,10 +160,14 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out.metrics = metrics.finish(wall);
   out.metrics["backend"] = "inproc";
-  out.links = LinksJson([swarm, flying](const LinksJson::Visit& visit) {
-    for (std::size_t i : flying)
-      for (const auto& l : swarm->agents[i]->link_stats()) visit(l);
-  });
+  out.links = LinksJson(
+      [swarm, flying](const LinksJson::Visit& visit) {
+        for (std::size_t i : flying)
+          for (const auto& l : swarm->agents[i]->link_stats()) visit(l);
+      },
+      [swarm, flying](const std::function<void(std::string_view)>& entry) {
+        for (std::size_t i : flying) swarm->agents[i]->inbox().write_stats(entry);
+      });
   if (link_record) out.link_record = link_record->csv();
   return out;
 }

@@ -31,18 +31,30 @@ void LinksJson::write(const std::function<void(std::string_view)>& out) const {
   // The layout of nlohmann's dump(2) of the array: each element dumped with indent 2 and shifted by
   // 2 (a dumped string never holds a raw newline).
   bool first = true;
-  std::string text;
-  for_each([&](const nlohmann::json& e) {
-    text = e.dump(2);
-    std::string shifted = first ? "[\n  " : ",\n  ";
-    shifted.reserve(text.size() * 2);
-    for (char c : text) {
-      shifted += c;
-      if (c == '\n') shifted += "  ";
+  std::string shifted;
+  auto entry = [&](std::string_view text) {
+    shifted = first ? "[\n  " : ",\n  ";
+    for (std::size_t at = 0; at < text.size();) {  // a line at a time
+      const std::size_t nl = text.find('\n', at);
+      if (nl == std::string_view::npos) {
+        shifted.append(text.substr(at));
+        break;
+      }
+      shifted.append(text.substr(at, nl + 1 - at)).append("  ");
+      at = nl + 1;
     }
     out(shifted);
     first = false;
-  });
+  };
+  if (text_) {
+    text_(entry);
+  } else {
+    std::string text;
+    for_each([&](const nlohmann::json& e) {
+      text = e.dump(2);
+      entry(text);
+    });
+  }
   out(first ? "[]" : "\n]");
 }
 

@@ -4,8 +4,10 @@
 // Virtual drones sit at their reference: they are known to all and send nothing (p_je = v_je = 0).
 // The links ran while the drones sat on the ground: each is prerolled with its sender's resting
 // error state (scenario/setup.hpp) when the inbox is made.
+#include <functional>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -85,6 +87,8 @@ class Inbox {
 
   // links.json entries of the incoming links.
   nlohmann::json stats_json() const;
+  // The same entries as text, each exactly its stats_json() element's dump(2), one call per entry.
+  void write_stats(const std::function<void(std::string_view)>& entry) const;
 
  private:
   struct Incoming {

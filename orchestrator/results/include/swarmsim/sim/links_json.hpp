@@ -20,6 +20,11 @@ class LinksJson {
   LinksJson() : entries_(nlohmann::json::array()) {}
   explicit LinksJson(nlohmann::json entries);  // a JSON array
   explicit LinksJson(Source source) : source_(std::move(source)) {}
+  // Calls its argument with every entry's dump(2) text, in the order of the Source's entries.
+  using TextSource = std::function<void(const std::function<void(std::string_view)>&)>;
+  // source for for_each() and json(); text (the same entries as text) for write(), which then makes
+  // no JSON object.
+  LinksJson(Source source, TextSource text) : source_(std::move(source)), text_(std::move(text)) {}
 
   void push_back(nlohmann::json entry);  // held as JSON (throws std::logic_error on a Source)
   void for_each(const Visit& visit) const;
@@ -30,6 +35,7 @@ class LinksJson {
  private:
   nlohmann::json entries_;
   Source source_;
+  TextSource text_;
 };
 
 }  // namespace swarmsim::sim
