@@ -2,6 +2,8 @@
 // one identity per process). Every 5 ms it writes ErrorState and Command as drone --id with --marker in
 // p_e[0] and f, takes what it receives, and prints one JSON line of counts every 50 ms until SIGTERM or
 // --timeout: {"in": samples from others, "err": {marker: n}, "cmd": {marker: n}} or {"refused": why}.
+// The lines go to --report FILE if given (Fast DDS logs to stdout from its own thread, and a log line
+// written through several calls can land in the middle of one of ours), else to stdout.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -42,9 +44,20 @@ int main(int argc, char** argv) {
   app.add_option("--marker", marker)->required();
   app.add_option("--id", id)->required();
   app.add_option("--timeout", timeout_s);
+  std::string report_path;
+  app.add_option("--report", report_path, "Write the JSON lines to this file instead of stdout");
   app.add_flag("!--read-only", write, "Only read (the honest plant)");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGTERM, on_term);
+  std::FILE* report = report_path.empty() ? stdout : std::fopen(report_path.c_str(), "w");
+  if (report == nullptr) {
+    std::fprintf(stderr, "security-peer: cannot write %s\n", report_path.c_str());
+    return 2;
+  }
+  auto line = [report](const nlohmann::json& j) {
+    std::fprintf(report, "%s\n", j.dump().c_str());
+    std::fflush(report);
+  };
   c.vendor = parse_vendor(vendor);
   c.max_participants = 12;
   if (!dir.empty()) c.security = {dir, identity};
@@ -63,7 +76,7 @@ int main(int argc, char** argv) {
       cmd_w = p->writer<CommandMsg>();
     }
   } catch (const std::exception& e) {
-    std::printf("%s\n", nlohmann::json{{"refused", e.what()}}.dump().c_str());
+    line({{"refused", e.what()}});
     return 0;
   }
   std::map<double, long> err, cmd;
@@ -90,12 +103,11 @@ int main(int argc, char** argv) {
       in += m.f != marker;
     }
     if (now - last_print >= std::chrono::milliseconds(50)) {
-      std::printf("%s\n", nlohmann::json{{"in", in}, {"err", counts(err)}, {"cmd", counts(cmd)}}.dump().c_str());
-      std::fflush(stdout);
+      line({{"in", in}, {"err", counts(err)}, {"cmd", counts(cmd)}});
       last_print = now;
     }
     err_r->wait(std::chrono::milliseconds(5));  // pacing: about 200 Hz
   }
-  std::printf("%s\n", nlohmann::json{{"in", in}, {"err", counts(err)}, {"cmd", counts(cmd)}, {"final", true}}.dump().c_str());
+  line({{"in", in}, {"err", counts(err)}, {"cmd", counts(cmd)}, {"final", true}});
   return 0;
 }

@@ -27,15 +27,17 @@ constexpr auto kControlTimeout = 40s;
 class Peer {
  public:
   Peer(const TempDir& root, std::string name, int marker, std::int32_t id, const bus::BusConfig& c, bool write = true)
-      : name_(std::move(name)), marker_(marker), out_(root / ("peer-" + std::to_string(marker) + ".out")) {
+      : name_(std::move(name)), marker_(marker), out_(root / ("peer-" + std::to_string(marker) + ".json")) {
     std::vector<std::string> argv{SWARMSIM_SECURITY_PEER, "--vendor", bus::to_string(c.vendor), "--domain",
                                   std::to_string(c.domain_id), "--partition", c.partition, "--marker",
-                                  std::to_string(marker), "--id", std::to_string(id), "--timeout", "120"};
+                                  std::to_string(marker), "--id", std::to_string(id), "--timeout", "120",
+                                  "--report", out_.string()};  // its counts apart from the vendor's logs
     if (c.security.enabled()) argv.insert(argv.end(), {"--secure", c.security.dir, "--identity", c.security.identity});
     if (!write) argv.push_back("--read-only");
-    process_ = std::make_unique<Process>(argv, Process::Options{out_, root / ("peer-" + std::to_string(marker) + ".err"), {}});
+    const std::string log = "peer-" + std::to_string(marker);
+    process_ = std::make_unique<Process>(argv, Process::Options{root / (log + ".out"), root / (log + ".err"), {}});
   }
-  // The last complete JSON line it printed (null before the first; Fast DDS logs to stdout too).
+  // The last complete JSON line of its report (null before the first).
   nlohmann::json last() const {
     std::istringstream lines(read_file(out_));
     nlohmann::json j;
