@@ -2,6 +2,8 @@
 // through scenario_to_yaml, and every error naming file, line and key.
 #include <catch2/catch.hpp>
 
+#include "scenario_error.hpp"
+
 #include <string>
 
 #include "swarmsim/scenario/load.hpp"
@@ -25,16 +27,7 @@ std::string base(const std::string& tail, const std::string& top = "") {
 }
 
 void require_error(const std::string& yaml, const std::string& key, int line, const std::string& reason) {
-  INFO("yaml:\n" << yaml);
-  try {
-    load_scenario_string(yaml, kFile);
-    FAIL("no ScenarioError for " << key);
-  } catch (const ScenarioError& e) {
-    INFO("what(): " << e.what());
-    CHECK(e.key == key);
-    CHECK(e.line == line);
-    CHECK(std::string(e.what()).find(reason) != std::string::npos);
-  }
+  swarmsim::test::require_scenario_error(yaml, kFile, key, line, {reason});
 }
 }  // namespace
 

@@ -2,6 +2,8 @@
 // off by default, read and written back equal, and every bound an error naming the key and line.
 #include <catch2/catch.hpp>
 
+#include "scenario_error.hpp"
+
 #include <string>
 
 #include "scenario_compare.hpp"
@@ -28,16 +30,7 @@ std::string two(const std::string& top) {
 }
 
 void require_error(const std::string& yaml, const std::string& key, int line, const std::string& reason) {
-  INFO("yaml:\n" << yaml);
-  try {
-    load_scenario_string(yaml, kFile);
-    FAIL("no ScenarioError for " << key);
-  } catch (const ScenarioError& e) {
-    INFO("what(): " << e.what());
-    CHECK(e.key == key);
-    CHECK(e.line == line);
-    CHECK(std::string(e.what()).find(reason) != std::string::npos);
-  }
+  swarmsim::test::require_scenario_error(yaml, kFile, key, line, {reason});
 }
 }  // namespace
 

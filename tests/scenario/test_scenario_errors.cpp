@@ -3,6 +3,8 @@
 // the full key path and the reason.
 #include <catch2/catch.hpp>
 
+#include "scenario_error.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -18,23 +20,9 @@ namespace {
 
 const char* const kFile = "mem.yaml";
 
-// Loads `yaml` and requires a ScenarioError at `line` for `key` whose message contains every reason.
 void require_error_all(const std::string& yaml, const std::string& key, int line,
                        const std::vector<std::string>& reasons) {
-  INFO("yaml:\n" << yaml);
-  try {
-    load_scenario_string(yaml, kFile);
-    FAIL("no ScenarioError for " << key);
-  } catch (const ScenarioError& e) {
-    const std::string what = e.what();
-    INFO("what(): " << what);
-    CHECK(e.file == kFile);
-    CHECK(e.key == key);
-    CHECK(e.line == line);
-    CHECK(what.rfind(std::string(kFile) + ":" + std::to_string(line) + ":", 0) == 0);
-    CHECK(what.find(": " + key + ": ") != std::string::npos);
-    for (const auto& reason : reasons) CHECK(what.find(reason) != std::string::npos);
-  }
+  swarmsim::test::require_scenario_error(yaml, kFile, key, line, reasons);
 }
 
 void require_error(const std::string& yaml, const std::string& key, int line, const std::string& reason) {

@@ -2,6 +2,8 @@
 // naming the key and its line (counted by hand below: line 1 is the first line of each literal).
 #include <catch2/catch.hpp>
 
+#include "scenario_error.hpp"
+
 #include <string>
 
 #include "swarmsim/scenario/load.hpp"
@@ -13,16 +15,7 @@ namespace {
 const char* const kFile = "pm.yaml";
 
 void require_error(const std::string& yaml, const std::string& key, int line, const std::string& reason) {
-  INFO("yaml:\n" << yaml);
-  try {
-    load_scenario_string(yaml, kFile);
-    FAIL("no ScenarioError for " << key);
-  } catch (const ScenarioError& e) {
-    INFO("what(): " << e.what());
-    CHECK(e.key == key);
-    CHECK(e.line == line);
-    CHECK(std::string(e.what()).find(reason) != std::string::npos);
-  }
+  swarmsim::test::require_scenario_error(yaml, kFile, key, line, {reason});
 }
 
 // A valid two-agent 1D (3.45) scenario: lines 1-10, the model on line 3.
