@@ -4,12 +4,20 @@
 #  2. swarm run --backend dds --time realtime for N drones (circle swap, 5 s) on each vendor:
 #     command deadline-miss fraction, one-hop latency median/p99, CPU per process.
 # The largest N with < 1% misses is the capacity.
-# Usage: bench/realtime.sh [--vendors "cyclone fast fast/tcp"] [BUILD_DIR] [N...]
+# Usage: bench/realtime.sh [--vendors "cyclone fast fast/tcp"] [--network loopback|system] [BUILD_DIR] [N...]
 #   --vendors: the rows, VENDOR or fast/TRANSPORT (udp | udp-shm | tcp); default "cyclone fast" (fast = udp).
+#   --network: swarm run's --network (system: every interface, the vendors' multicast); default loopback.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 vendors="cyclone fast"
-if [ "${1:-}" = "--vendors" ]; then vendors="$2"; shift 2; fi
+network=loopback
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --vendors) vendors="$2"; shift 2 ;;
+    --network) network="$2"; shift 2 ;;
+    *) break ;;
+  esac
+done
 build="${1:-$top/build}"; shift || true
 sizes=("${@:-2 4 8 12 16 20 24}")
 swarm="$build/orchestrator/swarm"
@@ -34,7 +42,7 @@ for row in $vendors; do
   for n in ${sizes[@]}; do
     /usr/bin/python3 "$top/bench/circle_scenario.py" "$n" 5 > "$tmp/c$n.yaml"
     out="$tmp/rt-$vendor-$transport-$n"
-    if ! "$swarm" run --backend dds --time realtime --vendor "$vendor" --fast-transport "$transport" --domain $domain \
+    if ! "$swarm" run --backend dds --time realtime --vendor "$vendor" --fast-transport "$transport" --network "$network" --domain $domain \
          --quiet --no-trajectories "$tmp/c$n.yaml" --out "$out" 2>"$tmp/err"; then
       printf '%-8s %4s failed: %s\n' "$row" "$n" "$(tail -1 "$tmp/err")"
       continue

@@ -60,10 +60,10 @@ ErrorState AgentStep::error_state(const DroneState& x, double t) {
 }
 
 ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) {
-  // A point mass whose links are all shared reads its neighbours' p_je from the shared array, with
-  // nothing to compensate or move: the same numbers as through the views, without a copy per pair.
-  const bool from_shared = inbox_.reads_shared_only() && std::holds_alternative<PointMassLaw>(law_) &&
-                           model_.compensation == Compensation::none && !any_path_;
+  // An agent whose links are all shared, with nothing to compensate or move, reads its neighbours from
+  // the shared arrays (a point mass only their p_je): the same numbers as its views, without a copy per pair.
+  const bool from_shared =
+      inbox_.reads_shared_only() && model_.compensation == Compensation::none && !any_path_;
   static const std::vector<NeighbourView> no_views;
   const std::vector<NeighbourView>& read = from_shared ? no_views : inbox_.read(t_links);  // own links run every tick
   if (!enabled_since_ && t >= model_.start.init_s) {
@@ -81,7 +81,10 @@ ControlOutput AgentStep::command(const DroneState& x, double t, double t_links) 
   auto law_update = [&](const std::vector<NeighbourView>& views) {
     return std::visit([&](auto& law) { return law.update(own, views, t_own); }, law_);
   };
-  if (from_shared) return std::get<PointMassLaw>(law_).update(own, inbox_.shared_p_je(), inbox_.receiver_index(), t_own);
+  if (from_shared) {
+    if (auto* point = std::get_if<PointMassLaw>(&law_)) return point->update(own, inbox_.shared_p_je(), inbox_.receiver_index(), t_own);
+    return std::visit([&](auto& law) { return law.update(own, inbox_.shared_views(), t_own); }, law_);
+  }
   if (model_.compensation == Compensation::none && !any_path_) return law_update(read);
   views_ = read;
   const Vec3& w_f =

@@ -83,7 +83,7 @@ ErrorState Controller::error_state(const DroneState& x, double t) const {
   return error_state_of(cfg_.formation, cfg_.id, cfg_.p_r_F, cfg_.path, x, t);  // (3.81)
 }
 
-Controller::Desired Controller::desired(const DroneState& x, std::span<const NeighbourView> nbrs,
+Controller::Desired Controller::desired(const DroneState& x, const Neighbours& nbrs,
                                         double t) const {
   Desired d;
   const double m = cfg_.body.mass_kg;
@@ -131,11 +131,11 @@ Controller::Desired Controller::desired(const DroneState& x, std::span<const Nei
   return d;
 }
 
-double Controller::thrust_preview(const DroneState& x, std::span<const NeighbourView> nbrs, double t) const {
+double Controller::thrust_preview(const DroneState& x, const Neighbours& nbrs, double t) const {
   return desired(x, nbrs, t).f;
 }
 
-Vec3 Controller::omega_d_dot_full(const DroneState& x, std::span<const NeighbourView> nbrs, double t,
+Vec3 Controller::omega_d_dot_full(const DroneState& x, const Neighbours& nbrs, double t,
                                   std::span<const NeighbourRates> rates, double f) const {
   // Exact d/dt w_d along the true flow: central difference along (x', neighbours' rates, 1).
   const double h = kFlowStep;
@@ -149,7 +149,8 @@ Vec3 Controller::omega_d_dot_full(const DroneState& x, std::span<const Neighbour
     y.v_W += s * a_W;
     y.q_WB.coeffs() += s * q_dot;
     y.q_WB.normalize();
-    std::vector<NeighbourView> n(nbrs.begin(), nbrs.end());
+    std::vector<NeighbourView> n(nbrs.head.begin(), nbrs.head.end());
+    n.insert(n.end(), nbrs.tail.begin(), nbrs.tail.end());
     for (std::size_t j = 0; j < n.size() && j < rates.size(); ++j) {
       n[j].p_je_F += s * rates[j].p_je_dot;
       n[j].v_je_F += s * rates[j].v_je_dot;
@@ -175,7 +176,7 @@ ControlOutput Controller::safe_output(const DroneState& x, double t, Status s) c
   return out;
 }
 
-ControlOutput Controller::update(const DroneState& x, std::span<const NeighbourView> nbrs, double t,
+ControlOutput Controller::update(const DroneState& x, const Neighbours& nbrs, double t,
                                  std::span<const NeighbourRates> rates) {
   if (!finite_state(x) || !std::isfinite(t)) {
     have_prev_omega_d_ = false;

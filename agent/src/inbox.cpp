@@ -8,8 +8,12 @@
 namespace swarmsim::agent {
 
 SharedLinks::SharedLinks(const Scenario& s)
-    : s_(s), by_sender_(s.drones.size()), p_je_(s.drones.size(), Vec3::Zero()) {
-  for (const DroneSpec& d : s.drones) init_s_.push_back(s.agents.for_drone(d.id).start.init_s);
+    : s_(s), by_sender_(s.drones.size()), p_je_(s.drones.size(), Vec3::Zero()), views_(s.drones.size()) {
+  for (std::size_t j = 0; j < s.drones.size(); ++j) {
+    init_s_.push_back(s.agents.for_drone(s.drones[j].id).start.init_s);
+    views_[j].id = s.drones[j].id;  // as Inbox::read makes a view; a virtual drone's p_je = v_je = 0
+    views_[j].p_jr_F = s.drones[j].p_r_F;
+  }
 }
 
 const SharedLinks::Entry& SharedLinks::link(std::size_t j, const netem::LinkConfig& cfg) {
@@ -34,11 +38,17 @@ void SharedLinks::read(double t) {
     for (const auto& l : by_sender_[j]) {
       l->reading = l->link.read(t);
       p_je_[j] = l->reading.value.p_e_F;  // the only one while one_per_sender_
+      views_[j].p_je_F = l->reading.value.p_e_F;
+      views_[j].v_je_F = l->reading.value.v_e_F;
     }
 }
 
 std::span<const Vec3> SharedLinks::p_je_by_sender() const {
   return one_per_sender_ ? std::span<const Vec3>(p_je_) : std::span<const Vec3>();
+}
+
+std::span<const NeighbourView> SharedLinks::views_by_sender() const {
+  return one_per_sender_ ? std::span<const NeighbourView>(views_) : std::span<const NeighbourView>();
 }
 
 Inbox::Inbox(const Scenario& s, std::size_t receiver_index, SharedLinks* shared)

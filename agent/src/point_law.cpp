@@ -190,8 +190,8 @@ ControlOutput PointMassLaw::update_with(const DroneState& x, std::size_t n_nbrs,
   return out;
 }
 
-ControlOutput PointMassLaw::update(const DroneState& x, std::span<const NeighbourView> nbrs, double t) const {
-  return update_with(x, nbrs.size(), [nbrs](std::size_t j) -> const Vec3& { return nbrs[j].p_je_F; }, t);
+ControlOutput PointMassLaw::update(const DroneState& x, const Neighbours& nbrs, double t) const {
+  return update_with(x, nbrs.size(), [&nbrs](std::size_t j) -> const Vec3& { return nbrs[j].p_je_F; }, t);
 }
 
 ControlOutput PointMassLaw::update(const DroneState& x, std::span<const Vec3> p_je_by_drone, std::size_t me,

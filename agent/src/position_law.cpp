@@ -46,7 +46,7 @@ RepulsionWeight body_repulsion_weight(double d, double d_r, double contact) {
   return {w, dw_dd};
 }
 
-PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
+PositionLawResult position_law(const OwnErrors& own, const Neighbours& neighbours,
                                const PositionGains& g, const Vec3& omega_f_F, double contact_m) {
   PositionLawResult r;
   r.d_min = std::numeric_limits<double>::infinity();
@@ -138,11 +138,13 @@ PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourVi
     }
     return true;
   };
-  for (std::size_t j0 = 0; j0 < neighbours.size(); j0 += kBlock) {
-    const std::span<const NeighbourView> block = neighbours.subspan(j0, std::min(kBlock, neighbours.size() - j0));
-    if (whole_block(block)) continue;
-    for (const NeighbourView& nb : block) one_neighbour(nb);
-  }
+  // Each run in blocks: a neighbour's terms do not depend on its block, and the sums go in order.
+  for (const std::span<const NeighbourView> run : {neighbours.head, neighbours.tail})
+    for (std::size_t j0 = 0; j0 < run.size(); j0 += kBlock) {
+      const std::span<const NeighbourView> block = run.subspan(j0, std::min(kBlock, run.size() - j0));
+      if (whole_block(block)) continue;
+      for (const NeighbourView& nb : block) one_neighbour(nb);
+    }
   // the take-off's offset; none: p_e itself, so that a -0 stays what it was
   const Vec3 p_track = own.p_e_track_offset.isZero(0.0) ? own.p_e : Vec3(own.p_e + own.p_e_track_offset);
   r.u_e = -g.kp * p_track - g.kv * own.v_e - g.k_avoid * repulsion;  // (3.132)

@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "network.hpp"
@@ -332,6 +334,61 @@ SCENARIO("The Jacobian (3.107) of the projected loop has the eigenvalues (3.108)
         CHECK(same_set(derived));
         CHECK(same_set(closed));
       }
+    }
+  }
+}
+
+namespace {
+bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+}  // namespace
+
+SCENARIO("(3.132) over a receiver's neighbours as one run or as two runs around its own slot: the same bits",
+         "[agent][position]") {
+  // A shared array of every drone's view, read by receiver i without its own slot (Inbox::shared_views),
+  // moves the blocks of 32 the sum is computed in; each neighbour's terms, and their order, must not move.
+  test::Rng rng(20261217);
+  constexpr std::size_t kDrones = 150;
+  std::vector<NeighbourView> all(kDrones);
+  for (std::size_t j = 0; j < kDrones; ++j) {
+    all[j].id = static_cast<DroneId>(j + 1);
+    all[j].p_jr_F = Vec3(0.7 * static_cast<double>(j % 15), 0.7 * static_cast<double>(j / 15), 0.0) + rng.vec(-0.05, 0.05);
+    all[j].p_je_F = rng.vec(-0.2, 0.2);
+    all[j].v_je_F = rng.vec(-1.0, 1.0);
+  }
+  const PositionGains gains{2.0, 1.5, 0.5};
+  const Vec3 omega_f(0.0, 0.0, 0.3);
+  const auto check = [&](std::size_t i) {
+    OwnErrors own;
+    own.p_r_F = all[i].p_jr_F;
+    own.p_e = all[i].p_je_F;
+    own.v_e = all[i].v_je_F;
+    own.p_e_dot = rng.vec(-1.0, 1.0);
+    own.v_e_dot = rng.vec(-1.0, 1.0);
+    std::vector<NeighbourView> one_run;
+    for (std::size_t j = 0; j < kDrones; ++j)
+      if (j != i) one_run.push_back(all[j]);
+    const std::span<const NeighbourView> s(all);
+    const PositionLawResult a = position_law(own, one_run, gains, omega_f);
+    const PositionLawResult b = position_law(own, Neighbours(s.first(i), s.subspan(i + 1)), gains, omega_f);
+    CHECK(same_bits(a.u_e, b.u_e));
+    CHECK(same_bits(a.u_e_dot, b.u_e_dot));
+    CHECK(same_bits(a.repulsion_dot, b.repulsion_dot));
+    CHECK(a.d_min == b.d_min);
+    CHECK(a.status == b.status);
+    CHECK(a.neighbours_dropped == b.neighbours_dropped);
+    CHECK(a.u_e.allFinite());
+  };
+  GIVEN("every neighbour well apart") {
+    for (std::size_t i : {0u, 1u, 31u, 32u, 33u, 64u, 75u, 148u, 149u}) {
+      INFO("receiver index " << i);
+      check(i);
+    }
+  }
+  GIVEN("a neighbour whose sample is NaN (its block falls back to one neighbour at a time)") {
+    all[40].p_je_F.x() = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i : {0u, 20u, 39u, 41u, 100u}) {
+      INFO("receiver index " << i);
+      check(i);
     }
   }
 }

@@ -58,6 +58,15 @@ Scenario mixed_links() {
   return load_scenario_string(y, "mixed");
 }
 
+// Sender j's made-up error state of tick k (any values: both sides of a comparison get the same).
+ErrorState sample_of(const Scenario& s, std::size_t j, std::int64_t k) {
+  ErrorState e;
+  e.id = s.drones[j].id;
+  e.p_e_F = Vec3(std::sin(0.01 * k + j), 0.1 * j, -0.02 * k);
+  e.v_e_F = Vec3(0.3, std::cos(0.02 * k), 0.0);
+  return e;
+}
+
 struct Run {
   std::string csv, metrics, links;
 };
@@ -91,10 +100,7 @@ TEST_CASE("a shared link reads, and reports, exactly as the receiver's own link 
   for (std::int64_t k = 0; k < 300; ++k) {
     const double t = tick_time(s, k);
     for (std::size_t j : flying) {
-      ErrorState e;
-      e.id = s.drones[j].id;
-      e.p_e_F = Vec3(std::sin(0.01 * k + j), 0.1 * j, -0.02 * k);
-      e.v_e_F = Vec3(0.3, std::cos(0.02 * k), 0.0);
+      ErrorState e = sample_of(s, j, k);
       if (k == 100 && j == 2) e.v_e_F.x() = std::nan("");  // refused by every link from drone 3
       shared.send(j, e, k, t);
       for (std::size_t i : flying)
@@ -121,6 +127,39 @@ TEST_CASE("a shared link reads, and reports, exactly as the receiver's own link 
     }
   }
   for (std::size_t i : flying) CHECK(own[i]->stats_json().dump() == with[i]->stats_json().dump());
+}
+
+TEST_CASE("a receiver whose links are all shared reads the shared views as its own views, field by field", "[sim]") {
+  // Inbox::shared_views (what AgentStep hands the law then) against Inbox::read of the same inbox,
+  // with a virtual drone (p_je = v_je = 0 forever) and receivers first, inside and last in the list.
+  for (const char* path : {"scenarios/thesis/swap8-kavoid.yaml", "scenarios/experiment/virtual-k5-1.yaml"}) {
+    INFO(path);
+    const Scenario s = file(path);
+    const auto flying = flying_indices(s);
+    agent::SharedLinks shared(s);
+    std::vector<std::optional<agent::Inbox>> inbox(s.drones.size());
+    for (std::size_t i : flying) inbox[i].emplace(s, i, &shared);
+    for (std::int64_t k = 0; k < 50; ++k) {
+      const double t = tick_time(s, k);
+      for (std::size_t j : flying) {
+        shared.send(j, sample_of(s, j, k), k, t);
+      }
+      shared.read(t);
+      for (std::size_t i : flying) {
+        REQUIRE(inbox[i]->reads_shared_only());
+        const agent::Neighbours b = inbox[i]->shared_views();
+        const auto& a = inbox[i]->read(t);
+        REQUIRE(a.size() == b.size());
+        for (std::size_t m = 0; m < a.size(); ++m) {
+          REQUIRE(a[m].id == b[m].id);
+          REQUIRE(a[m].p_jr_F == b[m].p_jr_F);
+          REQUIRE(a[m].p_je_F == b[m].p_je_F);
+          REQUIRE(a[m].v_je_F == b[m].v_je_F);
+          REQUIRE(a[m].p_jr_dot_F == b[m].p_jr_dot_F);
+        }
+      }
+    }
+  }
 }
 
 TEST_CASE("inproc results are the same for every thread count", "[sim]") {

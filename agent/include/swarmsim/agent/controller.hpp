@@ -68,20 +68,20 @@ class Controller {
   ErrorState error_state(const DroneState& x, double t) const;
 
   // One control tick at time t. `rates` (same order as neighbours) only with Feedforward::full.
-  ControlOutput update(const DroneState& x, std::span<const NeighbourView> neighbours, double t,
+  ControlOutput update(const DroneState& x, const Neighbours& neighbours, double t,
                        std::span<const NeighbourRates> rates = {});
 
   // The thrust (3.110) this agent would command now (no state change); the inproc oracle uses it
   // to compute every agent's true acceleration before the torques.
-  double thrust_preview(const DroneState& x, std::span<const NeighbourView> neighbours, double t) const;
+  double thrust_preview(const DroneState& x, const Neighbours& neighbours, double t) const;
 
   // True while the take-off phase lasts (always false without it).
   bool in_takeoff() const { return takeoff_active_; }
 
  private:
   struct Desired;
-  Desired desired(const DroneState& x, std::span<const NeighbourView> neighbours, double t) const;
-  Vec3 omega_d_dot_full(const DroneState& x, std::span<const NeighbourView> neighbours, double t,
+  Desired desired(const DroneState& x, const Neighbours& neighbours, double t) const;
+  Vec3 omega_d_dot_full(const DroneState& x, const Neighbours& neighbours, double t,
                         std::span<const NeighbourRates> rates, double f) const;
   ControlOutput safe_output(const DroneState& x, double t, Status s) const;
   void update_takeoff(const DroneState& x, double t);

@@ -42,12 +42,16 @@ class SharedLinks {
   // (scenario order; 0 for a virtual drone, as Inbox::read gives it), so a receiver reads its
   // neighbours from one array instead of a view per pair. Empty while a sender has two.
   std::span<const Vec3> p_je_by_sender() const;
+  // Likewise every drone's whole view as a receiver's read() makes it (id, reference, p_je, v_je):
+  // what a receiver with every link shared reads, with its own slot skipped. Empty while a sender has two.
+  std::span<const NeighbourView> views_by_sender() const;
 
  private:
   const Scenario& s_;
   std::vector<std::vector<std::unique_ptr<Entry>>> by_sender_;  // indexed like s.drones
   std::vector<double> init_s_;                                  // each sender's start.init [s]
   std::vector<Vec3> p_je_;                                      // p_je_by_sender() [m, F]
+  std::vector<NeighbourView> views_;                            // views_by_sender()
   bool one_per_sender_ = true;
 };
 
@@ -69,10 +73,16 @@ class Inbox {
   // Neighbour views at the receiver's tick t, in scenario order without the receiver.
   const std::vector<NeighbourView>& read(double t);
   // Every incoming link shared (SharedLinks::p_je_by_sender non-empty), none lost: the neighbours'
-  // p_je at the last SharedLinks::read are shared_p_je() without the receiver's own slot, exactly what
-  // read() would copy into the views (the point-mass laws read nothing else: PointMassLaw::update).
+  // views at the last SharedLinks::read are shared_views(), and their p_je shared_p_je() without the
+  // receiver's own slot, exactly what read() would make (a point mass reads only p_je:
+  // PointMassLaw::update, from an array a quarter the size).
   bool reads_shared_only() const { return shared_only_ && !shared_->p_je_by_sender().empty(); }
   std::span<const Vec3> shared_p_je() const { return shared_->p_je_by_sender(); }
+  // The same for the whole views: read() without a copy per pair, as two runs around the receiver.
+  Neighbours shared_views() const {
+    const std::span<const NeighbourView> all = shared_->views_by_sender();
+    return {all.first(receiver_index_), all.subspan(receiver_index_ + 1)};
+  }
   std::size_t receiver_index() const { return receiver_index_; }
   // Incoming link j (0 .. size() - 1, scenario order without the receiver): its reading at the last
   // read(), its sender, its link (null for a virtual sender).

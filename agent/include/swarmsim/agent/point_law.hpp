@@ -33,7 +33,7 @@ class PointMassLaw {
 
   // One control tick: u_i in F (ControlOutput::u_e) and as the Command the plant integrates (u in W).
   // Never throws; a non-finite own state gives u = 0 and Status::state_invalid.
-  ControlOutput update(const DroneState& x, std::span<const NeighbourView> neighbours, double t) const;
+  ControlOutput update(const DroneState& x, const Neighbours& neighbours, double t) const;
   // The same law, bit for bit, reading neighbour j's p_je from p_je_by_drone (every drone's, in
   // scenario order; this drone's own slot `me` skipped): no view per pair. The law reads nothing
   // else of a neighbour (its reference is the law's; v_je enters neither (3.6), (3.45) nor (3.63)).

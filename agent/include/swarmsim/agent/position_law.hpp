@@ -1,6 +1,7 @@
 #pragma once
 // The N-agent virtual input (3.132) and its time derivative, in F.
 #include <span>
+#include <vector>
 
 #include "swarmsim/core/types.hpp"
 #include "swarmsim/core/gains.hpp"
@@ -14,6 +15,19 @@ struct NeighbourView {
   Vec3 p_je_F = Vec3::Zero();  // (3.81a) as received [m]
   Vec3 v_je_F = Vec3::Zero();  // (3.81b) as received [m/s]
   Vec3 p_jr_dot_F = Vec3::Zero();  // rate of p_jr (a time-varying reference, core/path.hpp) [m/s]
+};
+
+// Agent i's neighbours in scenario order without i, as one or two contiguous runs: a receiver's own
+// views (one run), or every drone's view in a shared array with i's own slot skipped (two).
+struct Neighbours {
+  std::span<const NeighbourView> head, tail;
+  Neighbours() = default;  // none
+  Neighbours(std::span<const NeighbourView> all) : head(all) {}  // NOLINT: a run converts implicitly
+  Neighbours(std::span<NeighbourView> all) : head(all) {}  // NOLINT
+  Neighbours(const std::vector<NeighbourView>& all) : head(all) {}  // NOLINT
+  Neighbours(std::span<const NeighbourView> h, std::span<const NeighbourView> t) : head(h), tail(t) {}
+  std::size_t size() const { return head.size() + tail.size(); }
+  const NeighbourView& operator[](std::size_t k) const { return k < head.size() ? head[k] : tail[k - head.size()]; }
 };
 
 enum class PositionStatus { ok, neighbour_invalid, reference_coincident, neighbour_coincident };
@@ -49,7 +63,7 @@ inline constexpr double kCoincidentDistance = 1e-6;  // [m]
 // contact_m = 2 r > 0: personal space (§5.2), the repulsion on s_ij = d_ij - 2 r instead of d_ij,
 // (s_ijr - s_ij)/(s_ijr s_ij^3 d_ij) p_ij, the gradient of (3.134)'s (1/s_ij - 1/s_ijr)^2 / 2; singular
 // at contact (s_ij = 0: that term left out, neighbour_coincident). contact_m = 0 is (3.132) exactly.
-PositionLawResult position_law(const OwnErrors& own, std::span<const NeighbourView> neighbours,
+PositionLawResult position_law(const OwnErrors& own, const Neighbours& neighbours,
                                const PositionGains& gains, const Vec3& omega_f_F, double contact_m = 0.0);
 
 // The personal-space weight w(d) = (s_r - s)/(s_r s^3 d) with s = d - contact, s_r = d_r - contact,
