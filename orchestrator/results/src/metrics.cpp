@@ -18,16 +18,32 @@ MetricsAccumulator::MetricsAccumulator(const Scenario& s)
   pair_min_.resize(n * (n - (n > 0)) / 2);
   open_collision_.assign(pair_min_.size(), -1);
   per_drone_.resize(n);
+  x_.resize(n), y_.resize(n), z_.resize(n), d_.resize(n);
 }
+
+namespace {
+// d_ij = |rho_i - rho_j| for the m drones after i, as Eigen's norm of a Vec3 difference computes it
+// ((dx dx + dy dy) + dz dz, then the square root): the same bits, in a loop the compiler vectorizes.
+__attribute__((target_clones("avx2", "default"))) void row_distances(const double* x, const double* y, const double* z,
+                                                                       double xi, double yi, double zi, double* d,
+                                                                       std::size_t m) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const double dx = xi - x[k], dy = yi - y[k], dz = zi - z[k];
+    d[k] = std::sqrt((dx * dx + dy * dy) + dz * dz);
+  }
+}
+}  // namespace
 
 void MetricsAccumulator::add(const TickFrame& f) {
   const std::size_t n = f.drones.size();
+  for (std::size_t i = 0; i < n; ++i) x_[i] = f.drones[i].x.rho_W.x(), y_[i] = f.drones[i].x.rho_W.y(), z_[i] = f.drones[i].x.rho_W.z();
   std::size_t pair = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const DroneTick& a = f.drones[i];
+    row_distances(x_.data() + i + 1, y_.data() + i + 1, z_.data() + i + 1, x_[i], y_[i], z_[i], d_.data(), n - i - 1);
     for (std::size_t j = i + 1; j < n; ++j, ++pair) {
       const DroneTick& b = f.drones[j];
-      const double d = (a.x.rho_W - b.x.rho_W).norm();
+      const double d = d_[j - i - 1];
       PairMin& pm = pair_min_[pair];
       if (d < pm.d) pm = {d, f.t};
       if (d < overall_.d) {

@@ -45,6 +45,7 @@ class MetricsAccumulator {
   std::vector<Collision> collisions_;
   std::vector<int> open_collision_;  // per pair, like pair_min_: index into collisions_ or -1
   std::vector<PerDrone> per_drone_;
+  std::vector<double> x_, y_, z_, d_;  // this tick's positions rho_W by column [m], and a row of d_ij [m]
   SanityMonitor sanity_;
   std::int64_t ticks_ = 0;
 };
