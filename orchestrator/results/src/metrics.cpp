@@ -36,7 +36,10 @@ __attribute__((target_clones("avx2", "default"))) void row_distances(const doubl
 
 void MetricsAccumulator::add(const TickFrame& f) {
   const std::size_t n = f.drones.size();
-  for (std::size_t i = 0; i < n; ++i) x_[i] = f.drones[i].x.rho_W.x(), y_[i] = f.drones[i].x.rho_W.y(), z_[i] = f.drones[i].x.rho_W.z();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& rho = f.drones[i].x.rho_W;
+    x_[i] = rho.x(), y_[i] = rho.y(), z_[i] = rho.z();
+  }
   std::size_t pair = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const DroneTick& a = f.drones[i];
