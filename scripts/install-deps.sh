@@ -3,7 +3,7 @@
 # With --tests, also what only the tests use (headless Chromium and its driver for the viewer's test).
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ninja-build ccache libfmt-dev
   libeigen3-dev libspdlog-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools libhdf5-dev
   python3 python3-matplotlib python3-h5py python3-numpy python3-junitparser
