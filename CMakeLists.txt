@@ -17,6 +17,7 @@ option(SWARMSIM_BUILD_BENCH "Build the benchmarks" ON)
 # Every dependency comes from Debian 12 (scripts/install-deps.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -13,12 +13,13 @@ add_library(swarmsim_results
   results/src/link_record.cpp
   results/src/links_json.cpp
   results/src/expect_check.cpp
+  results/src/verdict.cpp
 )
 target_include_directories(swarmsim_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/results/include)
 # The pair distances in a loop the compiler vectorizes (metrics.cpp row_distances; errno-free sqrt, same bits).
 set_source_files_properties(results/src/metrics.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ftree-loop-vectorize")
 target_link_libraries(swarmsim_results PUBLIC swarmsim_agent swarmsim_scenario nlohmann_json::nlohmann_json
-                                        PRIVATE HDF5::HDF5 swarmsim_agent_step)  # link_record.cpp reads an Inbox
+                                        PRIVATE HDF5::HDF5 fmt::fmt swarmsim_agent_step)  # link_record.cpp reads an Inbox
 
 # The inproc backend: the agent and plant steps composed in one process. No DDS.
 add_library(swarmsim_inproc inproc/src/inproc.cpp)

@@ -9,8 +9,10 @@ Writes one PNG (default RESULTS_DIR/plots/run.png) with
   |p_e|(t) of every flying drone;
   the link timeline: what each receiver read of each link at every tick (link_record.csv, written
   by `swarm run --link-record`; without it the panel says so);
-collisions (red) and sanity events (orange) marked on every view, outages (stretches of stale or
-no reads) on the timeline. Frames: W is NED (x north, y east, z down) [m]; altitude h = -z.
+collisions (red), episodes of states that left physics (orange) and of thrust beyond actuator limits
+(purple) marked on every view, processes the run lost (black, dashed) and the span not recorded (grey)
+on the time axes, outages (stretches of stale or no reads) on the timeline; the title is the run's
+verdict (metrics.json "verdict": its status and what is not ok). Frames: W is NED (x north, y east, z down) [m]; altitude h = -z.
 Reads the directory with scripts/swarmsim_results.py. Needs Debian's python3-matplotlib and
 python3-numpy. Exit codes: 0 done, 2 bad input (names the file), 3 matplotlib or numpy missing.
 """
@@ -40,6 +42,16 @@ def import_modules():
     return plt, swarmsim_results
 
 
+LEFT_PHYSICS = ("flip", "non_finite_state", "ground_strike", "left_arena")  # the verdict's left_physics kinds
+MARK_COLOURS = {"collision": "red", "left_physics": "orange", "actuator": "purple", "other": "goldenrod"}
+
+
+def sanity_kind(event):
+    """The mark of a sanity episode: left_physics, actuator (beyond actuator limits) or other."""
+    kind = event.get("event")
+    return "left_physics" if kind in LEFT_PHYSICS else "actuator" if kind == "beyond_actuator_limits" else "other"
+
+
 def space_marks(run):
     """[(drone index, tick row, kind)] of every collision (both drones, at its closest) and sanity event."""
     index = {d: j for j, d in enumerate(run.ids)}
@@ -49,7 +61,7 @@ def space_marks(run):
         marks += [(index[i], row(c["t_min"]), "collision") for i in c["pair"] if i in index]
     for e in run.metrics.get("sanity", {}).get("events", []):
         if e.get("id") in index:
-            marks.append((index[e["id"]], row(e["t"]), "sanity"))
+            marks.append((index[e["id"]], row(e["t"]), sanity_kind(e)))
     return marks
 
 
@@ -57,7 +69,21 @@ def time_marks(ax, run):
     for c in run.metrics.get("collisions", []):
         ax.axvspan(c["t"], max(c["t_min"], c["t"] + run.tick_s), color="red", alpha=0.25, lw=0)
     for e in run.metrics.get("sanity", {}).get("events", []):
-        ax.axvspan(e["t"], e["t"] + e.get("ticks", 1) * run.tick_s, color="orange", alpha=0.25, lw=0)
+        ax.axvspan(e["t"], e["t"] + e.get("ticks", 1) * run.tick_s, color=MARK_COLOURS[sanity_kind(e)], alpha=0.25, lw=0)
+    v = run.verdict
+    for p in v["lost"]:
+        if p.get("t") is not None:
+            ax.axvline(p["t"], color="black", ls="--", lw=1)
+    if v["ticks_recorded"] < v["ticks_planned"] and len(run.t):  # what was never recorded
+        ax.axvspan(run.t[-1] + run.tick_s, v["ticks_planned"] * run.tick_s, color="grey", alpha=0.2, lw=0)
+
+
+def title(sr, run):
+    """The figure's title: the run, its backend and its verdict, then what is not ok (at most 3 lines)."""
+    v = run.verdict
+    head = f"{run.name} ({run.metrics.get('backend', '')}): {v['status']}" + ("" if sr.is_safe(v) else ", NOT safe")
+    reasons = v["reasons"][:3] + ([f"... {len(v['reasons']) - 3} more (metrics.json verdict)"] if len(v["reasons"]) > 3 else [])
+    return "\n".join([head] + reasons)
 
 
 def plot_run(plt, sr, run, out):
@@ -87,7 +113,7 @@ def plot_run(plt, sr, run, out):
         top.plot(pos[-1, j, 1], pos[-1, j, 0], "s", color=c, ms=6)
         side.plot(pos[-1, j, 0], alt[-1, j], "s", color=c, ms=6)
     for j, k, kind in marks:
-        style = dict(color="red", marker="x", s=90) if kind == "collision" else dict(color="orange", marker="^", s=60)
+        style = dict(color="red", marker="x", s=90) if kind == "collision" else dict(color=MARK_COLOURS[kind], marker="^", s=60)
         ax3.scatter([pos[k, j, 1]], [pos[k, j, 0]], [alt[k, j]], zorder=5, **style)
         top.scatter([pos[k, j, 1]], [pos[k, j, 0]], zorder=5, **style)
         side.scatter([pos[k, j, 0]], [alt[k, j]], zorder=5, **style)
@@ -107,7 +133,8 @@ def plot_run(plt, sr, run, out):
     for ax in (top, side):
         ax.grid(True, alpha=0.3)
     top.scatter([], [], color="red", marker="x", label="collision (closest)")
-    top.scatter([], [], color="orange", marker="^", label="sanity event")
+    top.scatter([], [], color="orange", marker="^", label="left physics")
+    top.scatter([], [], color="purple", marker="^", label="beyond actuator limits")
     top.legend(loc="best", fontsize="x-small")
 
     dist = fig.add_subplot(gs[1, 0:2])
@@ -133,7 +160,7 @@ def plot_run(plt, sr, run, out):
     dist.set_xlabel("t [s]")
     dist.grid(True, alpha=0.3)
     dist.legend(loc="best", fontsize="x-small")
-    dist.set_title("inter-agent distances (red: collisions, orange: sanity events)")
+    dist.set_title("inter-agent distances (red: collisions, orange: left physics, purple: beyond actuator limits)")
 
     pe = fig.add_subplot(gs[1, 2])
     if run.has("p_e_x"):
@@ -173,7 +200,7 @@ def plot_run(plt, sr, run, out):
     tl.set_xlim(run.t[0], run.t[-1] + run.tick_s)
     tl.set_xlabel("t [s]")
     tl.set_title("links: what each receiver read (outages of 50 ms or more labelled with their length)")
-    fig.suptitle(f"{run.name} ({run.metrics.get('backend', '')}, {run.metrics.get('run_status', '')})")
+    fig.suptitle(title(sr, run))
     fig.tight_layout()
     fig.savefig(out, dpi=100)
     plt.close(fig)

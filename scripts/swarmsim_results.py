@@ -11,6 +11,9 @@
     run.distances()        # (pairs [(i, j)], (T, P) d_ij [m])
     run.link_record        # None, or the rows of link_record.csv (LinkRecord) with per_tick()
     run.frame()            # pandas: one row per drone per tick (needs pandas)
+    run.verdict            # metrics.json "verdict": what the run recorded, lost and shows
+    sr.verdict(path)       # the verdict of a results directory or metrics.json path (or a metrics dict)
+    sr.is_safe(v)          # whole, no collision, nothing that left physics
 
 trajectories.csv, or trajectories.h5 (`--trajectories-format hdf5`, read with h5py) when there is no
 CSV; rows may be every K-th tick (`--trajectories-every K`): run.t says which. Only the columns a
@@ -101,6 +104,41 @@ def _read_h5(path):
     return header, numeric, text
 
 
+VERDICT_KEYS = ("status", "whole", "ticks_planned", "ticks_recorded", "recorded_s", "lost", "collisions",
+                "left_physics", "beyond_actuator_limits", "controller_degraded", "under_resolved", "realtime",
+                "reasons")
+STATUSES = ("ok", "collided", "unphysical", "incomplete", "failed")
+
+
+def verdict(run_dir_or_metrics):
+    """The run's verdict (docs/RESULTS.md, "The verdict") from a results directory, a metrics.json path or
+    a metrics dict; raises InputError naming the file and the missing key."""
+    where = "metrics"
+    m = run_dir_or_metrics
+    if isinstance(m, (str, os.PathLike)):
+        where = os.path.join(m, "metrics.json") if os.path.isdir(m) else str(m)
+        m = _read_json(where)
+    return _verdict_of(m, where)
+
+
+def _verdict_of(m, where):
+    if not isinstance(m, dict) or not isinstance(m.get("verdict"), dict):
+        raise InputError(f"{where}: no \"verdict\" object (results of an older swarm, or not a metrics.json)")
+    v = m["verdict"]
+    for key in VERDICT_KEYS:
+        if key not in v:
+            raise InputError(f"{where}: verdict.{key} missing")
+    if v["status"] not in STATUSES:
+        raise InputError(f"{where}: verdict.status {v['status']!r} is not one of {', '.join(STATUSES)}")
+    return v
+
+
+def is_safe(v):
+    """whole, no collision episode and no episode of a state that left physics (beyond_actuator_limits and
+    under_resolved are reported, not unsafe)."""
+    return bool(v["whole"]) and v["collisions"] == 0 and v["left_physics"] == 0
+
+
 class LinkRecord:
     """link_record.csv: run-length coded rows per directed link (docs/RESULTS.md)."""
 
@@ -178,6 +216,7 @@ class Run:
             if key not in self.metrics:
                 raise InputError(f"{os.path.join(results_dir, 'metrics.json')}: key '{key}' missing")
         self.name = self.metrics["scenario"]
+        self.verdict = _verdict_of(self.metrics, os.path.join(results_dir, "metrics.json"))
         self.collision_distance = float(self.metrics["collision_distance_m"])
         links_path = os.path.join(results_dir, "links.json")
         self.links = _read_json(links_path) if os.path.isfile(links_path) else []

@@ -10,7 +10,6 @@
 #include "commands.hpp"
 #include "fits.hpp"
 #include "out_dir.hpp"
-#include "run_status.hpp"
 #include "scenario_arg.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/collector.hpp"
@@ -22,6 +21,7 @@
 #include "swarmsim/sim/inproc.hpp"
 #include "swarmsim/sim/results.hpp"
 #include "swarmsim/sim/results_dir.hpp"
+#include "swarmsim/sim/verdict.hpp"
 
 namespace swarmsim::cli {
 
@@ -152,21 +152,18 @@ int run(const RunArgs& a) {
       opt.threads = a.threads;
       out = sim::run_inproc(s, opt);
     }
-    set_run_status(out.metrics, dir.string());
+    out.metrics["results_dir"] = dir.string();
     if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s.expect, out.metrics, out.links));
     sim::write_results(*rd, s, out, sink);
   } catch (const sim::Interrupted&) {
     std::cerr << "swarm run: interrupted; no results written\n";
     return kExitInterrupted;
   } catch (sim::RunFailed& e) {  // keep what was measured, whole, and say it failed
-    e.partial.metrics["run_status"] = "failed";
-    e.partial.metrics["sane"] = e.partial.metrics["sanity"]["events"].empty();
-    e.partial.metrics["failure"] = e.what();
-    e.partial.metrics["results_dir"] = dir.string();
+    e.partial.metrics["results_dir"] = dir.string();  // its verdict (failed) is the backend's
     try {
       sim::write_results(*rd, s, e.partial, traj ? &*traj : nullptr);
-      std::cerr << "swarm run: " << e.what() << "; the " << e.partial.metrics.value("ticks_recorded", 0)
-                << " ticks recorded are in " << dir.string() << " (run_status: failed)\n";
+      std::cerr << "swarm run: " << e.what() << "; the " << e.partial.metrics.value("ticks", 0)
+                << " ticks recorded are in " << dir.string() << " (verdict: failed)\n";
     } catch (const std::exception& w) {
       std::cerr << "swarm run: " << e.what() << "; and writing what was recorded failed: " << w.what() << "\n";
     }
@@ -183,7 +180,7 @@ int run(const RunArgs& a) {
     return kExitFailed;
   }
   if (!a.quiet) {
-    std::cout << sim::format_summary(out.metrics) << sim::links_summary(s);
+    std::cout << sim::format_summary(out.metrics, s) << sim::links_summary(s);
     if (out.metrics.contains("expect")) {
       const auto& e = out.metrics["expect"];
       std::size_t ok = 0;
@@ -196,13 +193,11 @@ int run(const RunArgs& a) {
     }
     std::cout << "results: " << dir.string() << "\n";
   }
-  if (a.fail_on_collision && !out.metrics["collisions"].empty()) return kExitCollision;
-  if (a.fail_on_unphysical && !out.metrics["sane"].get<bool>()) return kExitUnphysical;
-  if (out.metrics["run_status"] == "agent_lost") {
-    for (const auto& ev : out.metrics["events"])
-      if (lost_event(ev))
-        std::cerr << "swarm run: " << (ev.value("event", "") == "neighbour_lost" ? ev.value("process", "") + ": " : "")
-                  << ev.value("message", "") << "\n";
+  const sim::RunVerdict v = sim::verdict_from_json(out.metrics);
+  if (a.fail_on_collision && v.collisions > 0) return kExitCollision;
+  if (a.fail_on_unphysical && v.left_physics > 0) return kExitUnphysical;
+  if (!v.lost.empty()) {  // the others flew on: the run is not the one inproc computes
+    for (const auto& r : v.reasons) std::cerr << "swarm run: " << r << "\n";
     return kExitPeerLost;
   }
   return 0;
@@ -261,7 +256,7 @@ void add_run_command(CLI::App& app) {
                 "(inproc and dds lockstep)");
   cmd->add_flag("--fail-on-collision", a->fail_on_collision, "Exit 4 if any pair came closer than 2 r");
   cmd->add_flag("--fail-on-unphysical", a->fail_on_unphysical,
-                "Exit 7 if the sanity monitor flagged the run (flip, thrust beyond the body, ground strike, ...)");
+                "Exit 7 if the run left physics (flip, non-finite state, ground strike, arena exit; docs/RESULTS.md)");
   cmd->add_flag("--quiet", a->quiet, "No summary on stdout");
   cmd->add_option("--threads", a->threads,
                   "inproc: threads over the drones within a tick (default 1; the results are the same for any count)")

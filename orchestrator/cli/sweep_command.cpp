@@ -19,7 +19,6 @@
 #include "commands.hpp"
 #include "fits.hpp"
 #include "out_dir.hpp"
-#include "run_status.hpp"
 #include "scenario_arg.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/launcher.hpp"
@@ -161,7 +160,7 @@ sweep::RunResult keep_run(const Scenario& s, const std::filesystem::path& runs_d
   sim::InprocOptions opt;
   opt.trajectories = &traj;
   sim::RunOutput out = sim::run_inproc(s, opt);
-  set_run_status(out.metrics, dir.string());
+  out.metrics["results_dir"] = dir.string();
   sim::write_results(rd, s, out, &traj);
   sweep::RunResult r = sweep::result_from_metrics(out.metrics);
   r.ok = true;
@@ -182,7 +181,7 @@ std::size_t keep_runs(const sweep::SweepPlan& plan, const sweep::Results& result
                       const sweep::PoolOptions& pool) {
   std::vector<std::size_t> which;
   for (std::size_t i = 0; i < results.size(); ++i)
-    if (results[i] && results[i]->ok && (results[i]->collided() || !results[i]->sane())) which.push_back(i);
+    if (results[i] && results[i]->ok && !results[i]->safe()) which.push_back(i);
   if (which.empty()) return 0;
   const std::filesystem::path runs_dir = dir / "runs";
   std::filesystem::create_directories(runs_dir);
@@ -198,7 +197,7 @@ std::size_t keep_runs(const sweep::SweepPlan& plan, const sweep::Results& result
     }
     std::filesystem::rename(r.kept_dir, runs_dir / kept_name(plan, i));
     const sweep::RunResult& first = *results[i];
-    if (!(r.collisions == first.collisions && r.unphysical == first.unphysical &&
+    if (!(r.verdict.collisions == first.verdict.collisions && r.verdict.left_physics == first.verdict.left_physics &&
           (r.min_distance == first.min_distance || (std::isnan(r.min_distance) && std::isnan(first.min_distance)))))
       std::cerr << "swarm sweep: --keep: warning: run " << kept_name(plan, i)
                 << " gave other figures when run again inproc than in the sweep\n";
@@ -289,7 +288,7 @@ int sweep_command(const SweepArgs& a) {
       ++done;
       if (!r.ok) ++failed;
       if (r.ok && r.collided()) ++collided;
-      if (r.ok && !r.sane()) ++unphysical;
+      if (r.ok && r.verdict.left_physics > 0) ++unphysical;
       progress.update(done, failed);
     });
     write_file(dir / "summary.csv", sweep::summary_csv(plan, results));

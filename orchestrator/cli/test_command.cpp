@@ -16,7 +16,6 @@
 
 #include "commands.hpp"
 #include "out_dir.hpp"
-#include "run_status.hpp"
 #include "scenario_arg.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/launcher.hpp"
@@ -157,7 +156,7 @@ Case run_case(const TestArgs& a, const std::string& file, const std::filesystem:
       o.stop = &stop;
       out = sim::run_inproc(s, o);
     }
-    set_run_status(out.metrics, dir.string());
+    out.metrics["results_dir"] = dir.string();
     c.checks = sim::check_expectations(s.expect, out.metrics, out.links);
     out.metrics["expect"] = sim::expect_json(c.checks);
     if (rd) sim::write_results(*rd, s, out, traj ? &*traj : nullptr);

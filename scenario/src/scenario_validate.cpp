@@ -187,7 +187,7 @@ void check_drone(const Scenario& s, std::size_t i, const Checker& c) {
                                          format_number(s.saturation.f_max_N) + "] N must contain the hover thrust m g = " +
                                          format_number(w) + " N of drones[" + std::to_string(i) + "]");
   }
-  c.positive(k + ".body.max_thrust_to_weight", d.body.max_thrust_to_weight, "");
+  c.positive(k + ".body.max_thrust", d.body.max_thrust_N, "N");
   c.finite(k + ".body.inertia", d.body.inertia_diag_kgm2);
   if (!(d.body.inertia_diag_kgm2.minCoeff() > 0.0))
     c.fail(k + ".body.inertia", "components must be > 0 kg m^2, got " + vec_text(d.body.inertia_diag_kgm2));

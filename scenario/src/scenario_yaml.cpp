@@ -336,7 +336,7 @@ class Parser {
   BodyParams read_body(YamlMap m, BodyParams b) {
     b.mass_kg = number(m, "mass", b.mass_kg);
     b.inertia_diag_kgm2 = vec3(m, "inertia", b.inertia_diag_kgm2);
-    b.max_thrust_to_weight = number(m, "max_thrust_to_weight", b.max_thrust_to_weight);
+    b.max_thrust_N = number(m, "max_thrust", b.max_thrust_N);
     m.finish();
     return b;
   }
@@ -649,7 +649,7 @@ std::string scenario_to_yaml(const Scenario& s) {
     os << "    attitude: {k_w: " << format_number(d.attitude.k_w) << ", k_R: " << format_number(d.attitude.k_R)
        << ", k_att: " << vec(d.attitude.k_att) << "}\n";
     os << "    body: {mass: " << format_number(d.body.mass_kg) << ", inertia: " << vec(d.body.inertia_diag_kgm2)
-       << ", max_thrust_to_weight: " << format_number(d.body.max_thrust_to_weight) << "}  # [kg], [kg m^2], [1]\n";
+       << ", max_thrust: " << format_number(d.body.max_thrust_N) << "}  # [kg], [kg m^2], [N]\n";
     if (is_point_mass(s.model.plant) && s.model.law == PointLaw::apf)
       os << "    reference_wave: {amplitude: " << vec(d.wave.amplitude_F) << ", phase: " << format_number(d.wave.phase_rad)
          << "}  # [m] F, [rad]\n";

@@ -7,7 +7,7 @@
 // Known to fail in about 1 run of 4 here: the real-time plant (plant/src/plant_realtime.cpp) declares an
 // agent lost only on the DDS deadline (take_silenced), with no backstop on its own clock (FAULTS.md: "Each
 // wait also has a backstop"); when the deadline does not fire (FAULTS.md, Limitations) a stopped agent is
-// never reported: no agent_lost, no agent_back, run_status unphysical, exit 0.
+// never reported: no agent_lost, no agent_back, verdict unphysical, exit 0.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -114,6 +114,6 @@ TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, th
   // at the start; given 4 s after its return).
   if (d2.back().t - t_back > 4.0) CHECK(d2.back().z < -1.0);
   WARN("agent 2: lost at t = " << t_lost << " s (" << lost[0].at("detected_by") << "), back at t = " << t_back
-                               << " s; exit " << rc << ", run_status " << m.at("run_status")
+                               << " s; exit " << rc << ", verdict " << m.at("verdict").at("status")
                                << "; final altitude " << -d2.back().z << " m");
 }

@@ -92,5 +92,5 @@ TEST_CASE("--attach with two agents claiming one drone id: the run is refused, n
   // Found before t = 0: nothing written. Found just after (the second claim can arrive at any time): the
   // run stops, and what it recorded is written marked failed.
   if (fs::exists(run.out_dir))
-    CHECK(nlohmann::json::parse(read_file(run.out_dir / "metrics.json")).at("run_status") == "failed");
+    CHECK(nlohmann::json::parse(read_file(run.out_dir / "metrics.json")).at("verdict").at("status") == "failed");
 }

@@ -56,5 +56,5 @@ TEST_CASE("a second swarm-plant in the same run is refused, naming both pids", "
   CHECK(n == 2);
   // Before t = 0 nothing is written; after, what was recorded, marked failed.
   if (fs::exists(run.out_dir))
-    CHECK(nlohmann::json::parse(read_file(run.out_dir / "metrics.json")).at("run_status") == "failed");
+    CHECK(nlohmann::json::parse(read_file(run.out_dir / "metrics.json")).at("verdict").at("status") == "failed");
 }

@@ -84,7 +84,7 @@ TEST_CASE("dds lockstep over Fast DDS udp-shm uses shared memory and equals udp 
   CHECK(m_shm["vendor"] == "fast");
   CHECK(m_shm["fast_transport"] == "udp-shm");
   CHECK(m_udp["fast_transport"] == "udp");
-  CHECK(m_shm["run_status"] == m_udp["run_status"]);
+  CHECK(m_shm["verdict"] == m_udp["verdict"]);
   CHECK(m_shm["ticks"] == 1600);
   for (const auto& p : m_shm["processes"]) CHECK(p["ok"] == true);
   CHECK(read_file(shm.stdout_file).empty());  // --quiet

@@ -80,7 +80,11 @@ void agent_lost(int sig, int domain) {
   INFO(err);
   REQUIRE(rc == kAgentLost);
   const nlohmann::json m = nlohmann::json::parse(read_file(s.run.out_dir / "metrics.json"));
-  CHECK(m.at("run_status") == "agent_lost");
+  CHECK(m.at("verdict").at("status") == "incomplete");
+  CHECK(m.at("verdict").at("whole") == false);
+  REQUIRE(m.at("verdict").at("lost").size() == 1);  // one agent, however many noticed it
+  CHECK(m.at("verdict").at("lost")[0].at("who") == "agent");
+  CHECK(m.at("verdict").at("lost")[0].at("id") == 2);
 
   // The plant found it by the Command deadline, a lease after its last command, and says its policy.
   const auto lost = events_named(m, "agent_lost");
@@ -150,7 +154,7 @@ TEST_CASE("kill -9 of the plant mid-run: agents notice by liveliness, what was r
   REQUIRE(fs::exists(s.run.out_dir / "metrics.json"));
   REQUIRE(fs::exists(s.run.out_dir / "trajectories.csv"));
   const nlohmann::json m = nlohmann::json::parse(read_file(s.run.out_dir / "metrics.json"));
-  CHECK(m.at("run_status") == "failed");
+  CHECK(m.at("verdict").at("status") == "failed");
   const auto ticks = m.at("ticks_recorded").get<long long>();
   CHECK(ticks > 0);
   CHECK(ticks < 6000);
@@ -245,13 +249,14 @@ TEST_CASE("overload: real time beyond this machine's capacity is reported consis
   const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
   const auto& rt = m.at("realtime");
   // The verdict must agree with itself wherever it is said (a faster host may hold N = 24: not asserted):
-  // misses >= 1 % <=> holds_rate false <=> the summary says NOT held.
+  // misses >= 1 % <=> holds_rate false <=> the verdict says not_held <=> the summary says NOT held.
   const double miss = rt.at("command_deadline_miss_fraction").get<double>();
   const bool held = rt.at("holds_rate").get<bool>();
   CHECK(held == (miss < 0.01));
-  CHECK((out.find("the rate was NOT held") != std::string::npos) == !held);
+  CHECK(m.at("verdict").at("realtime") == (held ? "held" : "not_held"));
+  CHECK((out.find("real time: NOT held") != std::string::npos) == !held);
   char figure[64];
-  std::snprintf(figure, sizeof figure, "real time: %.2f %% command deadline misses", 100.0 * miss);
+  std::snprintf(figure, sizeof figure, "%.2f %% command deadline misses", 100.0 * miss);
   CHECK(out.find(figure) != std::string::npos);
   double agent_cpu = 0;
   int agents = 0;
@@ -324,7 +329,7 @@ TEST_CASE("kill -9 of one agent in real time: named lost within two leases, the 
   INFO(read_file(run.stderr_file));
   CHECK(rc == kAgentLost);
   const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
-  CHECK(m.at("run_status") == "agent_lost");
+  CHECK(m.at("verdict").at("status") == "incomplete");
   const auto lost = events_named(m, "agent_lost");
   REQUIRE(lost.size() == 1);
   CHECK(lost[0].at("id") == 2);

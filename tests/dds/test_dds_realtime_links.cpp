@@ -72,7 +72,7 @@ TEST_CASE("a small real-time dds run holds its rate and applies its links in wal
     WARN("attempt " << attempt << ": " << 100 * miss << " % command deadline misses; load average "
                     << read_file("/proc/loadavg"));
   }
-  CHECK(m["run_status"] == "complete");
+  CHECK(m["verdict"]["status"] == "ok");
   CHECK(m["ticks"] == kTicks);
   CHECK(m["duration_s"] == kDuration);
 

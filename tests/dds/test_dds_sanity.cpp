@@ -21,8 +21,8 @@ TEST_CASE("the hexagon with stale zero is flagged in inproc and in dds, alike", 
   REQUIRE(run_swarm(dir, "dds", file, args, &dds) == 7);
   const auto a = nlohmann::json::parse(read_file(in.out_dir / "metrics.json"));
   const auto b = nlohmann::json::parse(read_file(dds.out_dir / "metrics.json"));
-  CHECK(a["run_status"] == "unphysical");
-  CHECK(b["run_status"] == "unphysical");
+  CHECK(a["verdict"]["status"] == "unphysical");
+  CHECK(b["verdict"] == a["verdict"]);
   CHECK(a["sanity"] == b["sanity"]);
   CHECK(a["sanity"]["counts"]["flip"].get<int>() > 0);
   CHECK(read_file(dds.out_dir / "trajectories.csv") == read_file(in.out_dir / "trajectories.csv"));

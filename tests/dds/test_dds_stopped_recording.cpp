@@ -4,7 +4,7 @@
 // a lockstep run: no Clock comes, the plant ends after tick-timeout (10 s: the collector's 2 x tick-timeout
 // is 20 s, docs/DDS.md) with exit 5. After SIGCONT the orchestrator finds its plant dead; docs/FAULTS.md
 // (lost plant) and docs/RESULTS.md ("a dds run whose plant died ... every tick recorded until then is
-// written whole, with run_status: failed", exit 1) say what it must do then. Domains 215..216.
+// written whole, with verdict status failed", exit 1) say what it must do then. Domains 215..216.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -85,7 +85,7 @@ TEST_CASE("lockstep: after the plant stopped for want of Clock, the orchestrator
   REQUIRE(fs::exists(o.out_dir / "metrics.json"));
   REQUIRE(fs::exists(o.out_dir / "trajectories.csv"));
   const auto m = nlohmann::json::parse(read_file(o.out_dir / "metrics.json"));
-  CHECK(m.at("run_status") == "failed");
+  CHECK(m.at("verdict").at("status") == "failed");
   CHECK(m.at("failure").get<std::string>().find("no progress at tick") != std::string::npos);
   const long recorded = m.at("ticks_recorded").get<long>();
   CHECK(recorded > 0);

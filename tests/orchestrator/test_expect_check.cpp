@@ -22,7 +22,7 @@ json metrics(double min_d, int collisions) {
   for (int i = 0; i < collisions; ++i) m["collisions"].push_back({{"pair", {1, 2}}, {"t", 0.4}});
   m["drones"] = json::array({{{"id", 1}, {"final_position_error", 0.002}}, {{"id", 2}, {"final_position_error", 0.02}}});
   m["sanity"] = {{"events", json::array()}, {"counts", json::object()}};
-  m["run_status"] = "complete";
+  m["verdict"] = {{"status", "ok"}};
   return m;
 }
 json links() {
@@ -62,11 +62,11 @@ TEST_CASE("each expectation passes exactly when its figure is within its bound",
 
   e = {};
   e.sane = true;
-  e.run_status = "complete";
+  e.run_status = "ok";
   json flagged = metrics(1, 0);
   flagged["sanity"]["events"].push_back({{"kind", "flip"}});
   flagged["sanity"]["counts"]["flip"] = 1;
-  flagged["run_status"] = "unphysical";
+  flagged["verdict"]["status"] = "unphysical";
   CHECK(oks(e, metrics(1, 0)) == std::vector<bool>{true, true});
   const auto c = sim::check_expectations(e, flagged, sim::LinksJson(links()));
   CHECK((!c[0].ok && !c[1].ok));

@@ -67,9 +67,10 @@ TEST_CASE("sanity: a flip is a tilt beyond 90 deg, reported with its largest til
   CHECK(e[0]["max_tilt_deg"].get<double>() == Approx(135.0).epsilon(1e-9));
 }
 
-TEST_CASE("sanity: thrust beyond max_thrust_to_weight m g, per episode", "[sanity]") {
+TEST_CASE("sanity: thrust beyond the actuator limit, per episode", "[sanity]") {
   const Scenario s = one_drone();
-  const double f_max = s.drones[0].body.max_thrust_to_weight * 0.068 * 9.81;  // the Mambo's mass (thesis 4.1)
+  const double f_max = s.drones[0].body.max_thrust_N;
+  CHECK(f_max == Approx(4 * 500 / 1530.73).epsilon(1e-4));  // the Mambo's: 4 motors x command limit / gain (MODELS.md)
   SanityMonitor m(s);
   m.add(frame(0, at(-1.0), f_max));         // at the limit: fine
   m.add(frame(1, at(-1.0), f_max * 1.01));  // episode 1

@@ -39,7 +39,7 @@ TEST_CASE("expect: every key reads, writes back and loads back equal", "[scenari
   pairs: [{pair: [2, 1], min_distance_at_least: 0.5}]
   final_position_error_below: 0.01
   sane: true
-  run_status: complete
+  run_status: ok
   links:
     - {from: 1, to: 2, stat: longest_outage_s, at_most: 2}
     - {stat: delivered_fraction, at_least: 0.9, at_most: 1}
@@ -51,7 +51,7 @@ TEST_CASE("expect: every key reads, writes back and loads back equal", "[scenari
   CHECK((e.pairs[0].a == 2 && e.pairs[0].b == 1 && e.pairs[0].min_distance_at_least_m == 0.5));
   CHECK(e.final_position_error_below_m == 0.01);
   CHECK(e.sane == true);
-  CHECK(e.run_status == std::string("complete"));
+  CHECK(e.run_status == std::string("ok"));
   REQUIRE(e.links.size() == 2);
   CHECK((!e.links[0].every && e.links[0].from == 1 && e.links[0].to == 2 && e.links[0].at_most == 2.0 && !e.links[0].at_least));
   CHECK((e.links[1].every && e.links[1].stat == "delivered_fraction" && e.links[1].at_least == 0.9));

@@ -14,6 +14,13 @@ add_test(NAME scripts_plot
                  --swarm $<TARGET_FILE:swarm> --scripts ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(scripts_plot PROPERTIES LABELS scripts SKIP_RETURN_CODE 77)
 
+# The verdict's Python consumers (swarmsim_results.verdict(), is_safe(), plot.py's title) on the three
+# broken runs of checks.py: non-finite, flipped, agent lost.
+add_test(NAME scripts_verdict
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_verdict.py
+                 --swarm $<TARGET_FILE:swarm> --scripts ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(scripts_verdict PROPERTIES LABELS scripts SKIP_RETURN_CODE 77)
+
 # swarm view: the pages of the crossing, the 8-drone swap, the link outage and a point-mass swap in headless Chromium (Debian's
 # chromium, chromium-driver, python3-selenium); screenshots in the build tree (view-*.png, the artefacts).
 # SKIPPED (77) without them, a failure under CI.

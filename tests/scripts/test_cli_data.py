@@ -121,7 +121,7 @@ def main():
             check(len(collided) == 1 and collided[0]["delay"] == "0.3", f"one collided run, at delay 0.3: {rows}")
             point = {"0": 0, "0.3": 1}
             want = sorted(f"p{point[r['delay']]}-delay={r['delay']}-seed1" for r in rows
-                          if r["collided"] == "1" or int(r["unphysical"]) > 0)  # collided or flagged
+                          if r["safe"] != "1")  # not safe: collided, left physics or not whole
             check(kept == want and "p1-delay=0.3-seed1" in kept, f"kept {kept}, want {want}")
             for r in rows:
                 name = f"p{point[r['delay']]}-delay={r['delay']}-seed1"
@@ -130,8 +130,9 @@ def main():
                 k = os.path.join(sdir, "runs", name)
                 m = metrics(k)
                 check(os.path.getsize(os.path.join(k, "trajectories.csv")) > 0, f"{name} has its trajectories")
-                check(len(m["collisions"]) == int(r["collisions"]) and len(m["sanity"]["events"]) == int(r["unphysical"]),
-                      f"{name}: collisions and sanity events as in its sweep.csv row")
+                check(len(m["collisions"]) == int(r["collisions"]) and m["verdict"]["status"] == r["status"] and
+                      m["verdict"]["left_physics"] == int(r["left_physics"]),
+                      f"{name}: collisions, status and left_physics as in its sweep.csv row")
                 check(float(r["min_distance"]) == m["min_distance"]["value"],
                       f"{name}: min d {m['min_distance']['value']} == sweep row {r['min_distance']}")
 

@@ -205,7 +205,7 @@ json read_run_data(const fs::path& dir, std::int64_t stride, bool for_export) {
   return {{"schema", "swarmsim.view/1"},
           {"name", metrics.value("scenario", s.name)},
           {"backend", metrics.value("backend", "")},
-          {"run_status", metrics.value("run_status", "")},
+          {"run_status", metrics.contains("verdict") ? metrics["verdict"].value("status", "") : ""},
           {"tick_s", tick_s(s)},
           {"stride", stride},
           {"ticks", ticks},

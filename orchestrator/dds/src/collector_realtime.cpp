@@ -40,15 +40,21 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::set<std::int32_t> silent;  // agents the plant has lost: no `done` will come from them
   std::set<std::int32_t> agents_done;
   std::string failure;  // why the run cannot end whole: what was recorded is still written (RunFailed)
+  nlohmann::json reports_missing = nlohmann::json::array();  // processes that sent no end-of-run report
   while (done + silent.size() < expected_done && failure.empty()) {
     check_alive();
     if (stop.load()) throw sim::Interrupted();
     if (bus::wall_clock_ns() > give_up) {
       failure = "real-time run did not finish 10 s after its end: no end-of-run report from";
-      if (plant_report.is_null()) failure += " the plant";
+      if (plant_report.is_null()) {
+        failure += " the plant";
+        reports_missing.push_back("plant");
+      }
       for (const DroneSpec& d : s.drones)
-        if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id))
+        if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id)) {
           failure += " agent " + std::to_string(d.id);
+          reports_missing.push_back("agent " + std::to_string(d.id));
+        }
       break;
     }
     st.clear();
@@ -151,14 +157,20 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   out.metrics["discovery_s"] = in.discovery_s;
   out.metrics["events"] = in.events;
   const node::Percentiles le = node::percentiles(err_latency_us), lc = node::percentiles(cmd_latency_us);
-  const double misses = plant_report.is_object() ? plant_report.value("command_misses", 0.0) : 0.0;  // none: failed
+  // The plant counts the command deadline misses: without its report they are unknown (null), not 0.
   const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));
+  nlohmann::json miss_fraction = nullptr, holds_rate = nullptr;
+  if (plant_report.is_object() && slots > 0) {
+    miss_fraction = plant_report.value("command_misses", 0.0) / slots;
+    holds_rate = miss_fraction.get<double>() < 0.01;
+  }
   out.metrics["realtime"] = {
       {"plant", plant_report},
       {"agents", agents},
       {"frames_missing", frames_missing},
-      {"command_deadline_miss_fraction", slots > 0 ? misses / slots : 0.0},
-      {"holds_rate", slots > 0 && misses / slots < 0.01},
+      {"reports_missing", reports_missing},
+      {"command_deadline_miss_fraction", miss_fraction},
+      {"holds_rate", holds_rate},
       {"one_hop_latency_us",
        {{"error_state", {{"median", le.median}, {"p99", le.p99}, {"max", le.max}}},
         {"command", {{"median", lc.median}, {"p99", lc.p99}, {"max", lc.max}}}}}};

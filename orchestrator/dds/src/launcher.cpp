@@ -24,6 +24,7 @@
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/results_dir.hpp"
+#include "swarmsim/sim/verdict.hpp"
 
 namespace swarmsim::dds {
 
@@ -285,10 +286,10 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   co.peers_alive = [&](bool running) -> std::string {
     for (const Child* c : children.ended(!running)) {
       log(describe(*c));
+      const bool peer_lost = WIFEXITED(c->status) && WEXITSTATUS(c->status) == kExitPeerLost;  // it lost a peer, not itself
       deaths.push_back({{"event", "process_died"}, {"process", c->name}, {"pid", c->pid}, {"message", describe(*c)},
-                        {"t_wall_ns", bus::wall_clock_ns()}});
-      const bool plant_done = WIFEXITED(c->status) && WEXITSTATUS(c->status) == kExitPeerLost;  // whole run, agents lost
-      if ((!running || (c->name == "swarm-plant" && !plant_done)) && death.empty()) death = describe(*c);
+                        {"t_wall_ns", bus::wall_clock_ns()}, {"lost", !peer_lost}});
+      if ((!running || (c->name == "swarm-plant" && !peer_lost)) && death.empty()) death = describe(*c);
     }
     return death;
   };
@@ -311,6 +312,8 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   } catch (sim::RunFailed& e) {
     children.terminate(std::chrono::seconds(3));
     annotate(e.partial);
+    e.partial.metrics["failure"] = e.what();
+    sim::add_verdict(e.partial.metrics, s);
     throw;
   } catch (const std::runtime_error& e) {
     children.terminate(std::chrono::seconds(3));
@@ -322,6 +325,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   if (!children.wait_all(std::chrono::seconds(10))) children.terminate(std::chrono::seconds(3));
   annotate(out);
   if (o.time_mode == bus::TimeMode::realtime) out.links = sim::LinksJson(scratch.merged_links(s));  // lockstep: replayed, identical
+  sim::add_verdict(out.metrics, s);
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/sim/metrics.hpp"
+#include "swarmsim/sim/verdict.hpp"
 #include "thread_team.hpp"
 
 namespace swarmsim::sim {
@@ -160,6 +161,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out.metrics = metrics.finish(wall);
   out.metrics["backend"] = "inproc";
+  add_verdict(out.metrics, s);
   out.links = LinksJson(
       [swarm, flying](const LinksJson::Visit& visit) {
         for (std::size_t i : flying)

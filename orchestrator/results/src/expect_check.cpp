@@ -125,7 +125,7 @@ std::vector<ExpectCheck> check_expectations(const Expectations& e, const json& m
                    std::to_string(n) + " sanity events" + kinds});
   }
   if (e.run_status) {
-    const std::string got = m.value("run_status", std::string("(none)"));
+    const std::string got = m.contains("verdict") ? m["verdict"].value("status", std::string("(none)")) : "(none)";
     out.push_back({"run_status", got == *e.run_status, *e.run_status, got});
   }
   for (std::size_t i = 0; i < e.links.size(); ++i) {

@@ -15,7 +15,7 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 const char* to_string(Sanity k) {
   switch (k) {
     case Sanity::flip: return "flip";
-    case Sanity::thrust_beyond_body: return "thrust_beyond_body";
+    case Sanity::beyond_actuator_limits: return "beyond_actuator_limits";
     case Sanity::ground_strike: return "ground_strike";
     case Sanity::ground_contact: return "ground_contact";
     case Sanity::left_arena: return "left_arena";
@@ -73,9 +73,10 @@ void SanityMonitor::add(const TickFrame& f) {
     const double cos_tilt = x.q_WB.normalized().toRotationMatrix()(2, 2);  // e3 . R e3
     episode(i, Sanity::flip, cos_tilt < std::cos(kFlipTiltDeg / kRadToDeg), f.t,
             std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * kRadToDeg);
-    const double f_max = s_.drones[i].body.max_thrust_to_weight * s_.drones[i].body.mass_kg * kGravity;
-    episode(i, Sanity::thrust_beyond_body, d.u.f_N > f_max, f.t, d.u.f_N);
-    if (const int e = p.open[static_cast<std::size_t>(Sanity::thrust_beyond_body)]; e >= 0)
+    // The demand beyond what the motors give: the actuators' limit, not a state that left physics.
+    const double f_max = s_.drones[i].body.max_thrust_N;
+    episode(i, Sanity::beyond_actuator_limits, d.u.f_N > f_max, f.t, d.u.f_N);
+    if (const int e = p.open[static_cast<std::size_t>(Sanity::beyond_actuator_limits)]; e >= 0)
       events_[static_cast<std::size_t>(e)].limit = f_max;
     // The ground is z = 0 (NED): a drone on it has z >= 0 (the plant puts it at 0 on landing). A point
     // mass has no ground.
@@ -106,7 +107,7 @@ nlohmann::json SanityMonitor::json() const {
     json j = {{"event", to_string(e.kind)}, {"id", e.id}, {"t", e.t}};
     switch (e.kind) {
       case Sanity::flip: j["max_tilt_deg"] = e.value; break;
-      case Sanity::thrust_beyond_body:
+      case Sanity::beyond_actuator_limits:
         j["max_thrust_N"] = e.value;
         j["limit_N"] = e.limit;
         break;

@@ -31,8 +31,7 @@ RunResult result_from_metrics(const json& m) {
     r.min_distance = m["min_distance"]["value"].get<double>();
     r.min_distance_t = m["min_distance"]["t"].get<double>();
   }
-  r.collisions = static_cast<std::int64_t>(m.at("collisions").size());
-  r.unphysical = static_cast<std::int64_t>(m.at("sanity").at("events").size());
+  r.verdict = sim::verdict_from_json(m);
   for (const json& d : m.at("drones")) {
     const json& q = d.at("rms_modified");
     r.rms_modified.push_back({d.at("id").get<DroneId>(), q.at("x").get<double>(), q.at("y").get<double>(),
@@ -66,8 +65,7 @@ std::string encode(const RunResult& r) {
   j["error"] = r.error;
   j["min_distance"] = number_or_null(r.min_distance);
   j["min_distance_t"] = number_or_null(r.min_distance_t);
-  j["collisions"] = r.collisions;
-  j["unphysical"] = r.unphysical;
+  j["verdict"] = sim::to_json(r.verdict);
   json rms = json::array();
   for (const DroneRms& d : r.rms_modified)
     rms.push_back({d.id, number_or_null(d.x), number_or_null(d.y), number_or_null(d.z)});
@@ -86,8 +84,7 @@ RunResult decode(std::string_view line) {
     r.error = j.at("error").get<std::string>();
     r.min_distance = number_of(j.at("min_distance"));
     r.min_distance_t = number_of(j.at("min_distance_t"));
-    r.collisions = j.at("collisions").get<std::int64_t>();
-    r.unphysical = j.at("unphysical").get<std::int64_t>();
+    r.verdict = sim::verdict_from_json(j);
     for (const json& d : j.at("rms_modified"))
       r.rms_modified.push_back({d.at(0).get<DroneId>(), number_of(d.at(1)), number_of(d.at(2)), number_of(d.at(3))});
     r.max_tilt_deg = number_of(j.at("max_tilt_deg"));

@@ -43,7 +43,8 @@ void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_d
 std::string csv_header(const SweepPlan& plan) {
   std::string h;
   for (const Axis& a : plan.axes) h += a.key + ",";
-  h += "seed,status,min_distance,min_distance_t,collided,collisions,unphysical";
+  h += "seed,status,whole,ticks_recorded,min_distance,min_distance_t,collided,collisions,left_physics,"
+       "beyond_actuator_limits,controller_degraded,under_resolved,safe";
   for (DroneId id : plan.flying_ids)
     for (const char* ax : {"x", "y", "z"}) h += ",rms_modified_" + std::to_string(id) + "_" + ax;
   return h + ",max_tilt_deg,wall_time_s,error\n";
@@ -54,12 +55,21 @@ std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r) 
   std::vector<std::string> c;
   for (double v : spec.values) c.push_back(number_text(v));
   c.push_back(std::to_string(spec.seed));
-  c.push_back(r.ok ? "ok" : "failed");
+  const sim::RunVerdict& v = r.verdict;
+  auto flag = [&](bool b) { return r.ok ? std::string(b ? "1" : "0") : std::string(); };
+  auto count = [&](std::int64_t n) { return r.ok ? std::to_string(n) : std::string(); };
+  c.push_back(r.ok ? v.status : "failed");  // the verdict's status; failed also when the runner failed
+  c.push_back(flag(v.whole));
+  c.push_back(count(v.ticks_recorded));
   c.push_back(r.ok ? cell(r.min_distance) : "");
   c.push_back(r.ok ? cell(r.min_distance_t) : "");
-  c.push_back(r.ok ? (r.collided() ? "1" : "0") : "");
-  c.push_back(r.ok ? std::to_string(r.collisions) : "");
-  c.push_back(r.ok ? std::to_string(r.unphysical) : "");
+  c.push_back(flag(r.collided()));
+  c.push_back(count(v.collisions));
+  c.push_back(count(v.left_physics));
+  c.push_back(count(v.beyond_actuator_limits));
+  c.push_back(count(v.controller_degraded));
+  c.push_back(flag(v.under_resolved));
+  c.push_back(flag(r.safe()));
   for (DroneId id : plan.flying_ids) {
     const auto it = std::find_if(r.rms_modified.begin(), r.rms_modified.end(), [id](const DroneRms& d) { return d.id == id; });
     const bool has = r.ok && it != r.rms_modified.end();
@@ -79,14 +89,14 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
   std::string out;
   for (const Axis& a : plan.axes) out += a.key + ",";
   out += "runs,failed,collided,p_collision,p_collision_lo95,p_collision_hi95,"
-         "min_distance_min,min_distance_median,min_distance_max,unphysical\n";
+         "min_distance_min,min_distance_median,min_distance_max,unphysical,beyond_actuator_limits,incomplete,safe\n";
   const auto grid = expand_grid(plan.axes);
   std::vector<std::vector<std::size_t>> runs_of(grid.size());  // finished runs per point: one pass, O(runs)
   for (std::size_t i = 0; i < plan.runs.size(); ++i)
     if (results.at(i)) runs_of.at(plan.runs[i].point).push_back(i);
   for (std::size_t p = 0; p < grid.size(); ++p) {
     if (runs_of[p].empty()) continue;  // never ran (a stopped sweep): no row
-    std::int64_t runs = 0, failed = 0, collided = 0, unphysical = 0;
+    std::int64_t runs = 0, failed = 0, collided = 0, unphysical = 0, beyond = 0, incomplete = 0, safe = 0;
     std::vector<double> dmin;
     for (std::size_t i : runs_of[p]) {
       const RunResult& r = *results[i];
@@ -96,7 +106,10 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
         continue;
       }
       if (r.collided()) ++collided;
-      if (!r.sane()) ++unphysical;
+      if (r.verdict.left_physics > 0) ++unphysical;
+      if (r.verdict.beyond_actuator_limits > 0) ++beyond;
+      if (!r.verdict.whole) ++incomplete;
+      if (r.safe()) ++safe;
       if (std::isfinite(r.min_distance)) dmin.push_back(r.min_distance);
     }
     out += key_cells(plan, grid[p]) + std::to_string(runs) + "," + std::to_string(failed) + ",";
@@ -112,7 +125,9 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
              cell(*std::max_element(dmin.begin(), dmin.end()));
     else
       out += ",,,";
-    out += "," + (runs > failed ? std::to_string(unphysical) : std::string()) + "\n";
+    for (const std::int64_t k : {unphysical, beyond, incomplete, safe})
+      out += "," + (runs > failed ? std::to_string(k) : std::string());
+    out += "\n";
   }
   return out;
 }

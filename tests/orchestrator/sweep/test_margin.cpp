@@ -17,7 +17,7 @@ namespace {
 RunResult collides_if(bool c) {
   RunResult r;
   r.ok = true;
-  r.collisions = c ? 1 : 0;
+  r.verdict.collisions = c ? 1 : 0;
   return r;
 }
 

@@ -54,7 +54,8 @@ RunResult synthetic(const Scenario& s) {
   r.ok = true;
   r.min_distance = delay + 0.001 * double(s.seed);
   r.min_distance_t = 0.1 * double(s.seed);
-  r.collisions = delay > 0.15 ? 2 : 0;
+  r.verdict.collisions = delay > 0.15 ? 2 : 0;
+  r.verdict.status = delay > 0.15 ? "collided" : "ok";
   r.rms_modified = {{1, delay, double(s.seed), 0.5}, {2, 0.25, 0.125, delay}};
   r.max_tilt_deg = 10.0 * delay;
   return r;
@@ -102,7 +103,7 @@ SCENARIO("children that abort, segfault, throw or hang give failed rows; the res
       if (spec.seed == 16) CHECK(r.wall_time_s >= 3.0);  // killed no earlier than --timeout (a lower bound)
     } else {
       CHECK(r.ok);
-      CHECK(row[2] == "ok");
+      CHECK(row[2] == r.verdict.status);
       CHECK(r.min_distance == spec.values[0] + 0.001 * double(spec.seed));  // the bits survive the pipe
       CHECK(r.min_distance_t == 0.1 * double(spec.seed));
       CHECK(r.collided() == (spec.values[0] > 0.15));
@@ -116,7 +117,8 @@ SCENARIO("children that abort, segfault, throw or hang give failed rows; the res
     std::getline(in, p0);
     std::getline(in, p1);
     CHECK(header == "delay,runs,failed,collided,p_collision,p_collision_lo95,p_collision_hi95,"
-                    "min_distance_min,min_distance_median,min_distance_max,unphysical");
+                    "min_distance_min,min_distance_median,min_distance_max,unphysical,beyond_actuator_limits,"
+                    "incomplete,safe");
     const auto a = cells(p0), b = cells(p1);
     CHECK(a[0] == "0.1");
     CHECK((a[1] == "8" && a[2] == "4" && a[3] == "0" && a[4] == "0"));
@@ -174,11 +176,11 @@ SCENARIO("forked rows equal the rows of the same runs made sequentially in this 
     THEN("every row is identical, and the runs really differ between points") {
       for (std::size_t i = 0; i < plan.runs.size(); ++i) {
         INFO(sequential[i]);
-        CHECK(cells(forked[i])[3] == "ok");  // after k_avoid, delay, seed
+        CHECK(cells(forked[i])[3] != "failed");  // the verdict's status, after k_avoid, delay, seed
         CHECK(forked[i] == sequential[i]);
       }
-      CHECK(cells(sequential[0])[4] != cells(sequential[7])[4]);  // min_distance of two different points
-      CHECK(cells(sequential[4])[8] != cells(sequential[5])[8]);  // rms_modified_1_x of two seeds, k_avoid > 0
+      CHECK(cells(sequential[0])[6] != cells(sequential[7])[6]);  // min_distance of two different points
+      CHECK(cells(sequential[4])[15] != cells(sequential[5])[15]);  // rms_modified_1_x of two seeds, k_avoid > 0
     }
   }
 }
@@ -186,11 +188,12 @@ SCENARIO("forked rows equal the rows of the same runs made sequentially in this 
 TEST_CASE("sweep.csv columns: keys, seed, status, figures, per-drone (4.15) per axis, error", "[sweep]") {
   const SweepPlan plan = make_plan(sweep_test::short_tcp_crossing(1.0), {{"k_avoid", {0.5}}, {"loss", {0.1}}}, 1);
   CHECK(csv_header(plan) ==
-        "k_avoid,loss,seed,status,min_distance,min_distance_t,collided,collisions,unphysical,"
+        "k_avoid,loss,seed,status,whole,ticks_recorded,min_distance,min_distance_t,collided,collisions,"
+        "left_physics,beyond_actuator_limits,controller_degraded,under_resolved,safe,"
         "rms_modified_1_x,rms_modified_1_y,rms_modified_1_z,rms_modified_2_x,rms_modified_2_y,rms_modified_2_z,"
         "max_tilt_deg,wall_time_s,error\n");
   RunResult failed;
   failed.error = "signal SIGSEGV (Segmentation fault)";
   failed.wall_time_s = 0.5;
-  CHECK(csv_row(plan, 0, failed) == "0.5,0.1,1,failed,,,,,,,,,,,,,0.5,signal SIGSEGV (Segmentation fault)\n");
+  CHECK(csv_row(plan, 0, failed) == "0.5,0.1,1,failed,,,,,,,,,,,,,,,,,,,0.5,signal SIGSEGV (Segmentation fault)\n");
 }

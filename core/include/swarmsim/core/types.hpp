@@ -19,7 +19,7 @@ inline const Vec3 e3{0.0, 0.0, 1.0};
 struct BodyParams {
   double mass_kg = 0.068;
   Vec3 inertia_diag_kgm2{0.069e-3, 0.0775e-3, 0.150e-3};  // J = diag(...) in B
-  double max_thrust_to_weight = 2.0;  // largest thrust / (m g) the motors give: assumed (not in the thesis)
+  double max_thrust_N = 1.3066;  // largest total thrust the motors give [N]: the Mambo's f_max (docs/MODELS.md section 3)
   Mat3 J() const { return inertia_diag_kgm2.asDiagonal(); }
 };
 

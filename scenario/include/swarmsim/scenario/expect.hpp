@@ -9,9 +9,9 @@
 
 namespace swarmsim {
 
-// The run_status values of metrics.json.
+// The values of metrics.json verdict.status (docs/RESULTS.md, the verdict).
 inline const std::vector<std::string>& run_status_names() {
-  static const std::vector<std::string> n{"complete", "unphysical", "agent_lost", "failed"};
+  static const std::vector<std::string> n{"ok", "collided", "unphysical", "incomplete", "failed"};
   return n;
 }
 

@@ -19,7 +19,7 @@ struct ExpectCheck {
   std::string actual;    // e.g. "0.27573 m (pair 1-2 at t = 0 s)"
 };
 
-// `metrics` needs run_status and sane as `swarm run` writes them. A figure the results lack (a
+// `metrics` needs its verdict (verdict.hpp), as every backend writes it. A figure the results lack (a
 // link that did not exist, no pair in a one-drone run) fails its check and says so.
 std::vector<ExpectCheck> check_expectations(const Expectations& e, const nlohmann::json& metrics,
                                             const LinksJson& links);

@@ -15,11 +15,13 @@ namespace swarmsim::sim {
 // file on failure (nothing is left then).
 void write_results(ResultsDir& dir, const Scenario& s, const RunOutput& out, TrajectorySink* trajectories);
 
-// One screen: min distance, collisions, per-drone RMS (4.15), first reach, final errors, speed.
-std::string format_summary(const nlohmann::json& metrics);
-// The effective default link (preset, mode, delay, loss, stale policy) and how many overrides.
+// One screen: first the verdict (status, then what is missing or not ok), then min distance, collisions,
+// sanity, per-drone RMS (4.15), first reach, final errors (over the recorded span), speed. `s`: the
+// scenario run (a point mass has no tilt or thrust columns, and as many axes as its dim).
+std::string format_summary(const nlohmann::json& metrics, const Scenario& s);
+// The effective default link (preset, mode, delay, jitter, loss, stale policy) and how many overrides.
 std::string links_summary(const Scenario& s);
-// Its physics line(s): "physics: sane ..." or the sanity episodes (metrics.json sanity).
+// Its physics lines: whether a state left physics, thrust beyond actuator limits, the episodes (metrics.json sanity).
 std::string sanity_summary(const nlohmann::json& metrics);
 
 }  // namespace swarmsim::sim

@@ -12,7 +12,7 @@
 
 namespace swarmsim::sim {
 
-enum class Sanity { flip, thrust_beyond_body, ground_strike, ground_contact, left_arena, non_finite_state,
+enum class Sanity { flip, beyond_actuator_limits, ground_strike, ground_contact, left_arena, non_finite_state,
                     controller_degraded };
 inline constexpr std::size_t kSanityKinds = 7;
 const char* to_string(Sanity k);
@@ -38,7 +38,7 @@ class SanityMonitor {
     double t, value;   // start, extreme value (deg, N, m/s, m; controller_degraded: its first status)
     std::int64_t ticks;
     std::string detail;
-    double limit = 0.0;  // thrust_beyond_body: the body's largest thrust [N]
+    double limit = 0.0;  // beyond_actuator_limits: body.max_thrust [N]
   };
   struct PerDrone {
     bool airborne = false;

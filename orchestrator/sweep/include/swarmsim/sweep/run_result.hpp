@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/verdict.hpp"
 
 namespace swarmsim::sweep {
 
@@ -25,14 +26,13 @@ struct RunResult {
   std::string error;  // why it failed: "signal SIGSEGV (...)", "exception: ...", "timeout after 600 s"
   double min_distance = std::numeric_limits<double>::quiet_NaN();  // min d_ij over pairs and ticks [m]; NaN: one drone
   double min_distance_t = std::numeric_limits<double>::quiet_NaN(); // when it occurred [s]
-  std::int64_t collisions = 0;        // collision episodes (d_ij < 2 r)
-  std::int64_t unphysical = 0;        // sanity episodes (flip, thrust beyond the body, ground strike, ...)
+  sim::RunVerdict verdict;            // the run's verdict (metrics.json "verdict"); meaningful when ok
   std::vector<DroneRms> rms_modified; // per flying drone, scenario order
   double max_tilt_deg = 0.0;          // over all flying drones
   double wall_time_s = 0.0;           // launch to result, as measured by the caller
   std::string kept_dir;               // a results directory the run wrote (swarm sweep --keep), else ""
-  bool collided() const { return collisions > 0; }
-  bool sane() const { return unphysical == 0; }
+  bool collided() const { return verdict.collisions > 0; }
+  bool safe() const { return ok && sim::safe(verdict); }  // whole, no collision, nothing that left physics
 };
 
 // One run of a scenario by some backend. Runs in a child process under run_forked(); may throw

@@ -19,14 +19,16 @@ bool run_sweep(const SweepPlan& plan, const RunOne& run, const PoolOptions& opt,
 // The same runs one after the other in this process (run_here), in plan order.
 void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_done);
 
-// sweep.csv: swept keys, seed, status, min_distance, min_distance_t, collided, collisions,
-// rms_modified_<id>_<axis> per flying drone and axis, max_tilt_deg, wall_time_s, error.
+// sweep.csv: swept keys, seed, the verdict's status, whole, ticks_recorded, min_distance, min_distance_t,
+// collided, the verdict's collisions, left_physics, beyond_actuator_limits, controller_degraded,
+// under_resolved, safe, rms_modified_<id>_<axis> per flying drone and axis, max_tilt_deg, wall_time_s, error.
 std::string csv_header(const SweepPlan& plan);
 std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r);  // ends in '\n'
 
 // summary.csv, one row per grid point with a finished run (a stopped sweep lists only those): swept
 // keys, runs, failed, collided, p_collision with its Wilson 95 % interval (over the runs that did
-// not fail), min_distance min / median / max, unphysical. O(runs + points).
+// not fail), min_distance min / median / max, and the runs that left physics (unphysical), went beyond
+// actuator limits, were not whole (incomplete) and were safe (sim::safe). O(runs + points).
 std::string summary_csv(const SweepPlan& plan, const Results& results);
 
 }  // namespace swarmsim::sweep
