@@ -58,13 +58,8 @@ std::vector<std::string> split_path(const std::string& path) {
 }
 
 void set_path(YAML::Node& doc, const PathOverride& o) {
-  YAML::Node value;
-  try {
-    value = unmarked(YAML::Load(o.value));
-  } catch (const YAML::Exception& e) {
-    fail(o.path, "value '" + o.value + "' is not YAML: " + e.msg);
-  }
-  if (value.IsNull() && o.value.find_first_not_of(" \t") == std::string::npos) fail(o.path, "no value after '='");
+  if (o.value.find_first_not_of(" \t") == std::string::npos) fail(o.path, "no value after '='");
+  const YAML::Node value = unmarked(parse_yaml_document(o.value, "--set", o.path));
   const std::vector<std::string> parts = split_path(o.path);
   YAML::Node cur = doc;
   std::string at;
@@ -90,8 +85,9 @@ void set_path(YAML::Node& doc, const PathOverride& o) {
       continue;
     }
     if (!cur.IsMap() && !(cur.IsNull() && !at.empty()))
-      fail(o.path, (at.empty() ? "the document" : at) + " is " + (cur.IsSequence() ? "a list" : "'" + cur.Scalar() + "'") +
-                       ", not a map: set " + (at.empty() ? "it" : at) + " whole");
+      fail(o.path, (at.empty() ? "the document" : at) + " is " +
+                       (cur.IsSequence() ? "a list" : "'" + printable(cur.Scalar(), 80) + "'") + ", not a map: set " +
+                       (at.empty() ? "it" : at) + " whole");
     at += (at.empty() ? "" : ".") + p;
     if (last) {
       cur[p] = value;

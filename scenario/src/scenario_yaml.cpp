@@ -45,34 +45,6 @@ Vec3 rpy_from_quat(const Quat& q) {
 int line_of(const YAML::Mark& m) { return m.line >= 0 ? m.line + 1 : 0; }
 int col_of(const YAML::Mark& m) { return m.column >= 0 ? m.column + 1 : 0; }
 
-// Nodes reject_duplicate_keys() visits at most, an alias counted at each use: far above any
-// scenario (a drone is ~40 nodes), far below an alias bomb's 9^k (which would never finish).
-constexpr std::size_t kMaxVisitedNodes = 1'000'000;
-
-// yaml-cpp keeps the first of two equal keys and silently drops the second; we reject it.
-void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path,
-                           std::size_t& visited) {
-  if (++visited > kMaxVisitedNodes)
-    throw ScenarioError(file, line_of(n.Mark()), col_of(n.Mark()), path.empty() ? "<root>" : path,
-                        "more than " + std::to_string(kMaxVisitedNodes) +
-                            " YAML nodes with every alias expanded: not a scenario");
-  if (n.IsMap()) {
-    std::map<std::string, int> first_line;
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      const std::string kp = path.empty() ? k : path + "." + k;
-      const auto [it, fresh] = first_line.emplace(k, line_of(kv.first.Mark()));
-      if (!fresh)
-        throw ScenarioError(file, line_of(kv.first.Mark()), col_of(kv.first.Mark()), kp,
-                            "duplicate key (first at line " + std::to_string(it->second) + ")");
-      reject_duplicate_keys(kv.second, file, kp, visited);
-    }
-  } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i)
-      reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]", visited);
-  }
-}
-
 // Where a key path's value was written: the key as written (a drone's inherited value points at
 // `defaults.*`) and its line/column (0 if unknown).
 struct Origin {
@@ -521,16 +493,9 @@ void write_links(std::ostream& os, const netem::LinksSpec& links) {
 namespace detail {
 
 Scenario load_scenario_string(const std::string& yaml, const std::string& name_for_errors, const DocumentEdit& edit) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(name_for_errors, line_of(e.mark), col_of(e.mark), "", "YAML syntax error: " + e.msg);
-  }
+  YAML::Node doc = parse_yaml_document(yaml, name_for_errors, "");
   if (!doc || doc.IsNull())
     throw ScenarioError(name_for_errors, 1, 1, "", "empty scenario (expected a map with name, duration, drones)");
-  std::size_t visited = 0;
-  reject_duplicate_keys(doc, name_for_errors, "", visited);
   if (edit) edit(doc);
   Parser parser(name_for_errors);
   Scenario s = parser.parse(doc);

@@ -1,13 +1,14 @@
 #include "swarmsim/scenario/yaml_reader.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace swarmsim {
 
-namespace {
-// File text quoted in a message stays on one line and readable: control bytes as \n, \t, \xHH,
-// and at most `max` bytes (a megabyte-long key or value is cut, with its length).
+// File text quoted in a message stays on one line and readable (a megabyte-long key or value is cut).
 std::string printable(const std::string& text, std::size_t max) {
   std::string out;
   for (std::size_t i = 0; i < text.size() && i < max; ++i) {
@@ -23,6 +24,8 @@ std::string printable(const std::string& text, std::size_t max) {
   return out;
 }
 
+namespace {
+
 std::string format(const std::string& file, int line, int col, const std::string& key,
                    const std::string& reason) {
   std::ostringstream os;
@@ -33,7 +36,59 @@ std::string format(const std::string& file, int line, int col, const std::string
 }
 int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 int col_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().column + 1 : 0; }
+
+// Levels a document may have with every alias expanded: the parser stops at 500 as written; an
+// alias inside its own anchor (`a: &x [*x]`) would have no end.
+constexpr int kMaxExpandedDepth = 1000;
+
+// yaml-cpp keeps the first of two equal keys and silently drops the second; we reject it. Counts
+// every node visited (an alias at each use) against kMaxYamlNodes, and the depth reached.
+void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path,
+                           std::size_t& visited, int depth) {
+  if (++visited > kMaxYamlNodes)
+    throw ScenarioError(file, line_of(n), col_of(n), path.empty() ? "<root>" : path,
+                        "more than " + std::to_string(kMaxYamlNodes) +
+                            " YAML nodes with every alias expanded: not a scenario");
+  if (depth > kMaxExpandedDepth)
+    throw ScenarioError(file, line_of(n), col_of(n), path.empty() ? "<root>" : path,
+                        "nested deeper than " + std::to_string(kMaxExpandedDepth) +
+                            " levels with every alias expanded (an alias inside its own anchor?)");
+  if (n.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      const std::string kp = path.empty() ? k : path + "." + k;
+      const auto [it, fresh] = first_line.emplace(k, line_of(kv.first));
+      if (!fresh)
+        throw ScenarioError(file, line_of(kv.first), col_of(kv.first), kp,
+                            "duplicate key (first at line " + std::to_string(it->second) + ")");
+      reject_duplicate_keys(kv.second, file, kp, visited, depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]", visited, depth + 1);
+  }
+}
+
 }  // namespace
+
+YAML::Node parse_yaml_document(const std::string& text, const std::string& file, const std::string& at) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // its own message is "bad file"
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    throw ScenarioError(file, line, e.mark.column >= 0 ? e.mark.column + 1 : 0, at,
+                        "YAML nested too deep (limit " + std::to_string(e.depth()) + " levels) at line " +
+                            std::to_string(line));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0, at,
+                        "YAML syntax error: " + e.msg);
+  }
+  std::size_t visited = 0;
+  reject_duplicate_keys(doc, file, at, visited, 0);
+  return doc;
+}
 
 ScenarioError::ScenarioError(std::string f, int l, int col, std::string k, const std::string& reason)
     : std::runtime_error(format(f, l, col, k, reason)), file(std::move(f)), line(l), key(std::move(k)) {}

@@ -122,6 +122,6 @@ TEST_CASE("path overrides set any key of the file before it is read", "[scenario
   CHECK_THAT(err("drones[5].kind", "virtual"), Contains("drones has 2 entries: no index 5"));
   CHECK_THAT(err("drones.x", "1"), Contains("drones is a list, not a map"));
   CHECK_THAT(err("a..b", "1"), Contains("malformed key path"));
-  CHECK_THAT(err("seed", "[1, 2"), Contains("is not YAML"));
+  CHECK_THAT(err("seed", "[1, 2"), Contains("seed: YAML syntax error"));
   CHECK_THAT(err("seed", ""), Contains("no value after '='"));
 }

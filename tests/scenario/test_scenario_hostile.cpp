@@ -44,6 +44,26 @@ TEST_CASE("an alias bomb is rejected instead of expanded (it used to hang the du
   CHECK(e.key.rfind("lol", 0) == 0);
 }
 
+TEST_CASE("YAML nested beyond the parser's limit says so, with the line", "[scenario][errors][hostile]") {
+  // 600 levels of maps, one per line: yaml-cpp stops at 500 levels with the message "bad file".
+  std::string deep = "name: t\nduration: 1\nx:\n";
+  for (int i = 1; i <= 600; ++i) deep += std::string(2 * i, ' ') + "k:\n";
+  const ScenarioError e = error_of(deep + kDrones);
+  CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("YAML nested too deep (limit 500 levels) at line "));
+  CHECK(e.line > 400);  // where the limit was crossed, not the top of the file
+  CHECK(e.line <= 603);
+  // The same in flow style on one line.
+  const ScenarioError f = error_of("name: t\nduration: 1\nx: " + std::string(600, '[') + std::string(600, ']') + "\n" + kDrones);
+  CHECK_THAT(std::string(f.what()), Catch::Matchers::Contains("nested too deep (limit 500 levels) at line 3"));
+  CHECK(f.line == 3);
+}
+
+TEST_CASE("an alias inside its own anchor is refused, not followed for ever", "[scenario][errors][hostile]") {
+  const ScenarioError e = error_of("name: t\nduration: 1\nx: &a [1, *a]\n" + kDrones);
+  CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("levels with every alias expanded"));
+  CHECK(e.line == 3);
+}
+
 TEST_CASE("duration must cover at least one control tick and at most 2^53 of them", "[scenario][errors][hostile]") {
   // 0.001 s at 200 Hz is 0.2 ticks: the run had 0 ticks and still wrote results.
   const ScenarioError short_run = error_of("name: t\nduration: 0.001\n" + kDrones);

@@ -21,6 +21,20 @@ struct ScenarioError : std::runtime_error {
   std::string key;
 };
 
+// Nodes a document may have with every alias expanded: far above any scenario (a drone is ~40 nodes),
+// far below an alias bomb's 9^k (which would never finish).
+inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
+
+// YAML text (a scenario file, or a `--set` VALUE whose key path is `at`) -> its document, with the
+// checks every document gets: a syntax error or nesting beyond the parser's depth limit at its line,
+// a key written twice in one map (yaml-cpp keeps the first), more than kMaxYamlNodes nodes. Throws
+// ScenarioError naming `file` and the key path (`at` + the path inside the text).
+YAML::Node parse_yaml_document(const std::string& text, const std::string& file, const std::string& at);
+
+// `text` on one line for a message: control bytes as \n, \t, \xHH, at most `max` bytes (then
+// "... (N bytes)").
+std::string printable(const std::string& text, std::size_t max);
+
 // A map node at `path` (e.g. "drones[1].gains") of `file`.
 class YamlMap {
  public:
