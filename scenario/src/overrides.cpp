@@ -13,7 +13,8 @@ namespace {
   throw ScenarioError("--set", 0, 0, path, reason);
 }
 
-// A copy of `n` without marks: the value has no line in the scenario file, so none is reported.
+// A copy of `n` without marks (the value has no line in the scenario file, so none is reported), every
+// alias expanded into a copy of its own.
 YAML::Node unmarked(const YAML::Node& n) {
   if (n.IsMap()) {
     YAML::Node out(YAML::NodeType::Map);
@@ -27,6 +28,34 @@ YAML::Node unmarked(const YAML::Node& n) {
   }
   if (n.IsScalar()) return YAML::Node(n.Scalar());
   return YAML::Node(YAML::NodeType::Null);
+}
+
+// How many times `target` is reached from `n` (an alias reaches its anchor's node again).
+std::size_t uses(const YAML::Node& n, const YAML::Node& target) {
+  if (n.is(target)) return 1;  // what is inside it is reached through it
+  std::size_t count = 0;
+  if (n.IsMap())
+    for (const auto& kv : n) count += uses(kv.second, target);
+  else if (n.IsSequence())
+    for (const auto& e : n) count += uses(e, target);
+  return count;
+}
+
+// `child` (the entry `key` or `index` of `parent`) made its own, if an anchor shares it: `parent`
+// rebuilt with a copy in its place, so that setting inside it changes no other use of the anchor.
+// `parent` is not shared itself (the walk from the root makes each node on the path its own first).
+YAML::Node own(const YAML::Node& doc, YAML::Node& parent, const std::string& key, std::size_t index) {
+  const YAML::Node child = parent.IsMap() ? parent[key] : parent[index];
+  if (!child || uses(doc, child) < 2) return child;
+  YAML::Node rebuilt(parent.Type());
+  if (parent.IsMap()) {
+    for (const auto& kv : parent)  // force_insert keeps the other entries' nodes, and the order
+      rebuilt.force_insert(kv.first, kv.first.Scalar() == key ? unmarked(child) : kv.second);
+  } else {
+    for (std::size_t i = 0; i < parent.size(); ++i) rebuilt.push_back(i == index ? unmarked(child) : parent[i]);
+  }
+  parent = rebuilt;  // parent is not shared: this changes only its one use
+  return parent.IsMap() ? parent[key] : parent[index];
 }
 
 // "a.b[2].c" -> {"a", "b", "[2]", "c"}.
@@ -76,11 +105,11 @@ void set_path(YAML::Node& doc, const PathOverride& o) {
       if (i >= cur.size())
         fail(o.path, at + " has " + std::to_string(cur.size()) + " entries: no index " + std::to_string(i));
       at += p;
+      YAML::Node next = own(doc, cur, "", i);
       if (last) {
-        cur[i] = value;
+        next = value;
         return;
       }
-      YAML::Node next = cur[i];
       cur.reset(next);
       continue;
     }
@@ -90,11 +119,12 @@ void set_path(YAML::Node& doc, const PathOverride& o) {
                        (at.empty() ? "it" : at) + " whole");
     at += (at.empty() ? "" : ".") + p;
     if (last) {
+      own(doc, cur, p, 0);
       cur[p] = value;
       return;
     }
     if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
-    YAML::Node next = cur[p];
+    YAML::Node next = own(doc, cur, p, 0);
     cur.reset(next);
   }
 }

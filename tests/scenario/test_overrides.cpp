@@ -1,4 +1,5 @@
-// `--set` path overrides (overrides.hpp): a VALUE gets every check a file gets.
+// `--set` path overrides (overrides.hpp): a VALUE gets every check a file gets, and setting through
+// a node an anchor shares changes that one use only.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -71,4 +72,34 @@ TEST_CASE("a --set map with a key written twice is refused, as in a file", "[sce
   CHECK_THAT(set_error("links.default", "{preset: ideal, delay: 0.1, delay: 0.2}"),
              Contains("links.default.delay: duplicate key (first at line 1)"));
   CHECK_THAT(set_error("drones[0].gains", "{kp: 1, kp: 2}"), Contains("drones[0].gains.kp: duplicate key"));
+}
+
+TEST_CASE("--set through a node an anchor shares changes that one drone only", "[scenario]") {
+  const TempScenario f(kShared);
+  const Scenario plain = load_scenario_file(f.path.string());
+  REQUIRE(plain.drones[1].gains.kp == 3.0);
+  const Scenario s = load_scenario_file(f.path.string(), {{"drones[0].gains.kp", "5"}, {"drones[1].attitude.k_att[0]", "2"}});
+  CHECK(s.drones[0].gains.kp == 5.0);
+  CHECK(s.drones[1].gains.kp == 3.0);  // the other use of &g as written
+  CHECK(s.drones[0].gains.kv == 1.0);  // the copy keeps the anchor's other keys
+  CHECK(s.drones[1].attitude.k_att == Vec3(2.0, 1.0, 1.1));
+  CHECK(s.drones[0].attitude.k_att == Vec3(0.9, 1.0, 1.1));
+  const Scenario whole = load_scenario_file(f.path.string(), {{"drones[1].gains", "{kp: 4}"}});
+  CHECK(whole.drones[0].gains.kp == 3.0);
+  CHECK(whole.drones[1].gains.kp == 4.0);
+}
+
+TEST_CASE("an unshared node keeps its line in the file after a --set beside it", "[scenario]") {
+  // drones[0].gains.kv = -1 is refused at its line (7) though drones[0].gains.kp was set in that map.
+  std::string yaml = kShared;
+  yaml.replace(yaml.find("gains: &g {kp: 3, kv: 1, k_avoid: 0}"), 36, "gains: {kp: 3, kv: -1, k_avoid: 0}");
+  yaml.replace(yaml.find("gains: *g"), 9, "gains: {kp: 3, kv: 1, k_avoid: 0}");
+  const TempScenario f(yaml);
+  try {
+    load_scenario_file(f.path.string(), {{"drones[0].gains.kp", "5"}});
+    FAIL("loaded with kv = -1");
+  } catch (const ScenarioError& e) {
+    CHECK(e.line == 7);
+    CHECK(e.key == "drones[0].gains.kv");
+  }
 }
