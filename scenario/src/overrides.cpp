@@ -14,7 +14,7 @@ namespace {
 }
 
 // A copy of `n` without marks (the value has no line in the scenario file, so none is reported), every
-// alias expanded into a copy of its own.
+// alias expanded into a copy of its own, each scalar's tag kept (a quoted "5" stays a string).
 YAML::Node unmarked(const YAML::Node& n) {
   if (n.IsMap()) {
     YAML::Node out(YAML::NodeType::Map);
@@ -26,7 +26,11 @@ YAML::Node unmarked(const YAML::Node& n) {
     for (const auto& e : n) out.push_back(unmarked(e));
     return out;
   }
-  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  if (n.IsScalar()) {
+    YAML::Node out(n.Scalar());
+    out.SetTag(n.Tag());
+    return out;
+  }
   return YAML::Node(YAML::NodeType::Null);
 }
 

@@ -37,6 +37,46 @@ std::string format(const std::string& file, int line, int col, const std::string
 int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 int col_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().column + 1 : 0; }
 
+// How a scalar that is not a plain one was written, for the message: "'5' in quotes", "'5' tagged !!str".
+std::string written(const YAML::Node& n) {
+  const std::string v = "'" + printable(n.Scalar(), 80) + "'";
+  if (n.Tag() == "!") return v + " in quotes";
+  if (n.Tag() == "?") return v;
+  const std::string core = "tag:yaml.org,2002:";
+  return v + " tagged " + (n.Tag().rfind(core, 0) == 0 ? "!!" + n.Tag().substr(core.size()) : printable(n.Tag(), 80));
+}
+
+// A number as the YAML 1.2 core schema writes one: plain (no quotes, no tag), decimal digits with an
+// optional fraction and exponent, or .inf/.nan (refused later as not finite). No 0x.., 0o.., 1_000.
+bool plain_number(const YAML::Node& n, bool integer) {
+  if (!n.IsScalar() || n.Tag() != "?") return false;
+  const std::string& t = n.Scalar();
+  std::size_t i = (!t.empty() && (t[0] == '-' || t[0] == '+')) ? 1 : 0;
+  if (!integer) {
+    const std::string rest = t.substr(i);
+    for (const char* special : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"})
+      if (rest == special) return true;
+  }
+  const auto digits = [&t, &i] {
+    const std::size_t from = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i - from;
+  };
+  std::size_t count = digits();
+  if (integer) return count > 0 && i == t.size();
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    count += digits();
+  }
+  if (count == 0) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '-' || t[i] == '+')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == t.size();
+}
+
 // Levels a document may have with every alias expanded: the parser stops at 500 as written; an
 // alias inside its own anchor (`a: &x [*x]`) would have no end.
 constexpr int kMaxExpandedDepth = 1000;
@@ -128,11 +168,12 @@ double YamlMap::number(const std::string& key, std::optional<double> def, double
     fail(key, "missing required number");
   }
   if (!n.IsScalar()) fail_at(n, key, "expected a number");
+  if (!plain_number(n, false)) fail_at(n, key, "expected a number (plain decimal, no quotes or tag), got " + written(n));
   double v = 0.0;
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    fail_at(n, key, "expected a number, got '" + n.Scalar() + "'");
+    fail_at(n, key, "expected a number, got " + written(n));
   }
   if (!std::isfinite(v)) fail_at(n, key, "must be finite, got '" + n.Scalar() + "'");
   if (v < lo || v > hi) {
@@ -152,10 +193,10 @@ std::int64_t YamlMap::integer(const std::string& key, std::optional<std::int64_t
   }
   std::int64_t v = 0;
   try {
-    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+    if (!plain_number(n, true)) throw YAML::Exception(n.Mark(), "");
     v = n.as<std::int64_t>();
   } catch (const YAML::Exception&) {
-    fail_at(n, key, "expected an integer");
+    fail_at(n, key, n.IsScalar() ? "expected an integer (plain decimal digits), got " + written(n) : "expected an integer");
   }
   if (v < lo || v > hi) {
     std::ostringstream os;
@@ -191,11 +232,8 @@ bool YamlMap::boolean(const std::string& key, std::optional<bool> def) {
     if (def) return *def;
     fail(key, "missing required boolean");
   }
-  try {
-    return n.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail_at(n, key, "expected true or false");
-  }
+  if (n.IsScalar() && n.Tag() == "?" && (n.Scalar() == "true" || n.Scalar() == "false")) return n.Scalar() == "true";
+  fail_at(n, key, n.IsScalar() ? "expected true or false, got " + written(n) : "expected true or false");
 }
 
 std::vector<double> YamlMap::numbers(const std::string& key, std::size_t count) {
@@ -207,9 +245,12 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t count) 
   for (std::size_t i = 0; i < count; ++i) {
     double v = 0.0;
     try {
+      if (!plain_number(n[i], false)) throw YAML::Exception(n[i].Mark(), "");
       v = n[i].as<double>();
     } catch (const YAML::Exception&) {
-      fail_at(n[i], key + "[" + std::to_string(i) + "]", "expected a number");
+      fail_at(n[i], key + "[" + std::to_string(i) + "]",
+              n[i].IsScalar() ? "expected a number (plain decimal, no quotes or tag), got " + written(n[i])
+                              : "expected a number");
     }
     if (!std::isfinite(v)) fail_at(n[i], key + "[" + std::to_string(i) + "]", "must be finite");
     out.push_back(v);

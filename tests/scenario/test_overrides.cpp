@@ -103,3 +103,10 @@ TEST_CASE("an unshared node keeps its line in the file after a --set beside it",
     CHECK(e.key == "drones[0].gains.kv");
   }
 }
+
+TEST_CASE("a --set value is typed as written: a quoted or tagged number is a string", "[scenario][errors]") {
+  CHECK_THAT(set_error("collision_radius", "\"0.1\""), Contains("collision_radius: expected a number") && Contains("in quotes"));
+  CHECK_THAT(set_error("seed", "!!str 7"), Contains("seed: expected an integer") && Contains("tagged !!str"));
+  CHECK_THAT(set_error("expect", "{collision: yes}"), Contains("expect.collision: expected true or false, got 'yes'"));
+  CHECK_THAT(set_error("collision_radius", "0.1"), Contains("(no error)"));
+}

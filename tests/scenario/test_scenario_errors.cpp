@@ -110,6 +110,28 @@ TEST_CASE("values that are not numbers are rejected", "[scenario][errors]") {
                 "drones[0].id", 4, "expected an integer");
 }
 
+TEST_CASE("a number is a plain YAML number and a boolean is true or false (no quotes, tags, hex, yes)",
+          "[scenario][errors]") {
+  require_error(two_drones("control_rate: \"200\"\n"), "control_rate", 1, "expected a number (plain decimal, no quotes or tag), got '200' in quotes");
+  require_error(two_drones("control_rate: '200'\n"), "control_rate", 1, "got '200' in quotes");
+  require_error(two_drones("control_rate: !!str 200\n"), "control_rate", 1, "got '200' tagged !!str");
+  require_error(two_drones("control_rate: !!float 200\n"), "control_rate", 1, "tagged !!float");
+  require_error(two_drones("control_rate: 0x10\n"), "control_rate", 1, "got '0x10'");
+  require_error(two_drones("formation: {rho_f: [0, \"1\", 0]}\n"), "formation.rho_f[1]", 1, "got '1' in quotes");
+  require_error(two_drones("seed: 0x10\n"), "seed", 1, "expected an integer (plain decimal digits), got '0x10'");
+  require_error(two_drones("seed: \"7\"\n"), "seed", 1, "got '7' in quotes");
+  require_error(two_drones("seed: 0o17\n"), "seed", 1, "expected an integer");
+  for (const char* word : {"yes", "Y", "on", "True", "\"true\"", "!!bool true", "1"})
+    require_error(two_drones("expect:\n  collision: " + std::string(word) + "\n"), "expect.collision", 2,
+                  "expected true or false, got");
+  // What the schema does write stays accepted.
+  const auto s = load_scenario_string(two_drones("control_rate: +2.5e2\nplant_rate: 1000.\nseed: +7\nexpect: {collision: false}\n"), kFile);
+  CHECK(s.control_rate_hz == 250.0);
+  CHECK(s.plant_rate_hz == 1000.0);
+  CHECK(s.seed == 7u);
+  CHECK(s.expect.collision == false);
+}
+
 TEST_CASE("non-finite numbers are rejected", "[scenario][errors]") {
   require_error("name: t\nduration: .nan\ndrones:\n  - id: 1\n    reference: [1, 0, -1]\n    start: {position: [0, 0, 0]}\n",
                 "duration", 2, "must be finite");
