@@ -546,7 +546,8 @@ std::string scenario_to_yaml(const Scenario& s) {
   validate_scenario(s);  // an invalid scenario would write a file that does not load
   std::ostringstream os;
   os << "# Scenario as run: every default explicit. Units SI; positions NED [m] (altitude h is z = -h).\n";
-  if (!s.source_file.empty()) os << "# Read from: " << s.source_file << "\n";
+  // The name as in messages: a line break in it would end the comment and write YAML of its own.
+  if (!s.source_file.empty()) os << "# Read from: " << printable(s.source_file, 4096) << "\n";
   os << "name: \"" << s.name << "\"\n";
   os << "duration: " << format_number(s.duration_s) << "  # [s]\n";
   os << "control_rate: " << format_number(s.control_rate_hz) << "  # [Hz]\n";

@@ -109,3 +109,22 @@ TEST_CASE("swarm usage errors are CLI11's, with a non-zero exit", "[scenario][cl
   CHECK(help.exit_code == 0);
   CHECK(help.out.find("check") != std::string::npos);
 }
+
+TEST_CASE("swarm run: a scenario file name with line breaks does not write YAML into the scenario as run",
+          "[scenario][cli]") {
+  const std::string name = "evil\ngusts: {force_sigma: 5, correlation_time: 1}\n#.yaml";
+  const fs::path file = write(name,
+                              "name: calm\nduration: 0.05\ndrones:\n  - id: 1\n    reference: [1, 0, -1]\n"
+                              "    start: {position: [0, 0, 0]}\n");
+  const fs::path out = kWork / "evil-run";
+  fs::remove_all(out);
+  const Run r = swarm("run '" + file.string() + "' --quiet --out '" + out.string() + "'");
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string as_run = slurp(out / "scenario.yaml");
+  CHECK(as_run.find("\ngusts:") == std::string::npos);
+  CHECK(as_run.find("\n# gusts: none\n") != std::string::npos);
+  CHECK(as_run.find("evil\\ngusts: {force_sigma: 5, correlation_time: 1}\\n#.yaml\n") != std::string::npos);
+  fs::remove_all(out);
+  fs::remove(file);
+}

@@ -252,3 +252,16 @@ SCENARIO("an attitude is written so that it loads back to the same quaternion, b
     }
   }
 }
+
+TEST_CASE("a file name with a line break stays inside the scenario-as-run's comment", "[scenario][hostile]") {
+  // Written raw, the name's second line would be a `gusts:` key of the scenario as run (and of the
+  // dds processes' copy, which they load from this text).
+  const std::string name = "evil.yaml\ngusts: {force_sigma: 5, correlation_time: 1}\r\n# ";
+  const Scenario s = load_scenario_string(kEverything, name);
+  REQUIRE(s.source_file == name);
+  const std::string text = scenario_to_yaml(s);
+  CHECK(text.find("\ngusts:") == std::string::npos);
+  CHECK(text.find("# Read from: evil.yaml\\ngusts: {force_sigma: 5, correlation_time: 1}\\x0d\\n# \n") !=
+        std::string::npos);
+  CHECK_FALSE(load_scenario_string(text, "as-run").gusts.enabled);
+}
