@@ -25,17 +25,20 @@ double number_of(const SetArg& a) {
   double v = 0.0;
   const auto r = std::from_chars(a.value.data(), a.value.data() + a.value.size(), v);
   if (a.value.empty() || r.ec != std::errc() || r.ptr != a.value.data() + a.value.size() || !std::isfinite(v))
-    throw SweepError("--set " + a.text(), "'" + a.value + "' is not a finite number (" + a.key + " is a sweep key)");
+    throw SweepError("--set " + a.text(),
+                     "'" + printable(a.value, 200) + "' is not a finite number (" + a.key + " is a sweep key)");
   return v;
 }
 
 }  // namespace
 
+std::string SetArg::text() const { return printable(key, 200) + "=" + printable(value, 200); }
+
 SetArg parse_set(std::string_view arg) {
   const auto eq = arg.find('=');
   if (eq == std::string_view::npos || eq == 0)
     throw SweepError("--set", "expected KEY=VALUE (e.g. duration=5, seed=7, links.default=thesis-udp), got '" +
-                                  std::string(arg) + "'");
+                                  printable(std::string(arg), 200) + "'");
   return SetArg{std::string(arg.substr(0, eq)), std::string(arg.substr(eq + 1))};
 }
 
@@ -47,7 +50,7 @@ Scenario load_with_sets(const std::string& file, const std::vector<std::string>&
   std::string all;
   for (const std::string& text : sets) {
     const SetArg a = parse_set(text);
-    if (!seen.insert(a.key).second) throw SweepError("--set " + a.text(), a.key + " given twice");
+    if (!seen.insert(a.key).second) throw SweepError("--set " + a.text(), printable(a.key, 200) + " given twice");
     all += (all.empty() ? "" : " ") + a.text();
     try {
       if (is_sweep_key(a.key)) {
@@ -61,11 +64,11 @@ Scenario load_with_sets(const std::string& file, const std::vector<std::string>&
       }
     } catch (const SweepError& e) {
       if (e.key.rfind("--set", 0) == 0) throw;
-      throw SweepError("--set " + a.text(), e.what());
+      throw SweepError("--set " + a.text(), printable(e.what(), 600));
     } catch (const ScenarioError& e) {
       throw SweepError("--set " + a.text(), without_file(e));
     } catch (const std::invalid_argument& e) {
-      throw SweepError("--set " + a.text(), e.what());
+      throw SweepError("--set " + a.text(), printable(e.what(), 600));
     }
   }
   if (sets.empty()) return base;
@@ -77,7 +80,7 @@ Scenario load_with_sets(const std::string& file, const std::vector<std::string>&
   } catch (const ScenarioError& e) {
     throw SweepError("--set " + all, "invalid together: " + without_file(e));
   } catch (const std::exception& e) {
-    throw SweepError("--set " + all, std::string("invalid together: ") + e.what());
+    throw SweepError("--set " + all, "invalid together: " + printable(e.what(), 600));
   }
 }
 

@@ -112,6 +112,18 @@ TEST_CASE("--set takes sweep keys and any path of the file; a bad one is named",
   CHECK_THROWS_AS(load_with_sets(std::string(SWARMSIM_SOURCE_DIR) + "/no-such.yaml", {"seed=1"}), ScenarioError);
 }
 
+TEST_CASE("a bad --set is echoed on one line, a long value cut with its length", "[sweep]") {
+  const std::string e = set_error({"name=a\nb: c\n" + std::string(100000, 'x')});
+  CHECK(e.find('\n') == std::string::npos);
+  CHECK_THAT(e, Contains("--set name=a\\nb: c\\nxxx"));
+  CHECK_THAT(e, Contains("(100007 bytes)"));
+  CHECK(e.size() < 2000);
+  const std::string k = set_error({std::string(100000, 'k') + "=1"});
+  CHECK(k.find('\n') == std::string::npos);
+  CHECK(k.size() < 2000);
+  CHECK_THAT(set_error({"duration=" + std::string(5000, '9') + "x"}), Contains("(5001 bytes)' is not a finite number"));
+}
+
 TEST_CASE("margins are rounded to the place of the tolerance's leading digit", "[sweep]") {
   CHECK(tol_decimals(0.005) == 3);
   CHECK(tol_decimals(0.01) == 2);

@@ -13,7 +13,9 @@ namespace swarmsim::sweep {
 
 struct SetArg {
   std::string key, value;
-  std::string text() const { return key + "=" + value; }
+  // "KEY=VALUE" for a message: one line (control bytes escaped), key and value each cut after 200
+  // bytes with their length.
+  std::string text() const;
 };
 
 // "KEY=VALUE" -> SetArg; throws SweepError("--set", ...) without '=' or with an empty key.
