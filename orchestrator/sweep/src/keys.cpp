@@ -83,9 +83,10 @@ void apply_link_key(Scenario& s, std::string_view key, const LinkKey& k, double 
 
 bool is_sweep_key(std::string_view key) {
   if (key == "kp" || key == "kv" || key == "k_avoid" || key == "duration" || key == "collision_radius") return true;
-  if (key.substr(0, 7) == "drones[") {  // drones[ID].GAIN; drones[I].gains.GAIN is a path in the file
+  if (key.substr(0, 7) == "drones[") {  // drones[ID].GAIN; any other drones[I]... is a path in the file
     const auto close = key.find(']');
-    return close != std::string_view::npos && key.substr(close) != "]" && key.find('.', close + 2) == std::string_view::npos;
+    PositionGains g;
+    return close != std::string_view::npos && key.substr(close, 2) == "]." && gain(g, key.substr(close + 2));
   }
   if (parse_link_key(key)) return true;
   const auto& link = netem::sweep_keys();

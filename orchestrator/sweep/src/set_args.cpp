@@ -42,46 +42,62 @@ SetArg parse_set(std::string_view arg) {
   return SetArg{std::string(arg.substr(0, eq)), std::string(arg.substr(eq + 1))};
 }
 
+namespace {
+
+// One set alone on the file: throws SweepError naming it if it is bad by itself.
+void try_alone(const std::string& file, const Scenario& base, const SetArg& a) {
+  try {
+    if (is_sweep_key(a.key)) {
+      Scenario s = base;
+      apply_key(s, a.key, number_of(a));
+      validate_run(s);
+    } else {
+      load_scenario_file(file, {PathOverride{a.key, a.value}});
+    }
+  } catch (const SweepError& e) {
+    if (e.key.rfind("--set", 0) == 0) throw;
+    throw SweepError("--set " + a.text(), printable(e.what(), 600));
+  } catch (const ScenarioError& e) {
+    throw SweepError("--set " + a.text(), without_file(e));
+  } catch (const std::invalid_argument& e) {
+    throw SweepError("--set " + a.text(), printable(e.what(), 600));
+  }
+}
+
+}  // namespace
+
 Scenario load_with_sets(const std::string& file, const std::vector<std::string>& sets) {
   const Scenario base = load_scenario_file(file);  // the file's own errors first, with its lines
+  std::vector<SetArg> args;
   std::vector<PathOverride> paths;
   std::vector<std::pair<std::string, double>> keys;
   std::set<std::string> seen;
   std::string all;
   for (const std::string& text : sets) {
-    const SetArg a = parse_set(text);
+    const SetArg& a = args.emplace_back(parse_set(text));
     if (!seen.insert(a.key).second) throw SweepError("--set " + a.text(), printable(a.key, 200) + " given twice");
     all += (all.empty() ? "" : " ") + a.text();
-    try {
-      if (is_sweep_key(a.key)) {
-        Scenario s = base;
-        keys.emplace_back(a.key, number_of(a));
-        apply_key(s, a.key, keys.back().second);
-        validate_run(s);
-      } else {
-        paths.push_back({a.key, a.value});
-        load_scenario_file(file, {paths.back()});
-      }
-    } catch (const SweepError& e) {
-      if (e.key.rfind("--set", 0) == 0) throw;
-      throw SweepError("--set " + a.text(), printable(e.what(), 600));
-    } catch (const ScenarioError& e) {
-      throw SweepError("--set " + a.text(), without_file(e));
-    } catch (const std::invalid_argument& e) {
-      throw SweepError("--set " + a.text(), printable(e.what(), 600));
-    }
+    if (is_sweep_key(a.key))
+      keys.emplace_back(a.key, number_of(a));
+    else
+      paths.push_back({a.key, a.value});
   }
   if (sets.empty()) return base;
+  // Together first (a drone made flying needs its start set beside it); if that fails, each alone
+  // names the one that is bad by itself, else the error is the combination's.
+  std::string why;
   try {
     Scenario s = paths.empty() ? base : load_scenario_file(file, paths);
     apply_keys(s, keys);
     validate_run(s);
     return s;
   } catch (const ScenarioError& e) {
-    throw SweepError("--set " + all, "invalid together: " + without_file(e));
+    why = without_file(e);
   } catch (const std::exception& e) {
-    throw SweepError("--set " + all, "invalid together: " + printable(e.what(), 600));
+    why = printable(e.what(), 600);
   }
+  for (const SetArg& a : args) try_alone(file, base, a);
+  throw SweepError("--set " + all, "invalid together: " + why);
 }
 
 }  // namespace swarmsim::sweep

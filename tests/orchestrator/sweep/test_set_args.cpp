@@ -112,6 +112,23 @@ TEST_CASE("--set takes sweep keys and any path of the file; a bad one is named",
   CHECK_THROWS_AS(load_with_sets(std::string(SWARMSIM_SOURCE_DIR) + "/no-such.yaml", {"seed=1"}), ScenarioError);
 }
 
+TEST_CASE("--set reaches every path under drones[I], not only the sweep gains", "[sweep]") {
+  const std::string virt = std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/virtual-k5-1.yaml";
+  const Scenario s = load_with_sets(virt, {"drones[1].kind=flying", "drones[1].start={position: [2, 0, 0]}",
+                                           "drones[0].reference=[1, 0.5, -1.5]", "drones[0].id=7",
+                                           "drones[0].gains={kp: 2}", "drones[0].path={circle: {centre: [0, 0, 0], radius: 0.1, rate: 1, phase: 0}}"});
+  CHECK(s.drones[1].kind == DroneKind::flying);
+  CHECK(s.drones[1].initial.rho_W == Vec3(2, 0, 0));
+  CHECK(s.drones[0].p_r_F == Vec3(1, 0.5, -1.5));
+  CHECK(s.drones[0].id == 7);
+  CHECK(s.drones[0].gains.kp == 2.0);
+  CHECK(s.drones[0].gains.k_avoid == 0.0);  // the whole map set: the defaults' k5 = 0, not the file's 1
+  CHECK(s.drones[0].path.active());
+  CHECK(is_sweep_key("drones[1].k_avoid"));  // drone id 1's gain: still the sweep key
+  CHECK_FALSE(is_sweep_key("drones[0].kind"));
+  CHECK_FALSE(is_sweep_key("drones[0].gains"));
+}
+
 TEST_CASE("a bad --set is echoed on one line, a long value cut with its length", "[sweep]") {
   const std::string e = set_error({"name=a\nb: c\n" + std::string(100000, 'x')});
   CHECK(e.find('\n') == std::string::npos);

@@ -24,7 +24,8 @@ SetArg parse_set(std::string_view arg);
 // Loads `file` with the sets applied: the path keys to the document, then the sweep keys (per-link
 // ones last), then validate_run(). Throws ScenarioError if the file itself is invalid (exit 2), and
 // SweepError with key "--set KEY=VALUE" naming the set that is bad (unknown key, a value of the
-// wrong type or out of bounds, a key given twice; each set is tried alone first) (exit 3).
+// wrong type or out of bounds, a key given twice; when the sets together fail, each is tried alone to
+// name the bad one) (exit 3).
 Scenario load_with_sets(const std::string& file, const std::vector<std::string>& sets);
 
 }  // namespace swarmsim::sweep
