@@ -10,22 +10,31 @@
 
 namespace swarmsim::cli {
 
-// Where results go when neither --out nor --results-root is given: $SWARMSIM_RESULTS, else
-// $XDG_DATA_HOME/swarmsim/results, else ~/.local/share/swarmsim/results: outside any checkout of the
-// repository wherever the command runs. "" if none of these variables is set.
-inline std::string default_results_root() {
+// The parent of a run's results directory and what named it ("--results-root", "SWARMSIM_RESULTS",
+// "XDG_DATA_HOME", "HOME"), so that an error names what the user set.
+struct ResultsRoot {
+  std::string dir;   // "" if nothing names one
+  std::string from;
+};
+
+// `given` (--results-root) if not empty, else $SWARMSIM_RESULTS, else $XDG_DATA_HOME/swarmsim/results
+// (only an absolute one: the XDG Base Directory spec says a relative one is ignored), else
+// ~/.local/share/swarmsim/results: outside any checkout of the repository wherever the command runs.
+inline ResultsRoot results_root(const std::string& given) {
+  if (!given.empty()) return {given, "--results-root"};
   for (const char* var : {"SWARMSIM_RESULTS", "XDG_DATA_HOME", "HOME"}) {
     const char* v = ::getenv(var);
     if (!v || !*v) continue;
-    const std::string base(v);
-    if (std::string(var) == "SWARMSIM_RESULTS") return base;
-    return base + (std::string(var) == "HOME" ? "/.local/share" : "") + "/swarmsim/results";
+    const std::string base(v), name(var);
+    if (name == "SWARMSIM_RESULTS") return {base, name};
+    if (name == "XDG_DATA_HOME" && base.front() != '/') continue;
+    return {base + (name == "HOME" ? "/.local/share" : "") + "/swarmsim/results", name};
   }
-  return "";
+  return {"", ""};
 }
 inline constexpr const char* kResultsRootHelp =
-    "Parent of the default results directory (default: $SWARMSIM_RESULTS, else $XDG_DATA_HOME/swarmsim/results, "
-    "else ~/.local/share/swarmsim/results)";
+    "Parent of the default results directory (default: $SWARMSIM_RESULTS, else $XDG_DATA_HOME/swarmsim/results "
+    "if absolute, else ~/.local/share/swarmsim/results)";
 
 // `--out` as given, without a trailing separator or "/." (results/ts/ is results/ts).
 inline std::filesystem::path normal_out_dir(const std::filesystem::path& given) {

@@ -32,7 +32,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string backend = "inproc";
   std::string out;
-  std::string results_root;  // "": default_results_root()
+  std::string results_root;  // "": results_root() picks the default
   std::string feedforward;
   bool no_trajectories = false;
   std::string trajectories_format = "csv";
@@ -111,14 +111,14 @@ int run(const RunArgs& a) {
     }
   }
   const std::string run_id = sim::make_run_id(s.name, a.backend);
-  const std::string root = a.results_root.empty() ? default_results_root() : a.results_root;
-  if (a.out.empty() && root.empty()) {
+  const ResultsRoot root = results_root(a.results_root);
+  if (a.out.empty() && root.dir.empty()) {
     std::cerr << "swarm run: no results directory: give --out DIR or --results-root DIR (HOME is not set)\n";
     return kExitUsage;
   }
-  const std::filesystem::path dir = a.out.empty() ? std::filesystem::path(root) / run_id : normal_out_dir(a.out);
+  const std::filesystem::path dir = a.out.empty() ? std::filesystem::path(root.dir) / run_id : normal_out_dir(a.out);
   if (const std::string why = out_dir_problem(dir); !why.empty()) {
-    std::cerr << "swarm run: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
+    std::cerr << "swarm run: " << (a.out.empty() ? root.from : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
   const sim::TrajectoryOptions topt{sim::parse_trajectory_format(a.trajectories_format), a.trajectories_every};

@@ -44,7 +44,7 @@ struct SweepArgs {
   double timeout_s = 600.0;
   std::string backend = "inproc";
   std::string out;
-  std::string results_root;  // "": default_results_root()
+  std::string results_root;  // "": results_root() picks the default
 };
 
 std::string duration_text(double s) {
@@ -230,16 +230,16 @@ int sweep_command(const SweepArgs& a) {
     std::cerr << "swarm sweep: " << e.what() << "\n";
     return kExitUsage;
   }
-  const std::string root = a.results_root.empty() ? default_results_root() : a.results_root;
-  if (a.out.empty() && root.empty()) {
+  const ResultsRoot root = results_root(a.results_root);
+  if (a.out.empty() && root.dir.empty()) {
     std::cerr << "swarm sweep: no results directory: give --out DIR or --results-root DIR (HOME is not set)\n";
     return kExitUsage;
   }
   const std::filesystem::path dir = a.out.empty()
-                                        ? std::filesystem::path(root) / sim::make_run_id(base.name + "-sweep", a.backend)
+                                        ? std::filesystem::path(root.dir) / sim::make_run_id(base.name + "-sweep", a.backend)
                                         : normal_out_dir(a.out);
   if (const std::string why = out_dir_problem(dir); !why.empty()) {
-    std::cerr << "swarm sweep: " << (a.out.empty() ? "--results-root" : "--out") << ": '" << dir.string() << "' " << why << "\n";
+    std::cerr << "swarm sweep: " << (a.out.empty() ? root.from : "--out") << ": '" << dir.string() << "' " << why << "\n";
     return kExitUsage;
   }
   const int jobs = a.jobs > 0 ? a.jobs : usable_cores();

@@ -236,3 +236,42 @@ TEST_CASE("an agent that exits 0 before t = 0 ends the run at once, named, not a
   CHECK(waited < 30.0);  // the 60 s discovery timeout was not waited out
   CHECK_FALSE(fs::exists(dir / "out"));
 }
+
+TEST_CASE("the results root from the environment: a relative XDG_DATA_HOME is ignored, a bad root named by its variable",
+          "[faults][cli]") {
+  TempDir dir("xdg");
+  const std::string F = (dir / "short.yaml").string();
+  write_file(F, replace_line(read_file(thesis_scenario("crossing-k5-0.5")), "duration:", "duration: 0.05"));
+  const fs::path a_file = dir / "a-file";
+  write_file(a_file, "x");
+  // The children get this process's environment (where a variable set twice is read at its first entry).
+  const char* const home_was = ::getenv("HOME");
+  const std::string home_before = home_was ? home_was : "";
+  ::unsetenv("SWARMSIM_RESULTS");
+  ::unsetenv("XDG_DATA_HOME");
+  const fs::path o = dir / "case.out", e = dir / "case.err";
+  {
+    Process p({kSwarm, "run", F, "--quiet"}, Process::Options{o, e, {"SWARMSIM_RESULTS=" + (a_file / "r").string()}, false});
+    CHECK(p.finish(30s) == kUsage);
+    const std::string err = read_file(e);
+    INFO(err);
+    CHECK(err.rfind("swarm run: SWARMSIM_RESULTS: '" + (a_file / "r").string(), 0) == 0);
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  }
+  {
+    // The XDG Base Directory spec: a relative path in XDG_DATA_HOME is invalid and is ignored, so HOME's default holds.
+    const std::string relative = "swarmsim-relative-xdg-" + std::to_string(::getpid());
+    const fs::path home = dir / "home";
+    ::setenv("HOME", home.c_str(), 1);
+    Process p({kSwarm, "run", F, "--quiet"}, Process::Options{o, e, {"XDG_DATA_HOME=" + relative}, false});
+    const int rc = p.finish(30s);
+    if (home_was) ::setenv("HOME", home_before.c_str(), 1);
+    CHECK(rc == 0);
+    INFO(read_file(e));
+    const bool under_relative = fs::exists(relative);
+    fs::remove_all(relative);
+    CHECK_FALSE(under_relative);
+    REQUIRE(fs::is_directory(home / ".local/share/swarmsim/results"));
+    CHECK(dir_entries(home / ".local/share/swarmsim/results").size() == 1);
+  }
+}
