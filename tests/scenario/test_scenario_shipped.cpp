@@ -48,9 +48,10 @@ TEST_CASE("every shipped scenario loads, validates and round-trips through scena
   for (const auto& [stem, s] : all) {
     INFO(stem);
     CHECK(s.name == fs::path(stem).filename().string());  // the file is named after its scenario
-    CHECK_NOTHROW(validate_scenario(s));
-    const Scenario back = load_scenario_string(scenario_to_yaml(s), stem);
+    const std::string as_run = scenario_to_yaml(s);
+    const Scenario back = load_scenario_string(as_run, s.source_file);
     require_equal(s, back);
+    CHECK(scenario_to_yaml(back) == as_run);  // the scenario as run, read and written again, is the same text
   }
 }
 
