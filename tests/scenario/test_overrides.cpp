@@ -68,6 +68,11 @@ TEST_CASE("a --set value with aliases is held to the file's node limit before it
   CHECK_THAT(set_error("name", bomb), Contains("name.l5[") && Contains("YAML nodes with every alias expanded"));
 }
 
+TEST_CASE("a --set value nested beyond the parser's limit says so, as in a file", "[scenario][hostile]") {
+  CHECK_THAT(set_error("name", std::string(600, '[') + std::string(600, ']')),
+             Contains("name: YAML nested too deep (limit 500 levels) at line 1"));
+}
+
 TEST_CASE("a --set map with a key written twice is refused, as in a file", "[scenario]") {
   CHECK_THAT(set_error("links.default", "{preset: ideal, delay: 0.1, delay: 0.2}"),
              Contains("links.default.delay: duplicate key (first at line 1)"));
