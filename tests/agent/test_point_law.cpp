@@ -1,6 +1,7 @@
 // The point-mass laws (3.6), (3.45), (3.63) (agent/point_law.hpp) against the thesis's own forms,
 // values derived by hand, their Lyapunov functions (3.47), (3.65) with V' of (3.50), (3.69), and the
-// Jacobian (A.2) at both equilibria of (3.46): (3.56) at the origin, (A.3)-(A.5) at (A.4).
+// Jacobian (A.2) at both equilibria of (3.46): (3.56) at the origin, (A.3)-(A.5) at (A.4); the
+// on-line equilibrium (3.75) of (3.64): stable in 1D, a saddle in nD.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -425,6 +426,131 @@ TEST_CASE("(3.63) for 150 neighbours: both neighbour forms agree to the bit, bad
         CHECK(L.update(x, views_of(pe), 0.0).u_e == out.u_e);
         if (kind == 0) CHECK(out.d_min == ref.d_min);
       }
+    }
+  }
+}
+
+namespace {
+
+// (3.64) with the law's own u: x = [rho_1; v_1; rho_2; v_2] (dim each, F = W), x' = [v_1; u_1; v_2; u_2],
+// the double integrator (3.58) rho' = v, v' = u around the law under test.
+Eigen::VectorXd double_flow(const Network& n, const Eigen::VectorXd& x) {
+  const int m = n.model.dim;
+  std::vector<Vec3> rho(2, Vec3::Zero()), v(2, Vec3::Zero());
+  for (int i = 0; i < 2; ++i) {
+    rho[i].head(m) = x.segment(2 * i * m, m);
+    v[i].head(m) = x.segment((2 * i + 1) * m, m);
+  }
+  Eigen::VectorXd f(4 * m);
+  for (int i = 0; i < 2; ++i) {
+    f.segment(2 * i * m, m) = v[i].head(m);
+    f.segment((2 * i + 1) * m, m) = n.u(i, rho, v, 0.0).head(m);
+  }
+  return f;
+}
+
+// The Jacobian of (3.64) differentiated by hand at v = 0: with c(d) = (d_r - d) / (d_r d^4) the pair
+// term is k5 c rho_12, whose derivative in rho_12 is G = c I + c'(d) / d rho_12 rho_12^T,
+// c'(d) = -4 / d^5 + 3 / (d_r d^4). k = {k1, k2, k3, k4, k5}.
+Eigen::MatrixXd jacobian_364(const double* k, double d_r, const Eigen::VectorXd& rho_12) {
+  const int m = static_cast<int>(rho_12.size());
+  const double d = rho_12.norm(), c = (d_r - d) / (d_r * std::pow(d, 4));
+  const double c_d = -4.0 / std::pow(d, 5) + 3.0 / (d_r * std::pow(d, 4));
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(m, m);
+  const Eigen::MatrixXd G = c * I + c_d / d * rho_12 * rho_12.transpose();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(4 * m, 4 * m);
+  J.block(0, m, m, m) = I;  // rho_1' = v_1
+  J.block(2 * m, 3 * m, m, m) = I;
+  J.block(m, 0, m, m) = -k[0] * I + k[4] * G;  // v_1' = -k1 rho~_1 - k2 v~_1 + k5 c rho_12
+  J.block(m, m, m, m) = -k[1] * I;
+  J.block(m, 2 * m, m, m) = -k[4] * G;
+  J.block(3 * m, 0, m, m) = -k[4] * G;  // v_2' = -k3 rho~_2 - k4 v~_2 - k5 c rho_12
+  J.block(3 * m, 2 * m, m, m) = -k[2] * I + k[4] * G;
+  J.block(3 * m, 3 * m, m, m) = -k[3] * I;
+  return J;
+}
+
+// The root of f in (lo, hi) by bisection, f(lo) < 0 < f(hi).
+template <class F>
+double bisect(F&& f, double lo, double hi) {
+  REQUIRE(f(lo) < 0.0);
+  REQUIRE(f(hi) > 0.0);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+// Proposition 3.3.2 calls the equilibria of (3.64) asymptotically stable in nD. At the on-line one,
+// (3.74b)-(3.75) (the agents swapped: rho_12 = -d / d_r rho_12,r), the potential of (3.65) is a strict
+// minimum along the line (its Hessian there: diag(k1, k3) + phi''(d) [[1, -1], [-1, 1]], phi'' > 0 for
+// d < d_r) but across it the Hessian is H = [[k1 - k5 c, k5 c], [k5 c, k3 - k5 c]] with
+// det H = k1 k3 (1 - (k1 + k3) k5 c / (k1 k3)) = -k1 k3 d_r / d < 0 by (3.73): a saddle. So in 1D all
+// eigenvalues have Re < 0, in nD exactly n - 1 are real and positive, each the positive root of the
+// transverse block's det(l^2 I + l diag(k2, k4) + H) = 0; for k1 = k3, k2 = k4 that is
+// l = (-k2 + sqrt(k2^2 + 4 k1 d_r / d)) / 2. Asserted on the law's own right-hand side.
+TEST_CASE("(3.75): the on-line equilibrium of (3.64) is stable in 1D and a saddle in 2D and 3D",
+          "[point_mass][double]") {
+  const double gain_sets[4][6] = {{3, 1, 3, 1, 0.5, 1},    // §4.3: k1 = 3 k2 = k3 = 3 k4 = 3, k5 = 0.5, d_12,r = 1 m
+                                  {3, 1, 3, 1, 1.0, 1},    // the same with k5 = 1 (§4.2)
+                                  {3, 1, 2, 1.5, 0.5, 1},  // unequal agents
+                                  {2, 1, 1, 1, 1.0, 2}};   // §3.2.1's k1 = 2 k2 = 2 k3 = 2 k4 = 2, d_12,r = 2 m; k5 = 1
+  for (const auto& k : gain_sets) {
+    const double k1 = k[0], k2 = k[1], k3 = k[2], k4 = k[3], k5 = k[4], d_r = k[5];
+    // (3.74b): increasing in d, negative at 0, positive at d_r
+    const double d = bisect([&](double s) {
+      return k1 * k3 * d_r * std::pow(s, 4) + k1 * k3 * d_r * d_r * std::pow(s, 3) + (k1 + k3) * k5 * (s - d_r);
+    }, 0.0, d_r);
+    const double c = (d_r - d) / (d_r * std::pow(d, 4));
+    const double D = k1 * k3 * d_r * std::pow(d, 4) - (k1 + k3) * k5 * (d_r - d);
+    const double a1 = k3 * k5 * (d_r - d) / D, a2 = k1 * k5 * (d - d_r) / D;  // (3.75): rho~_i = a_i rho_12,r
+    // the transverse block's unstable eigenvalue
+    const double h11 = k1 - k5 * c, h22 = k3 - k5 * c, h12 = k5 * c;
+    CHECK(h11 * h22 - h12 * h12 == Approx(-k1 * k3 * d_r / d).epsilon(1e-10));
+    const double l_plus = bisect([&](double l) {
+      return (l * l + k2 * l + h11) * (l * l + k4 * l + h22) - h12 * h12;  // det H < 0 at l = 0
+    }, 0.0, 100.0);
+    if (k1 == k3 && k2 == k4) CHECK(l_plus == Approx((-k2 + std::sqrt(k2 * k2 + 4 * k1 * d_r / d)) / 2).epsilon(1e-12));
+    for (int m = 1; m <= 3; ++m) {
+      INFO("k = (" << k1 << ", " << k2 << ", " << k3 << ", " << k4 << ", " << k5 << "), d_r " << d_r << ", n = " << m);
+      Network n;
+      n.model.plant = PlantModel::double_integrator;
+      n.model.dim = m;
+      const Vec3 e = m == 1 ? Vec3(1, 0, 0) : m == 2 ? Vec3(0.6, 0.8, 0) : Vec3(0.48, 0.6, 0.64);  // unit, off the axes
+      n.refs = {0.5 * d_r * e, -0.5 * d_r * e};  // rho_12,r = d_r e
+      n.gains = {gains(k1, k2, k5), gains(k3, k4, k5)};
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(4 * m);
+      x.segment(0, m) = (n.refs[0] + a1 * d_r * e).head(m);
+      x.segment(2 * m, m) = (n.refs[1] + a2 * d_r * e).head(m);
+      const Eigen::VectorXd rho_12 = x.segment(0, m) - x.segment(2 * m, m);
+      CHECK(rho_12.norm() == Approx(d).epsilon(1e-12));
+      CHECK(rho_12.dot(d_r * e.head(m)) < 0.0);  // swapped sides
+      CHECK(double_flow(n, x).norm() < 1e-11);    // an equilibrium of the law
+      Eigen::MatrixXd J_fd(4 * m, 4 * m);
+      for (int col = 0; col < 4 * m; ++col)
+        J_fd.col(col) = test::d1([&](double s) {
+          Eigen::VectorXd y = x;
+          y[col] += s;
+          return double_flow(n, y);
+        }, 0.0, 1e-4);
+      const Eigen::MatrixXd J = jacobian_364(k, d_r, rho_12);
+      CHECK((J_fd - J).norm() < 1e-7 * J.norm());
+      const Eigen::VectorXcd ev = J_fd.eigenvalues();
+      int unstable = 0;
+      double max_re = -1e300;
+      for (const auto& l : ev) {
+        max_re = std::max(max_re, l.real());
+        if (l.real() > 1e-6) {
+          ++unstable;
+          CHECK(std::abs(l.imag()) < 1e-6);
+          CHECK(l.real() == Approx(l_plus).epsilon(1e-6));
+        }
+      }
+      CHECK(unstable == m - 1);
+      if (m == 1) CHECK(max_re < 0.0);
     }
   }
 }
