@@ -41,10 +41,10 @@ inline void require_equal(const DroneSpec& x, const DroneSpec& y) {
     CHECK(x.attitude.k_att == y.attitude.k_att);
   }
   {
-    [[maybe_unused]] const auto& [mass, inertia, thrust_to_weight] = x.body;
+    [[maybe_unused]] const auto& [mass, inertia, max_thrust] = x.body;
     CHECK(x.body.mass_kg == y.body.mass_kg);
     CHECK(x.body.inertia_diag_kgm2 == y.body.inertia_diag_kgm2);
-    CHECK(x.body.max_thrust_to_weight == y.body.max_thrust_to_weight);
+    CHECK(x.body.max_thrust_N == y.body.max_thrust_N);
   }
   {
     [[maybe_unused]] const auto& [amplitude, phase] = x.wave;
