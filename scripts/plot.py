@@ -4,7 +4,8 @@
     scripts/plot.py RESULTS_DIR [--out FILE.png]
 
 Writes one PNG (default RESULTS_DIR/plots/run.png) with
-  3D paths (altitude up), top view (y east right, x north up), side view (x north right, altitude up);
+  3D paths (altitude up), top view (y east right, x north up), side view (x north right, altitude up),
+  or x(t) for a 1D point mass;
   d_ij(t) of every pair with the collision distance 2 r;
   |p_e|(t) of every flying drone;
   the link timeline: what each receiver read of each link at every tick (link_record.csv, written
@@ -87,13 +88,40 @@ def title(sr, run):
 
 
 def plot_run(plt, sr, run, out):
-    import numpy as np
     pos = run.position()
     alt = -pos[..., 2]
     marks = space_marks(run)
     lanes = run.link_record.links if run.link_record else []
     fig = plt.figure(figsize=(15, 11 + 0.18 * max(0, len(lanes) - 4)))
     gs = fig.add_gridspec(3, 3, height_ratios=[1.25, 1, 0.35 + 0.06 * max(len(lanes), 1)])
+    if run.dim == 1:
+        positions_1d(fig.add_subplot(gs[0, :]), run, pos, marks)
+    else:
+        positions_3d(fig, gs, run, pos, alt, marks)
+    distances_errors_timeline(fig, gs, sr, run, lanes)
+    fig.suptitle(title(sr, run))
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
+
+
+def positions_1d(ax, run, pos, marks):
+    """x(t) of every agent: a 1D point mass moves along x only (its other views would be a line)."""
+    for j, drone in enumerate(run.ids):
+        ax.plot(run.t, pos[:, j, 0], color=f"C{j % 10}", lw=1.2, label=f"{run.kinds[j]} {drone}")
+    for j, k, kind in marks:
+        style = dict(color="red", marker="x", s=90) if kind == "collision" else dict(color=MARK_COLOURS[kind], marker="^", s=60)
+        ax.scatter([run.t[k]], [pos[k, j, 0]], zorder=5, **style)
+    time_marks(ax, run)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("x [m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="x-small")
+    ax.set_title("positions x(t) (1D)")
+
+
+def positions_3d(fig, gs, run, pos, alt, marks):
     ax3 = fig.add_subplot(gs[0, 0], projection="3d")
     top = fig.add_subplot(gs[0, 1])
     side = fig.add_subplot(gs[0, 2])
@@ -137,6 +165,9 @@ def plot_run(plt, sr, run, out):
     top.scatter([], [], color="purple", marker="^", label="beyond actuator limits")
     top.legend(loc="best", fontsize="x-small")
 
+
+def distances_errors_timeline(fig, gs, sr, run, lanes):
+    import numpy as np
     dist = fig.add_subplot(gs[1, 0:2])
     pairs, d = run.distances()
     if pairs:
@@ -200,11 +231,6 @@ def plot_run(plt, sr, run, out):
     tl.set_xlim(run.t[0], run.t[-1] + run.tick_s)
     tl.set_xlabel("t [s]")
     tl.set_title("links: what each receiver read (outages of 50 ms or more labelled with their length)")
-    fig.suptitle(title(sr, run))
-    fig.tight_layout()
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
-    return out
 
 
 def main(argv=None):

@@ -12,6 +12,7 @@
     run.link_record        # None, or the rows of link_record.csv (LinkRecord) with per_tick()
     run.frame()            # pandas: one row per drone per tick (needs pandas)
     run.verdict            # metrics.json "verdict": what the run recorded, lost and shows
+    run.dim                # the axes it moves along: a point mass's model dim, else 3
     sr.verdict(path)       # the verdict of a results directory or metrics.json path (or a metrics dict)
     sr.is_safe(v)          # whole, no collision, nothing that left physics
 
@@ -67,6 +68,16 @@ def _read_table(path):
         except ValueError:
             text[name] = values
     return header, numeric, text
+
+
+def _dim(path):
+    """The axes a run moves along: a point mass's model dim (scenario.yaml `model: {..., dim: N, ...}`), else 3."""
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            m = re.match(r"model:\s*\{.*\bdim:\s*([123])\b", line)
+            if m:
+                return int(m.group(1))
+    return 3
 
 
 def _control_rate(path):
@@ -257,6 +268,7 @@ class Run:
                       for j in range(n)]
         # The control period from scenario.yaml (rows may be fewer than the ticks; the link record is per tick).
         self.tick_s = 1.0 / _control_rate(os.path.join(self.dir, "scenario.yaml"))
+        self.dim = _dim(os.path.join(self.dir, "scenario.yaml"))
         self.ticks = int(self.metrics.get("ticks", round(self.t[-1] / self.tick_s) + 1))
 
     def columns(self):

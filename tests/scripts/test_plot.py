@@ -169,6 +169,7 @@ def main():
             if not check(proc.returncode == 0, f"{name}: swarm run exited {proc.returncode}: {proc.stderr}"):
                 continue
             pm = sr.load(run_dir)
+            check(pm.dim == {"ch3-single-1d-clf": 1, "ch3-double-2d": 2}[name], f"{name}: dim {pm.dim}")
             _, d = pm.distances()
             check(pm.ids == [1, 2] and len(pm.t) == 400 and abs(d.min() - pm.metrics["min_distance"]["value"]) < 1e-12,
                   f"{name}: ids {pm.ids}, {len(pm.t)} rows, loader min d {d.min()} vs {pm.metrics['min_distance']}")

@@ -6,7 +6,7 @@
 
 swarmsim_results.verdict() of a directory, a metrics.json path and a metrics dict agree, is_safe() is
 false for each, and a metrics.json without a verdict (or with a key missing) is an InputError naming
-the file and key; plot.py's title is the verdict's status and first reason. Exits 77 (CTest
+the file and key; plot.py's title is the verdict's status and first reason, and it draws each. Exits 77 (CTest
 SKIP_RETURN_CODE) when this interpreter has no numpy (the loader needs it); the title without
 matplotlib.
 """
@@ -15,6 +15,7 @@ import argparse
 import importlib.util
 import json
 import os
+import subprocess
 import sys
 import tempfile
 
@@ -55,6 +56,11 @@ def main():
             check(run.verdict == v, f"{name}: Run.verdict is the verdict")
             t = plot.title(sr, run).splitlines()
             check(t[0].endswith(f": {status}, NOT safe") and reason in t[1], f"{name}: plot title {t}")
+            if importlib.util.find_spec("matplotlib") is not None:  # the figure itself, NaN states and all
+                png = os.path.join(tmp, f"{name}.png")
+                proc = subprocess.run([sys.executable, os.path.join(args.scripts, "plot.py"), d, "--out", png],
+                                      capture_output=True, text=True, check=False)
+                check(proc.returncode == 0 and os.path.getsize(png) > 0, f"{name}: plot.py exit {proc.returncode}: {proc.stderr}")
         lost = sr.verdict(runs["agent-lost"])
         check(lost["lost"][0]["who"] == "agent" and lost["lost"][0]["id"] == 2 and not lost["whole"],
               f"agent-lost: agent 2 lost, not whole: {lost['lost']}")

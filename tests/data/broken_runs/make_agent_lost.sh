@@ -30,4 +30,7 @@ fi
 rm -rf "$out"
 mkdir -p "$out"
 for f in scenario.yaml metrics.json links.json trajectories.csv; do cp "$tmp/run/$f" "$out/$f"; done
+# No path of this machine in the committed files.
+sed -i "s|^# Read from: $top/|# Read from: |" "$out/scenario.yaml"
+sed -i "s|\"results_dir\": \".*\"|\"results_dir\": \"tests/data/broken_runs/agent-lost\"|" "$out/metrics.json"
 echo "$out: $(grep -c . "$out/trajectories.csv") trajectory rows"

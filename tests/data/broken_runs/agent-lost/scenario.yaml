@@ -1,5 +1,5 @@
 # Scenario as run: every default explicit. Units SI; positions NED [m] (altitude h is z = -h).
-# Read from: /work/wt/verdict/scenarios/faults/trio-hover.yaml
+# Read from: scenarios/faults/trio-hover.yaml
 name: "trio-hover"
 duration: 30  # [s]
 control_rate: 200  # [Hz]
