@@ -2,6 +2,8 @@
 // that comes apart and closes in again has two collision episodes (docs/RESULTS.md, metrics.json).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sim/frame.hpp"
 #include "swarmsim/sim/metrics.hpp"
@@ -63,4 +65,13 @@ TEST_CASE("metrics: a pair that comes apart and closes in again has two collisio
   CHECK(c[0]["t_min"].get<double>() == 0.005);
   CHECK(c[1]["t"].get<double>() == 0.015);
   CHECK(c[1]["distance"].get<double>() == 0.18);  // its own closest, not episode 1's
+}
+
+TEST_CASE("metrics: (4.15) over a run that ended early divides by the span recorded", "[sim][metrics]") {
+  const Scenario s = pair();  // 5 ticks planned
+  MetricsAccumulator m(s);
+  for (std::int64_t k = 0; k < 3; ++k) m.add(frame(s, k, 1.0, 0.5));
+  const nlohmann::json j = m.finish(1.0);
+  // sqrt(3 x 0.25) / (3 x 0.005 s), not / the planned 0.025 s.
+  CHECK(j["drones"][0]["rms_modified"]["x"].get<double>() == Approx(std::sqrt(0.75) / 0.015).epsilon(1e-12));
 }

@@ -123,13 +123,15 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
     cols.push_back({{"pair", {c.a, c.b}}, {"t", c.t_start}, {"distance", c.distance}, {"t_min", c.t_min}});
   m["collisions"] = std::move(cols);
   json drones = json::array();
+  // (4.15)'s Dt: the duration, or the span recorded when a run ended before its last tick.
+  const double Dt_recorded = ticks_ == tick_count(s_) ? Dt : static_cast<double>(ticks_) * tick_s(s_);
   for (std::size_t i = 0; i < n; ++i) {
     const DroneSpec& spec = s_.drones[i];
     if (spec.kind == DroneKind::virtual_drone) continue;
     const PerDrone& p = per_drone_[i];
     std::array<double, 3> rms_mod{}, rms{};
     for (int k = 0; k < 3; ++k) {
-      rms_mod[k] = std::sqrt(p.sum_sq[k]) / Dt;  // (4.15): (1/Dt) sqrt(sum_k p_e,k^2)
+      rms_mod[k] = std::sqrt(p.sum_sq[k]) / Dt_recorded;  // (4.15): (1/Dt) sqrt(sum_k p_e,k^2)
       rms[k] = p.samples ? std::sqrt(p.sum_sq[k] / static_cast<double>(p.samples)) : 0.0;
     }
     json reach;
