@@ -548,7 +548,7 @@ def run_stress(swarm, tmp):
             raise RuntimeError(f"`{' '.join(cmd)}` exited {proc.returncode}:\n{proc.stderr.strip()}")
         with open(os.path.join(d, "sweep.csv"), newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
-        out[name] = sorted(float(r["min_distance"]) for r in rows if r["status"] == "ok")
+        out[name] = sorted(float(r["min_distance"]) for r in rows if r["status"] != "failed")
     return out
 
 

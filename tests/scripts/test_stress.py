@@ -89,7 +89,7 @@ class Swarm:
             rows = list(csv.DictReader(f))
         with open(os.path.join(out, "summary.csv"), newline="", encoding="utf-8") as f:
             summary = list(csv.DictReader(f))
-        bad = [r for r in rows if r["status"] != "ok"]
+        bad = [r for r in rows if r["status"] == "failed"]  # the verdict's status: collided is a result
         if bad:
             raise RuntimeError(f"{scenario}: {len(bad)} runs failed: {bad[0]['error']}")
         return rows, summary
