@@ -6,9 +6,12 @@
 // once. inproc only: no DDS.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <sstream>
@@ -117,25 +120,65 @@ TEST_CASE("a write that fails mid-run (file size limit) names the file and the r
   CHECK(dir_entries(dir / "res").empty());
 }
 
+namespace {
+// Makes `dir` look left alone for an hour (its mtime), past sim::kAbandonedAfterS.
+void age(const fs::path& dir) { fs::last_write_time(dir, fs::file_time_type::clock::now() - std::chrono::hours(1)); }
+// Holds flock(LOCK_EX) on `dir` while it lives, as a live run does on its staging directory.
+struct HeldLock {
+  explicit HeldLock(const fs::path& dir) : fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  }
+  ~HeldLock() { ::close(fd); }
+  int fd;
+};
+}  // namespace
+
 TEST_CASE("the staging directory of a killed run is removed by the next run in the same parent",
           "[faults][resources]") {
   TempDir dir("staging");
   const fs::path f = dir / "short.yaml";
   write_file(f, crossing_with("0.05"));
-  const pid_t gone = ::fork();  // a pid that ran and no longer runs
-  if (gone == 0) ::_exit(0);
-  ::waitpid(gone, nullptr, 0);
   const fs::path res = dir / "res";
-  const fs::path killed = res / (".crossing-inproc-x.partial-" + std::to_string(gone));
-  const fs::path live = res / (".other.partial-" + std::to_string(::getpid()));  // a run still writing
+  const fs::path killed = res / ".crossing-inproc-x.partial-123.AbCdEf";  // nobody holds it
+  const fs::path live = res / (".other.partial-" + std::to_string(::getpid()) + ".GhIjKl");  // a run still writing
+  const fs::path fresh = res / ".new.partial-124.MnOpQr";  // just made: its owner is about to lock it
   fs::create_directories(killed);
   write_file(killed / "trajectories.csv", "t,id\n");
+  age(killed);
   fs::create_directories(live);
+  age(live);
+  const HeldLock held(live);
+  fs::create_directories(fresh);
   const Result r = run(dir, {kSwarm, "run", f.string(), "--quiet", "--out", (res / "next").string()});
   INFO(r.err);
   CHECK(r.rc == 0);
   CHECK_FALSE(fs::exists(killed));
   CHECK(fs::exists(live));
+  CHECK(fs::exists(fresh));
+  CHECK(fs::exists(res / "next/metrics.json"));
+}
+
+TEST_CASE("a live run's staging directory survives a run that cannot see its pid (another pid namespace)",
+          "[faults][resources]") {
+  // The owner runs in another pid namespace: the pid in the name runs nowhere here, yet the owner
+  // holds its lock. Stand-in: a pid that ran and is gone, the lock held by this test.
+  TempDir dir("namespace");
+  const fs::path f = dir / "short.yaml";
+  write_file(f, crossing_with("0.05"));
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const fs::path res = dir / "res";
+  const fs::path live = res / (".crossing-inproc-x.partial-" + std::to_string(gone));
+  fs::create_directories(live);
+  write_file(live / "trajectories.csv", "t,id\n");
+  age(live);
+  const HeldLock held(live);
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--quiet", "--out", (res / "next").string()});
+  INFO(r.err);
+  CHECK(r.rc == 0);
+  CHECK(fs::exists(live / "trajectories.csv"));
   CHECK(fs::exists(res / "next/metrics.json"));
 }
 

@@ -121,24 +121,14 @@ class Children {
   std::vector<Child> children_;
 };
 
-// The run's scratch directory, private to it: mkdtemp under the temp directory (mode 0700, a name
-// nobody can plant beforehand), holding the scenario as run (what the children read) and the agents'
-// link statistics (real time). Removed with the run, on every exit path that unwinds.
+// The run's scratch directory, private to it: a new name under the temp directory (mode 0700, a name
+// nobody can plant beforehand), locked for the run's life, holding the scenario as run (what the
+// children read) and the agents' link statistics (real time). Removed with the run, on every exit
+// path that unwinds.
 class RunScratch {
  public:
-  // swarmsim-run.PID.XXXXXX in the temp directory; those of a killed orchestrator are removed here.
-  explicit RunScratch(const Scenario& s) {
-    const fs::path tmp = fs::temp_directory_path();
-    sim::remove_abandoned_dirs(tmp, [](const std::string& name) -> pid_t {
-      int pid = 0, end = 0;
-      return std::sscanf(name.c_str(), "swarmsim-run.%d.%*6[A-Za-z0-9]%n", &pid, &end) == 1 &&
-                     static_cast<std::size_t>(end) == name.size()
-                 ? pid
-                 : 0;
-    });
-    std::string templ = (tmp / ("swarmsim-run." + std::to_string(::getpid()) + ".XXXXXX")).string();
-    if (!::mkdtemp(templ.data())) throw std::runtime_error("cannot create a directory " + templ + ": " + std::strerror(errno));
-    dir_ = templ;
+  // swarmsim-run.PID.XXXXXX in the temp directory; those of a killed orchestrator (unlocked) are removed here.
+  explicit RunScratch(const Scenario& s) : lock_(cleaned_template(), 0700), dir_(lock_.path()) {
     const fs::path file = dir_ / "scenario.yaml";
     const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
     const std::string text = scenario_to_yaml(s);
@@ -168,6 +158,16 @@ class RunScratch {
   }
 
  private:
+  static fs::path cleaned_template() {
+    const fs::path tmp = fs::temp_directory_path();
+    sim::remove_abandoned_dirs(tmp, [](const std::string& name) {
+      int pid = 0, end = 0;
+      return std::sscanf(name.c_str(), "swarmsim-run.%d.%*6[A-Za-z0-9]%n", &pid, &end) == 1 &&
+             static_cast<std::size_t>(end) == name.size();
+    });
+    return tmp / ("swarmsim-run." + std::to_string(::getpid()) + ".XXXXXX");
+  }
+  sim::LockedDir lock_;
   fs::path dir_;
 };
 

@@ -1,14 +1,14 @@
 #include "swarmsim/sim/results_dir.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <ctime>
+#include <random>
 #include <stdexcept>
 
 namespace swarmsim::sim {
@@ -16,28 +16,50 @@ namespace swarmsim::sim {
 namespace fs = std::filesystem;
 
 namespace {
-// The pid of ".NAME.partial-PID", a staging directory; 0 for any other name.
-pid_t staging_pid(const std::string& name) {
-  const auto at = name.rfind(".partial-");
-  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at + 9 >= name.size()) return 0;
-  const std::string digits = name.substr(at + 9);
-  if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
-  return static_cast<pid_t>(std::stol(digits));
+// ".NAME.partial-...": a staging directory of ResultsDir.
+bool is_results_staging(const std::string& name) {
+  return name.size() > 1 && name[0] == '.' && name.find(".partial-") != std::string::npos;
 }
 }  // namespace
 
-void remove_abandoned_dirs(const fs::path& parent, const std::function<pid_t(const std::string&)>& pid_of) {
+LockedDir::LockedDir(const fs::path& templ, mode_t mode) {
+  std::string name = templ.string();
+  if (name.size() < 6 || name.compare(name.size() - 6, 6, "XXXXXX") != 0)
+    throw std::logic_error("LockedDir: '" + name + "' does not end in XXXXXX");
+  static constexpr char kChars[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+  std::random_device rng;
+  for (int attempt = 0;; ++attempt) {  // as mkdtemp, with the caller's mode (under the umask)
+    for (std::size_t i = name.size() - 6; i < name.size(); ++i) name[i] = kChars[rng() % (sizeof kChars - 1)];
+    if (::mkdir(name.c_str(), mode) == 0) break;
+    if (errno != EEXIST || attempt == 100) throw std::runtime_error("cannot create '" + name + "': " + std::strerror(errno));
+  }
+  path_ = name;
+  fd_ = ::open(path_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    if (fd_ >= 0) ::close(fd_);
+    ::rmdir(path_.c_str());
+    throw std::runtime_error("cannot lock '" + path_.string() + "': " + std::strerror(err));
+  }
+}
+
+LockedDir::~LockedDir() { ::close(fd_); }
+
+void remove_abandoned_dirs(const fs::path& parent, const std::function<bool(const std::string&)>& is_staging) {
   std::error_code ec;
+  const std::time_t now = std::time(nullptr);
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
-    const pid_t pid = pid_of(it->path().filename().string());
     struct stat st {};
-    if (pid <= 0 || pid == ::getpid() || ::lstat(it->path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) ||
-        st.st_uid != ::geteuid())
+    if (!is_staging(it->path().filename().string()) || ::lstat(it->path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) ||
+        st.st_uid != ::geteuid() || now - st.st_mtime < kAbandonedAfterS)
       continue;
-    if (::kill(pid, 0) != 0 && errno == ESRCH) {  // that process is gone
+    const int fd = ::open(it->path().c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {  // nobody holds it: its owner is gone
       std::error_code ignored;
       fs::remove_all(it->path(), ignored);
     }
+    ::close(fd);
   }
 }
 
@@ -47,18 +69,15 @@ ResultsDir::ResultsDir(fs::path final_dir) : final_(std::move(final_dir)) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create '" + parent.string() + "': " + ec.message());
-  remove_abandoned_dirs(parent, staging_pid);
-  staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging_, ec);
-  if (!fs::create_directory(staging_, ec) || ec)
-    throw std::runtime_error("cannot create '" + staging_.string() + "': " +
-                             (ec ? ec.message() : std::string("exists")));
+  remove_abandoned_dirs(parent, is_results_staging);
+  staging_ = std::make_unique<LockedDir>(
+      parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()) + ".XXXXXX"), 0777);
 }
 
 ResultsDir::~ResultsDir() {
   if (!committed_) {
     std::error_code ec;
-    fs::remove_all(staging_, ec);
+    fs::remove_all(staging_->path(), ec);
   }
 }
 
@@ -68,7 +87,7 @@ void ResultsDir::write(const std::string& name, const std::string& content) {
 
 void ResultsDir::write(const std::string& name,
                        const std::function<void(const std::function<void(std::string_view)>&)>& produce) {
-  const fs::path p = staging_ / name;
+  const fs::path p = staging_->path() / name;
   const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write '" + p.string() + "': " + std::strerror(errno));
   std::string buffer;  // pieces gathered into writes of about 1 MB
@@ -102,7 +121,7 @@ void ResultsDir::write(const std::string& name,
 
 void ResultsDir::commit() {
   std::error_code ec;
-  fs::rename(staging_, final_, ec);
+  fs::rename(staging_->path(), final_, ec);
   if (ec) throw std::runtime_error("cannot move results into '" + final_.string() + "': " + ec.message());
   committed_ = true;
 }
