@@ -11,6 +11,7 @@ add_library(swarmsim_results
   results/src/results_dir.cpp
   results/src/results.cpp
   results/src/link_record.cpp
+  results/src/streamed_file.cpp
   results/src/links_json.cpp
   results/src/expect_check.cpp
 )

@@ -132,13 +132,16 @@ int run(const RunArgs& a) {
   sim::RunOutput out;
   std::optional<sim::ResultsDir> rd;          // first: the trajectories stream into its staging directory
   std::optional<sim::TrajectorySink> traj;
+  std::optional<sim::LinkRecorder> lrec;      // --link-record: streamed there too
   try {
     rd.emplace(dir);
     if (!a.no_trajectories) traj.emplace(rd->staged(sim::trajectory_file_name(topt.format)), topt);
+    if (a.link_record) lrec.emplace(rd->staged("link_record.csv"));
     sim::TrajectorySink* sink = traj ? &*traj : nullptr;
     if (a.backend == "dds") {
       dds::LaunchOptions opt = launch_options(a, run_id);
       opt.trajectories = sink;
+      opt.link_recorder = lrec ? &*lrec : nullptr;
       if (!a.quiet)  // where to watch it: swarm echo, ddsperf, tshark (docs/DDS.md, live topics)
         std::cerr << "swarm run: dds domain " << dds::domain_of(opt) << ", partition " << dds::partition_of(run_id)
                   << " (swarm echo --domain " << dds::domain_of(opt) << " --partition " << dds::partition_of(run_id)
@@ -147,13 +150,14 @@ int run(const RunArgs& a) {
     } else {
       sim::InprocOptions opt;
       opt.trajectories = sink;
-      opt.link_record = a.link_record;
+      opt.link_record = lrec ? &*lrec : nullptr;
       opt.stop = &g_stop;
       opt.threads = a.threads;
       out = sim::run_inproc(s, opt);
     }
     set_run_status(out.metrics, dir.string());
     if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s.expect, out.metrics, out.links));
+    if (lrec) lrec->finish();
     sim::write_results(*rd, s, out, sink);
   } catch (const sim::Interrupted&) {
     std::cerr << "swarm run: interrupted; no results written\n";
@@ -164,6 +168,7 @@ int run(const RunArgs& a) {
     e.partial.metrics["failure"] = e.what();
     e.partial.metrics["results_dir"] = dir.string();
     try {
+      if (lrec) lrec->finish();
       sim::write_results(*rd, s, e.partial, traj ? &*traj : nullptr);
       std::cerr << "swarm run: " << e.what() << "; the " << e.partial.metrics.value("ticks_recorded", 0)
                 << " ticks recorded are in " << dir.string() << " (run_status: failed)\n";

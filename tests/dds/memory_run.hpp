@@ -3,7 +3,7 @@
 // this process. `collector_s` is what the orchestrator runs, `nodes_s` what the plant and the agents
 // run (launcher.cpp hands them the scenario file it writes; tests may pass the same scenario twice).
 // rc: the exit codes of the plant, then of each agent in scenario order. traj: the collector's rows;
-// link_record: the collector writes RunOutput::link_record.
+// link_record: where the collector records the links it replays (null: not recorded).
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -20,7 +20,7 @@ namespace swarmsim::dds::test {
 
 inline sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario& nodes_s, const std::string& partition,
                                      int domain, std::vector<int>& rc, sim::TrajectorySink* traj = nullptr,
-                                     bool link_record = false) {
+                                     sim::LinkRecorder* link_record = nullptr) {
   bus::BusConfig cfg;
   cfg.vendor = bus::Vendor::memory;
   cfg.domain_id = domain;

@@ -315,13 +315,14 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt, bo
 
   const auto t0 = std::chrono::steady_clock::now();
   sim::TrajectorySink ref_traj, got_traj;
+  sim::LinkRecorder ref_record, got_record;
   const sim::RunOutput ref =
-      sim::run_inproc(s, {.trajectories = &ref_traj, .stop = nullptr, .link_record = true, .on_frame = {}});
+      sim::run_inproc(s, {.trajectories = &ref_traj, .stop = nullptr, .link_record = &ref_record, .on_frame = {}});
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<int> rc;
   sim::RunOutput got;
   try {
-    got = dds::test::run_memory_bus(s, loaded, "prop-" + std::to_string(seed), kMemoryDomain, rc, &got_traj, true);
+    got = dds::test::run_memory_bus(s, loaded, "prop-" + std::to_string(seed), kMemoryDomain, rc, &got_traj, &got_record);
   } catch (const std::exception& e) {
     fail(std::string("lockstep run over the memory bus failed: ") + e.what());
     return res;
@@ -335,7 +336,9 @@ CaseResult check_case(std::uint64_t seed, const test::GeneratorOptions& gopt, bo
     fail("trajectories.csv differs at " + d);
   if (const std::string d = first_difference(ref.links.json().dump(2), got.links.json().dump(2)); !d.empty())
     fail("links.json differs at " + d);
-  if (const std::string d = first_difference(ref.link_record, got.link_record); !d.empty())
+  ref_record.finish();
+  got_record.finish();
+  if (const std::string d = first_difference(ref_record.text(), got_record.text()); !d.empty())
     fail("link_record.csv differs at " + d);
   if (const std::string d = metrics_difference(ref.metrics, got.metrics); !d.empty())
     fail("metrics.json differs at " + d);

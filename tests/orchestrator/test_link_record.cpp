@@ -4,6 +4,12 @@
 // tick of every link exactly once.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -69,20 +75,23 @@ links:
   overrides:
     - {from: 1, to: 2, mode: best_effort, dropouts: [{at: 3, duration: 2}]}
 )", "outage.yaml");
-  const sim::RunOutput out = sim::run_inproc(s, {.trajectories = nullptr, .stop = nullptr, .link_record = true, .on_frame = {}});
-  const std::vector<Row> rows = parse(out.link_record);
+  sim::LinkRecorder record;
+  const sim::RunOutput out = sim::run_inproc(s, {.trajectories = nullptr, .stop = nullptr, .link_record = &record, .on_frame = {}});
+  record.finish();
+  const std::vector<Row> rows = parse(record.text());
   REQUIRE(rows.size() == 4);
-  // Receivers in scenario order (drone 1 first): 2 -> 1 is one fresh row.
-  CHECK((rows[0].from == 2 && rows[0].to == 1 && rows[0].k == 0 && rows[0].ticks == 1200 && rows[0].read == "fresh"));
-  CHECK(rows[0].age_s == 0.0);
-  CHECK(rows[0].seq == "0");
-  CHECK((rows[1].from == 1 && rows[1].to == 2 && rows[1].k == 0 && rows[1].ticks == 600 && rows[1].read == "fresh"));
-  CHECK((rows[1].lost == 0 && rows[1].late == 0));
-  CHECK((rows[2].k == 600 && rows[2].ticks == 400 && rows[2].read == "held" && rows[2].seq == "599"));
-  CHECK(rows[2].t == Approx(3.0).epsilon(1e-12));
-  CHECK(rows[2].age_s == Approx(0.005).epsilon(1e-9));
-  CHECK(rows[2].lost == 400);
-  CHECK((rows[3].k == 1000 && rows[3].ticks == 200 && rows[3].read == "fresh" && rows[3].seq == "1000"));
+  // Rows in the order they end: 1 -> 2's first two at ticks 600 and 1000, where its reading changes;
+  // then the rows open at the end, receivers in scenario order (drone 1 first): 2 -> 1, one fresh row.
+  CHECK((rows[0].from == 1 && rows[0].to == 2 && rows[0].k == 0 && rows[0].ticks == 600 && rows[0].read == "fresh"));
+  CHECK((rows[0].lost == 0 && rows[0].late == 0));
+  CHECK((rows[1].from == 1 && rows[1].k == 600 && rows[1].ticks == 400 && rows[1].read == "held" && rows[1].seq == "599"));
+  CHECK(rows[1].t == Approx(3.0).epsilon(1e-12));
+  CHECK(rows[1].age_s == Approx(0.005).epsilon(1e-9));
+  CHECK(rows[1].lost == 400);
+  CHECK((rows[2].from == 2 && rows[2].to == 1 && rows[2].k == 0 && rows[2].ticks == 1200 && rows[2].read == "fresh"));
+  CHECK(rows[2].age_s == 0.0);
+  CHECK(rows[2].seq == "0");
+  CHECK((rows[3].from == 1 && rows[3].k == 1000 && rows[3].ticks == 200 && rows[3].read == "fresh" && rows[3].seq == "1000"));
   CHECK(rows[3].age_s == 0.0);
   // links.json says the same: 400 lost, the longest outage 2 s.
   for (const auto& l : out.links.json())
@@ -106,13 +115,15 @@ drones:
 links:
   default: )" + std::string(preset) + "\n", "links.yaml").links;
     s.seed = 7;
-    const sim::RunOutput out = sim::run_inproc(s, {.trajectories = nullptr, .stop = nullptr, .link_record = true, .on_frame = {}});
+    sim::LinkRecorder record;
+    const sim::RunOutput out = sim::run_inproc(s, {.trajectories = nullptr, .stop = nullptr, .link_record = &record, .on_frame = {}});
+    record.finish();
     const std::int64_t K = tick_count(s);
     struct Sum {
       long long fresh = 0, stale = 0, none = 0, lost = 0, late = 0, next_k = 0;
     };
     std::map<std::pair<long long, long long>, Sum> sums;
-    const std::vector<Row> rows = parse(out.link_record);
+    const std::vector<Row> rows = parse(record.text());
     for (const Row& r : rows) {
       Sum& x = sums[{r.from, r.to}];
       REQUIRE(r.k == x.next_k);  // contiguous, in tick order, no overlap
@@ -142,10 +153,68 @@ links:
 TEST_CASE("link record: off by default, and the run is the same with it on", "[sim]") {
   Scenario s = crossing(1.0);
   sim::TrajectorySink a, b;
+  sim::LinkRecorder record;
   const sim::RunOutput off = sim::run_inproc(s, {.trajectories = &a, .stop = nullptr, .on_frame = {}});
-  const sim::RunOutput on = sim::run_inproc(s, {.trajectories = &b, .stop = nullptr, .link_record = true, .on_frame = {}});
-  CHECK(off.link_record.empty());
-  CHECK(!on.link_record.empty());
+  const sim::RunOutput on = sim::run_inproc(s, {.trajectories = &b, .stop = nullptr, .link_record = &record, .on_frame = {}});
+  record.finish();
+  CHECK(record.text().size() > std::string(sim::link_record_csv_header()).size());
   CHECK(a.text() == b.text());
   CHECK(off.links.json().dump() == on.links.json().dump());
+}
+
+TEST_CASE("link record: streamed to its file as the run goes, in bounded memory", "[sim]") {
+  // Eight drones over thesis-udp (jitter beyond a tick: up to a row per link per tick), 56 links, 40 s:
+  // up to 8000 x 56 rows of about 40 bytes (about 0.4 rows a tick a link come: 9.6 MB). The recorder
+  // holds at most one 4 MiB piece plus a tick's rows; what it wrote is on disk before the run ends.
+  Scenario s = load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/swap8-kavoid.yaml");
+  s.duration_s = 40.0;
+  s.links.default_link = load_scenario_string(R"(
+name: x
+duration: 1
+formation: {rho_f: [0, 0, -1.5]}
+drones:
+  - {id: 1, reference: [-0.5, 0, 0], start: {position: [0.3, -0.01, 0]}}
+  - {id: 2, reference: [0.5, 0, 0], start: {position: [-0.3, 0.01, 0]}}
+links: {default: thesis-udp}
+)", "links.yaml").links.default_link;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("swarmsim-lr-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "link_record.csv";
+  std::size_t most_held = 0;
+  std::uintmax_t on_disk_before_end = 0;
+  {
+    sim::LinkRecorder record(file);
+    sim::InprocOptions opt;
+    opt.link_record = &record;
+    opt.on_frame = [&](const sim::TickFrame&) {
+      most_held = std::max(most_held, record.text().size());
+      on_disk_before_end = std::filesystem::file_size(file);
+    };
+    const sim::RunOutput out = sim::run_inproc(s, opt);
+    record.finish();
+    const std::uintmax_t whole = std::filesystem::file_size(file);
+    INFO("whole " << whole << " B, on disk before the end " << on_disk_before_end << " B, most held " << most_held << " B");
+    REQUIRE(whole > (std::uintmax_t{6} << 20));  // past one piece: the test streams at least once
+    CHECK(on_disk_before_end >= (std::uintmax_t{4} << 20));
+    CHECK(most_held < (std::size_t{4} << 20) + 56 * 100);
+    // The file is the whole record: every tick of every link once, as the in-memory recorder has it.
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    sim::LinkRecorder memory;
+    sim::InprocOptions again;
+    again.link_record = &memory;
+    sim::run_inproc(s, again);
+    memory.finish();
+    CHECK(text == memory.text());
+    std::map<std::pair<long long, long long>, long long> next_k;
+    for (const Row& r : parse(text)) {
+      long long& k = next_k[{r.from, r.to}];
+      REQUIRE(r.k == k);
+      k += r.ticks;
+    }
+    CHECK(next_k.size() == 56);
+    for (const auto& [link, k] : next_k) CHECK(k == tick_count(s));
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -159,8 +159,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
   // 2. Gather tick by tick.
   std::vector<std::optional<agent::Inbox>> inboxes(N);  // the agents' link models replayed: links.json
   for (std::size_t i : flying) inboxes[i].emplace(s, i);
-  std::optional<sim::LinkRecorder> link_record;
-  if (o.link_record) link_record.emplace();
+  sim::LinkRecorder* const link_record = o.link_record;
   const agent::Exchange exchange(s);  // which links carried which samples (range, send_every)
   std::vector<Vec3> rho(exchange.limited() ? N : 0);
   sim::MetricsAccumulator metrics(s);
@@ -214,7 +213,6 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     out.links = sim::LinksJson();
     for (std::size_t i : flying)
       for (auto& l : inboxes[i]->stats_json()) out.links.push_back(l);
-    if (link_record) out.link_record = link_record->csv();
     bus::RunControlMsg done = start;
     done.command = bus::RunCommand::stop;
     ctl_w->write(done);

@@ -276,7 +276,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   co.node.time_mode = o.time_mode;
   co.node.discovery_timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(o.discovery_timeout_s * 1e9));
   co.trajectories = o.trajectories;
-  co.link_record = o.link_record;
+  co.link_record = o.link_record ? o.link_recorder : nullptr;
   co.log = o.log;
   // Before t = 0 any death is fatal; once running, only the plant's: a dead agent's drone falls under
   // the plant's policy while the others fly on (docs/FAULTS.md), and the death is an event.

@@ -93,8 +93,7 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
   // Scratch of the full-information feedforward, one per member of the team.
   std::vector<std::vector<agent::NeighbourView>> views(static_cast<std::size_t>(team.size()));
   std::vector<std::vector<agent::NeighbourRates>> rates(views.size());
-  std::optional<LinkRecorder> link_record;
-  if (opt.link_record) link_record.emplace();
+  LinkRecorder* const link_record = opt.link_record;
 
   std::int64_t k = 0;
   double t = 0.0;
@@ -168,7 +167,6 @@ RunOutput run_inproc(const Scenario& s, const InprocOptions& opt) {
       [swarm, flying](const std::function<void(std::string_view)>& entry) {
         for (std::size_t i : flying) swarm->agents[i]->inbox().write_stats(entry);
       });
-  if (link_record) out.link_record = link_record->csv();
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "append_number.hpp"
+#include "streamed_file.hpp"
 #include "swarmsim/agent/inbox.hpp"
 
 namespace swarmsim::sim {
@@ -22,9 +23,18 @@ const char* read_name(netem::ReadSource s) {
 
 const char* link_record_csv_header() { return "from,to,k,ticks,t,read,age_s,seq,lost,late\n"; }
 
-void LinkRecorder::close(Run& r) const {
+LinkRecorder::LinkRecorder() : buf_(link_record_csv_header()) {}
+
+LinkRecorder::LinkRecorder(const std::filesystem::path& file)
+    : buf_(link_record_csv_header()), file_(std::make_unique<StreamedFile>(file)) {}
+
+LinkRecorder::~LinkRecorder() = default;
+
+std::size_t LinkRecorder::bytes_per_link() { return sizeof(Run); }
+
+void LinkRecorder::close(const Run& r) {
   if (r.ticks == 0) return;
-  std::string& o = r.rows;
+  std::string& o = buf_;
   o += std::to_string(r.from) + ',' + std::to_string(r.to) + ',' + std::to_string(r.k) + ',' +
        std::to_string(r.ticks) + ',';
   append_number(o, r.t);
@@ -37,7 +47,15 @@ void LinkRecorder::close(Run& r) const {
   o += ',' + std::to_string(r.lost) + ',' + std::to_string(r.late) + '\n';
 }
 
+void LinkRecorder::flush_if_full() {
+  if (file_ && buf_.size() >= kStreamPieceBytes) {
+    file_->write(buf_);
+    buf_.clear();
+  }
+}
+
 void LinkRecorder::add(std::int64_t k, double t, const agent::Inbox& inbox) {
+  if (finished_) throw std::logic_error("LinkRecorder::add after finish");
   if (k != tick_) {
     if (k < tick_) throw std::logic_error("LinkRecorder::add: tick " + std::to_string(k) + " after " + std::to_string(tick_));
     tick_ = k;
@@ -50,7 +68,7 @@ void LinkRecorder::add(std::int64_t k, double t, const agent::Inbox& inbox) {
       Run fresh_run;
       fresh_run.from = inbox.sender(j);
       fresh_run.to = inbox.receiver();
-      runs_.push_back(std::move(fresh_run));
+      runs_.push_back(fresh_run);
     }
     Run& r = runs_[next_++];
     const netem::Reading& x = inbox.reading(j);
@@ -76,15 +94,17 @@ void LinkRecorder::add(std::int64_t k, double t, const agent::Inbox& inbox) {
     r.lost_total = c.lost;
     r.late_total = c.late;
   }
+  flush_if_full();
 }
 
-std::string LinkRecorder::csv() const {
-  std::string out = link_record_csv_header();
-  for (Run r : runs_) {
-    close(r);
-    out += r.rows;
-  }
-  return out;
+void LinkRecorder::finish() {
+  if (finished_) return;
+  finished_ = true;
+  for (const Run& r : runs_) close(r);
+  if (!file_) return;
+  file_->write(buf_);
+  buf_.clear();
+  file_->finish();
 }
 
 }  // namespace swarmsim::sim

@@ -15,7 +15,6 @@ void write_results(ResultsDir& rd, const Scenario& s, const RunOutput& out, Traj
     out.links.write(piece);
     piece("\n");
   });
-  if (!out.link_record.empty()) rd.write("link_record.csv", out.link_record);
   rd.commit();
 }
 

@@ -1,15 +1,11 @@
 #include "swarmsim/sim/trajectory_csv.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 
 #include "swarmsim/scenario/setup.hpp"
 #include "append_number.hpp"
+#include "streamed_file.hpp"
 #include "trajectory_hdf5.hpp"
 
 namespace swarmsim::sim {
@@ -68,13 +64,6 @@ void append_trajectory_rows(const TickFrame& f, std::string& out) {
   }
 }
 
-namespace {
-constexpr std::size_t kFlushBytes = std::size_t{4} << 20;  // streamed: write in 4 MiB pieces
-
-[[noreturn]] void fail(const char* what, const std::filesystem::path& p, int err) {
-  throw std::runtime_error(std::string(what) + " '" + p.string() + "': " + std::strerror(err));
-}
-}  // namespace
 
 namespace {
 std::int64_t checked_every(std::int64_t every) {
@@ -85,21 +74,17 @@ std::int64_t checked_every(std::int64_t every) {
 
 TrajectorySink::TrajectorySink(std::int64_t every) : every_(checked_every(every)), buf_(trajectory_csv_header()) {}
 
-TrajectorySink::TrajectorySink(const std::filesystem::path& file, const TrajectoryOptions& o)
-    : file_(file), every_(checked_every(o.every)) {
+TrajectorySink::TrajectorySink(const std::filesystem::path& file, const TrajectoryOptions& o) : every_(checked_every(o.every)) {
   if (o.format == TrajectoryFormat::hdf5) {
     h5_ = std::make_unique<Hdf5TrajectoryWriter>(file, o.every);
     return;
   }
   buf_ = trajectory_csv_header();
-  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd_ < 0) fail("cannot create", file, errno);
-  buf_.reserve(kFlushBytes + (std::size_t{1} << 16));
+  file_ = std::make_unique<StreamedFile>(file);
+  buf_.reserve(kStreamPieceBytes + (std::size_t{1} << 16));
 }
 
-TrajectorySink::~TrajectorySink() {
-  if (fd_ >= 0) ::close(fd_);
-}
+TrajectorySink::~TrajectorySink() = default;
 
 void TrajectorySink::add(const TickFrame& f) {
   if (f.k % every_ != 0) return;
@@ -108,17 +93,11 @@ void TrajectorySink::add(const TickFrame& f) {
     return;
   }
   append_trajectory_rows(f, buf_);
-  if (fd_ >= 0 && buf_.size() >= kFlushBytes) flush();
+  if (file_ && buf_.size() >= kStreamPieceBytes) flush();
 }
 
 void TrajectorySink::flush() {
-  std::size_t done = 0;
-  while (done < buf_.size()) {
-    const ssize_t w = ::write(fd_, buf_.data() + done, buf_.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w < 0) fail("cannot write", file_, errno);
-    done += static_cast<std::size_t>(w);
-  }
+  file_->write(buf_);
   buf_.clear();
 }
 
@@ -127,16 +106,9 @@ void TrajectorySink::finish() {
     h5_->finish();
     return;
   }
-  if (fd_ < 0) return;
+  if (!file_) return;
   flush();
-  const int fd = fd_;
-  fd_ = -1;
-  if (::fsync(fd) != 0) {
-    const int err = errno;
-    ::close(fd);
-    fail("cannot flush", file_, err);
-  }
-  if (::close(fd) != 0) fail("cannot close", file_, errno);
+  file_->finish();
 }
 
 }  // namespace swarmsim::sim

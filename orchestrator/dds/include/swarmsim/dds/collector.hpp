@@ -9,6 +9,7 @@
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/node/node.hpp"
 #include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/sim/run_output.hpp"
 #include "swarmsim/sim/trajectory_csv.hpp"
 
@@ -19,7 +20,7 @@ namespace swarmsim::dds {
 struct CollectorOptions {
   node::NodeOptions node;
   sim::TrajectorySink* trajectories = nullptr;  // null: not recorded
-  bool link_record = false;                     // lockstep: RunOutput::link_record (the replayed links)
+  sim::LinkRecorder* link_record = nullptr;     // lockstep: the replayed links, every tick (null: not recorded)
   std::function<std::string(bool running)> peers_alive;
   std::function<void(const std::string&)> log;  // progress lines (discovery time, ...)
 };

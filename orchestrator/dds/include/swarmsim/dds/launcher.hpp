@@ -8,6 +8,7 @@
 
 #include "swarmsim/bus/messages.hpp"
 #include "swarmsim/scenario/scenario.hpp"
+#include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/sim/run_output.hpp"
 #include "swarmsim/sim/trajectory_csv.hpp"
 
@@ -23,6 +24,7 @@ struct LaunchOptions {
   std::string fast_transport = "udp";    // Fast DDS: udp | udp-shm | tcp (tcp: vendor fast, loopback only)
   sim::TrajectorySink* trajectories = nullptr;  // null: not recorded
   bool link_record = false;              // lockstep only: link_record.csv (validate_launch refuses it in real time)
+  sim::LinkRecorder* link_recorder = nullptr;  // with link_record: where its rows stream
   double discovery_timeout_s = 60.0;
   std::string secure_dir;                // "": unsecured; else DDS-Security with these files (docs/SECURITY.md)
   std::string plant_exe, agent_exe;      // default: the build's, or $SWARMSIM_BIN_DIR/swarm-{plant,agent}

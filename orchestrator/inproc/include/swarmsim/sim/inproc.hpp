@@ -7,6 +7,7 @@
 
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/frame.hpp"
+#include "swarmsim/sim/link_record.hpp"
 #include "swarmsim/sim/run_output.hpp"
 #include "swarmsim/sim/trajectory_csv.hpp"
 
@@ -15,7 +16,7 @@ namespace swarmsim::sim {
 struct InprocOptions {
   TrajectorySink* trajectories = nullptr;          // null: trajectories not recorded
   const std::atomic<bool>* stop = nullptr;        // set by a signal handler: the run throws Interrupted
-  bool link_record = false;                        // RunOutput::link_record: every link, every tick
+  LinkRecorder* link_record = nullptr;             // null: not recorded; else every link, every tick
   std::function<void(const TickFrame&)> on_frame;  // optional observer (tests, progress)
   int threads = 1;  // threads over the drones within a tick (>= 1); the results do not depend on it
 };

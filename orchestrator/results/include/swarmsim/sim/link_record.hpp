@@ -2,8 +2,11 @@
 // link_record.csv: for every directed link and control tick, what the receiver read (fresh, held,
 // predicted, zeroed or nothing), the age of that data and the samples the channel lost or
 // delivered late, run-length coded: one row per stretch of ticks over which the reading goes on
-// the same way (docs/RESULTS.md). Written by `swarm run --link-record`, inproc and dds lockstep alike.
+// the same way (docs/RESULTS.md). Written by `swarm run --link-record`, inproc and dds lockstep alike,
+// streamed into the results' staging directory as the run goes.
 #include <cstdint>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,13 +21,31 @@ namespace swarmsim::sim {
 // Column names, in order (units in docs/RESULTS.md).
 const char* link_record_csv_header();
 
+class StreamedFile;
+
+// Rows are written as they end (streamed: in bounded memory, one open row per link): at the tick a
+// link's reading changes, links in add() order within a tick; the rows still open, in that order, at
+// finish(). Each link's rows are in tick order.
 class LinkRecorder {
  public:
+  LinkRecorder();  // in memory: text() after finish() (tests)
+  // Streamed to `file`, created exclusively (an existing file or symlink is an error). Throws
+  // std::runtime_error naming the file and the reason.
+  explicit LinkRecorder(const std::filesystem::path& file);
+  ~LinkRecorder();
+  LinkRecorder(const LinkRecorder&) = delete;
+  LinkRecorder& operator=(const LinkRecorder&) = delete;
+
   // Tick k (time t) of every incoming link of `inbox` from a flying sender, after its read(t).
-  // Call it for the receivers in the same order every tick.
+  // Call it for the receivers in the same order every tick. Throws like the constructor (a full disk).
   void add(std::int64_t k, double t, const agent::Inbox& inbox);
-  // The CSV: the header, then every link's rows in tick order, links in the order first added.
-  std::string csv() const;
+  // Closes every open row and writes it; streamed: fsynced and closed. Called once, also for a run
+  // that failed mid-way (the file then ends at the last tick recorded).
+  void finish();
+  const std::string& text() const { return buf_; }  // in memory: the CSV; streamed: the unwritten rest
+
+  // Memory held per directed link while recording (its open row), for the pre-run memory check.
+  static std::size_t bytes_per_link();
 
  private:
   struct Run {               // the open row of one link
@@ -36,13 +57,16 @@ class LinkRecorder {
     std::int64_t seq = netem::kNoSeq, last_seq = netem::kNoSeq;
     std::int64_t lost = 0, late = 0;        // within the row
     std::int64_t lost_total = 0, late_total = 0;  // the link's counts after the previous tick
-    std::string rows;        // the closed rows
   };
-  void close(Run& r) const;
+  void close(const Run& r);  // appends r's row (if any) to buf_
+  void flush_if_full();
 
   std::size_t next_ = 0;     // the next link of this tick, in add() order
   std::int64_t tick_ = -1;
   std::vector<Run> runs_;
+  std::string buf_;
+  std::unique_ptr<StreamedFile> file_;
+  bool finished_ = false;
 };
 
 }  // namespace swarmsim::sim

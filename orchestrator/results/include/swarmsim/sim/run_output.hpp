@@ -9,11 +9,11 @@
 
 namespace swarmsim::sim {
 
-// trajectories.csv is not here: it is streamed into a TrajectorySink as the run goes (trajectory_csv.hpp).
+// trajectories.csv and link_record.csv are not here: they are streamed as the run goes into a
+// TrajectorySink (trajectory_csv.hpp) and a LinkRecorder (link_record.hpp).
 struct RunOutput {
   nlohmann::json metrics;
   LinksJson links;             // links.json
-  std::string link_record;       // link_record.csv (link_record.hpp); empty: not recorded
 };
 
 // A run that could not go on (dds: the plant died): `partial` holds every tick recorded before, and

@@ -36,6 +36,7 @@ std::uint64_t trajectory_bytes_estimate(const Scenario& s, const TrajectoryOptio
 void append_trajectory_rows(const TickFrame& f, std::string& out);
 
 class Hdf5TrajectoryWriter;
+class StreamedFile;
 
 // Where a run's rows go as they are produced: kept in memory as CSV (tests), or streamed to a file
 // in bounded memory (a day of 10 drones is about 60 GB of CSV). CSV: the header comes first.
@@ -58,9 +59,8 @@ class TrajectorySink {
 
  private:
   void flush();
-  std::filesystem::path file_;
   std::int64_t every_ = 1;
-  int fd_ = -1;
+  std::unique_ptr<StreamedFile> file_;  // CSV streamed
   std::string buf_;
   std::unique_ptr<Hdf5TrajectoryWriter> h5_;
 };
