@@ -12,6 +12,7 @@ add_library(swarmsim_results
   results/src/results.cpp
   results/src/link_record.cpp
   results/src/streamed_file.cpp
+  results/src/results_size.cpp
   results/src/links_json.cpp
   results/src/expect_check.cpp
 )

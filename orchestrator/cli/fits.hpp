@@ -9,10 +9,13 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/inproc.hpp"
+#include "swarmsim/sim/link_record.hpp"
+#include "swarmsim/sim/results_size.hpp"
 #include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::cli {
@@ -54,22 +57,30 @@ inline std::string bytes_text(double b) {
   return t;
 }
 
-// Why the trajectories of `s` cannot fit the free space where `dir` will be ("" if they can).
-inline std::string disk_problem(const Scenario& s, const std::filesystem::path& dir, const sim::TrajectoryOptions& o) {
-  const std::uint64_t need = sim::trajectory_bytes_estimate(s, o);
+// Why the results of `s` (every file: results_size.hpp) cannot fit the free space where `dir` will be
+// ("" if they can).
+inline std::string disk_problem(const Scenario& s, const std::filesystem::path& dir, const sim::ResultsFiles& f) {
+  const std::vector<sim::FileEstimate> files = sim::results_bytes_estimate(s, f);
+  double need = 0;
+  for (const sim::FileEstimate& e : files) need += static_cast<double>(e.bytes);
   const auto free = free_bytes_for(dir);
-  if (!free || need <= *free) return "";
-  const std::int64_t ticks = (tick_count(s) + o.every - 1) / o.every;
-  const std::uint64_t row = o.format == sim::TrajectoryFormat::hdf5 ? sim::kHdf5RowBytes : sim::kTypicalRowBytes;
-  return std::string(sim::trajectory_file_name(o.format)) + " would take about " + bytes_text(static_cast<double>(need)) +
-         " (" + std::to_string(ticks) + " ticks x " + std::to_string(s.drones.size()) + " drones x about " +
-         std::to_string(row) + " bytes) and " + bytes_text(static_cast<double>(*free)) +
-         " are free there: give --no-trajectories, --trajectories-every, a shorter duration or another --out";
+  if (!free || need <= static_cast<double>(*free)) return "";
+  std::string what = "the results would take about " + bytes_text(need) + " and " +
+                     bytes_text(static_cast<double>(*free)) + " are free there:";
+  for (const sim::FileEstimate& e : files)
+    if (static_cast<double>(e.bytes) >= 0.01 * need)
+      what += " " + e.name + " " + bytes_text(static_cast<double>(e.bytes)) + " (" + e.how + ");";
+  return what + " give --no-trajectories, --trajectories-every, no --link-record, a shorter duration, fewer drones "
+                "or another --out";
 }
 
-// Why `copies` inproc runs of `s` at a time cannot fit the memory available now ("" if they can).
-inline std::string memory_problem(const Scenario& s, int copies) {
-  const std::uint64_t one = sim::inproc_memory_estimate(s), avail = available_memory_bytes();
+// Why `copies` inproc runs of `s` at a time cannot fit the memory available now ("" if they can);
+// `link_record`: with the recorder's open row of every link.
+inline std::string memory_problem(const Scenario& s, int copies, bool link_record = false) {
+  const auto flying = static_cast<std::uint64_t>(flying_count(s));
+  const std::uint64_t one = sim::inproc_memory_estimate(s) +
+                            (link_record ? flying * (flying > 0 ? flying - 1 : 0) * sim::LinkRecorder::bytes_per_link() : 0),
+                      avail = available_memory_bytes();
   const double need = static_cast<double>(one) * copies;
   if (one == 0 || avail == 0 || need <= static_cast<double>(avail)) return "";
   std::string what = "the swarm needs about " + bytes_text(static_cast<double>(one)) + " of memory (" +

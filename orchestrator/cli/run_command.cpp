@@ -122,8 +122,8 @@ int run(const RunArgs& a) {
     return kExitUsage;
   }
   const sim::TrajectoryOptions topt{sim::parse_trajectory_format(a.trajectories_format), a.trajectories_every};
-  std::string why = a.no_trajectories ? "" : disk_problem(s, dir, topt);  // refused before anything runs
-  if (why.empty() && a.backend == "inproc") why = memory_problem(s, 1);
+  std::string why = a.backend == "inproc" ? memory_problem(s, 1, a.link_record) : "";  // refused before anything runs
+  if (why.empty()) why = disk_problem(s, dir, {!a.no_trajectories, topt, a.link_record});
   if (!why.empty()) {
     std::cerr << "swarm run: " << why << "\n";
     return kExitFailed;

@@ -68,11 +68,62 @@ TEST_CASE("trajectories that cannot fit the disk are refused before the run, wit
   const Result r = run(dir, {kSwarm, "run", f.string(), "--out", (dir / "out").string()});
   INFO(r.err);
   CHECK(r.rc == kRunFailed);
-  CHECK(r.err.find("trajectories.csv would take about 200 PB (200000000000000 ticks x 2 drones x about 500 bytes)") !=
-        std::string::npos);
+  CHECK(r.err.find("the results would take about 200 PB and ") != std::string::npos);
+  CHECK(r.err.find("trajectories.csv 200 PB (200000000000000 ticks x 2 drones x 500 bytes)") != std::string::npos);
   CHECK(r.err.find("--no-trajectories") != std::string::npos);
   CHECK(std::chrono::steady_clock::now() - t0 < 30s);  // refused, not run
   CHECK(dir_entries(dir.path()).size() == 3);         // forever.yaml, case.out, case.err
+}
+
+// The first n drones of the 1000-point-mass swarm (scenarios/thesis/ch3-double-swarm.yaml), `duration`
+// seconds, links `preset`.
+std::string point_swarm(int n, const std::string& duration, const std::string& preset) {
+  std::istringstream in(read_file(fs::path(SWARMSIM_SOURCE_DIR) / "scenarios/thesis/ch3-double-swarm.yaml"));
+  std::string y, line;
+  int drones = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("duration:", 0) == 0) line = "duration: " + duration;
+    if (line.rfind("  - {id:", 0) == 0 && ++drones > n) continue;
+    if (line.rfind("  default:", 0) == 0) line = "  default: " + preset;
+    y += line + "\n";
+  }
+  return y;
+}
+
+TEST_CASE("the pre-run disk check counts every file the run writes, not the trajectories only", "[faults][resources]") {
+  // 60 point masses for 1 s over thesis-udp, every file on: each file's estimate (results_size.hpp)
+  // is at least what the run wrote, and not wildly more. A 3000-drone run writes 4.8 GB of links.json
+  // with --no-trajectories, which the old check never counted.
+  TempDir dir("every-file");
+  const fs::path f = dir / "points.yaml";
+  write_file(f, point_swarm(60, "1", "thesis-udp"));
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--quiet", "--link-record", "--out", (dir / "out").string()});
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  struct Bound {
+    const char* file;
+    double estimate;  // bytes, derived below
+  };
+  // 1 s at 200 Hz: 200 ticks. 60 x 59 = 3540 links x 700 B; 1770 pairs x 280 B + 60 drones x 1000 B + 8192 B;
+  // 200 ticks x 60 rows x 500 B; link_record: thesis-udp's jitter can read anew every tick, 200 x 3540
+  // rows of 40 B, and the header.
+  for (const Bound& b : {Bound{"links.json", 3540.0 * 700}, Bound{"metrics.json", 1770.0 * 280 + 60 * 1000 + 8192},
+                         Bound{"trajectories.csv", 200.0 * 60 * 500}, Bound{"link_record.csv", (200.0 * 3540 + 1) * 40}}) {
+    const double actual = static_cast<double>(fs::file_size(dir / "out" / b.file));
+    INFO(b.file << ": " << actual << " B written, " << b.estimate << " B estimated");
+    CHECK(actual <= b.estimate);
+    CHECK(b.estimate <= 4 * actual);
+  }
+  // The refusal names every file that matters: a swarm whose links.json alone exceeds any disk, without trajectories.
+  const fs::path huge = dir / "huge.yaml";
+  write_file(huge, point_swarm(1000, "1e9", "thesis-udp"));
+  const Result h = run(dir, {kSwarm, "run", huge.string(), "--no-trajectories", "--link-record", "--out", (dir / "h").string()});
+  INFO(h.err);
+  CHECK(h.rc == kRunFailed);
+  CHECK(h.err.find("the results would take about ") != std::string::npos);
+  CHECK(h.err.find("link_record.csv ") != std::string::npos);  // 2e11 ticks x 999000 links: exabytes
+  CHECK(h.err.find("trajectories.csv") == std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "h"));
 }
 
 TEST_CASE("a swarm that cannot fit the memory is refused before the run, with what it needs", "[faults][resources]") {

@@ -1,6 +1,6 @@
 # The inproc backend, results and the thesis scenarios (label sim); sweeps and margins (sweep/).
 swarmsim_add_test(test_inproc SOURCES test_inproc.cpp test_thesis_scenarios.cpp test_results_dir.cpp test_sanity.cpp
-                  test_link_record.cpp test_exchange.cpp
+                  test_link_record.cpp test_exchange.cpp test_results_size.cpp
                   test_expect_check.cpp
                   LIBS swarmsim_inproc swarmsim_agent_step swarmsim_plant_step LABELS sim)
 # At scale: shared links, results independent of the thread count, allocation-free ticks.

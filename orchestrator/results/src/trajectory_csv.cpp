@@ -35,7 +35,11 @@ const char* trajectory_file_name(TrajectoryFormat f) {
 std::uint64_t trajectory_bytes_estimate(const Scenario& s, const TrajectoryOptions& o) {
   const auto every = static_cast<std::uint64_t>(std::max<std::int64_t>(o.every, 1));
   const std::uint64_t ticks = (static_cast<std::uint64_t>(tick_count(s)) + every - 1) / every;  // k = 0, every, ...
-  return ticks * s.drones.size() * (o.format == TrajectoryFormat::hdf5 ? kHdf5RowBytes : kTypicalRowBytes);
+  const std::uint64_t rows = ticks * s.drones.size();
+  if (o.format == TrajectoryFormat::csv) return rows * kTypicalRowBytes;
+  const std::uint64_t chunks = std::max<std::uint64_t>(1, (rows + kHdf5ChunkRows - 1) / kHdf5ChunkRows);
+  constexpr std::uint64_t index_bytes = 64;  // per chunk, in the chunk index
+  return chunks * (kHdf5ChunkRows * kHdf5RowBytes + index_bytes) + kHdf5OverheadBytes;
 }
 
 const char* trajectory_csv_header() {

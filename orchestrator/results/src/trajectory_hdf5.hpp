@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "swarmsim/sim/frame.hpp"
+#include "swarmsim/sim/trajectory_csv.hpp"
 
 namespace swarmsim::sim {
 
@@ -29,7 +30,7 @@ class Hdf5TrajectoryWriter {
     double c[23];              // x .. v_e_z
     char status[24];           // NUL-padded
   };
-  static constexpr hsize_t kChunkRows = 4096;  // about 0.9 MB per chunk
+  static constexpr hsize_t kChunkRows = kHdf5ChunkRows;  // about 0.9 MB per chunk
 
  private:
   void open(std::int64_t every);

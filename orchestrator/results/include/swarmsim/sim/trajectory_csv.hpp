@@ -30,6 +30,10 @@ const char* trajectory_csv_header();
 // (shortest round-trip numbers), an HDF5 row kHdf5RowBytes; one row per drone per recorded tick.
 inline constexpr std::uint64_t kTypicalRowBytes = 500;
 inline constexpr std::uint64_t kHdf5RowBytes = 220;  // 24 doubles, an int32 id, a 24-byte status
+// HDF5 writes whole chunks of this many rows (about 0.9 MB: the first one even for a single row),
+// and its superblock, object headers and chunk index take at most kHdf5OverheadBytes beside them.
+inline constexpr std::uint64_t kHdf5ChunkRows = 4096;
+inline constexpr std::uint64_t kHdf5OverheadBytes = 65536;
 std::uint64_t trajectory_bytes_estimate(const Scenario& s, const TrajectoryOptions& o = {});
 
 // Appends the rows of one frame to `out`.
