@@ -151,22 +151,23 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   out.metrics["discovery_s"] = in.discovery_s;
   out.metrics["events"] = in.events;
   const node::Percentiles le = node::percentiles(err_latency_us), lc = node::percentiles(cmd_latency_us);
-  const double misses = plant_report.is_object() ? plant_report.value("command_misses", 0.0) : 0.0;  // none: failed
+  // Without the plant's end-of-run report nobody counted the misses: unknown (null), never 0.
+  const bool reported = plant_report.is_object() && plant_report.contains("command_misses");
+  const double misses = reported ? plant_report["command_misses"].get<double>() : 0.0;
   const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));
+  const nlohmann::json miss_fraction = reported && slots > 0 ? nlohmann::json(misses / slots) : nlohmann::json(nullptr);
   out.metrics["realtime"] = {
       {"plant", plant_report},
       {"agents", agents},
       {"frames_missing", frames_missing},
-      {"command_deadline_miss_fraction", slots > 0 ? misses / slots : 0.0},
-      {"holds_rate", slots > 0 && misses / slots < 0.01},
+      {"command_deadline_miss_fraction", miss_fraction},
+      {"holds_rate", miss_fraction.is_null() ? nlohmann::json(nullptr) : nlohmann::json(misses / slots < 0.01)},
       {"one_hop_latency_us",
        {{"error_state", {{"median", le.median}, {"p99", le.p99}, {"max", le.max}}},
         {"command", {{"median", lc.median}, {"p99", lc.p99}, {"max", lc.max}}}}}};
   out.links = sim::LinksJson();  // the agents' link statistics stay with the agents in real time
-  if (!failure.empty()) {
-    out.metrics["ticks_recorded"] = K - frames_missing;
-    throw sim::RunFailed(failure, std::move(out));
-  }
+  out.metrics["ticks_recorded"] = K - frames_missing;  // whole or not, as lockstep says it
+  if (!failure.empty()) throw sim::RunFailed(failure, std::move(out));
   return out;
 }
 
