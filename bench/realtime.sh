@@ -43,7 +43,7 @@ for row in $vendors; do
     /usr/bin/python3 "$top/bench/circle_scenario.py" "$n" 5 > "$tmp/c$n.yaml"
     out="$tmp/rt-$vendor-$transport-$n"
     if ! "$swarm" run --backend dds --time realtime --vendor "$vendor" --fast-transport "$transport" --network "$network" --domain $domain \
-         --quiet --no-trajectories "$tmp/c$n.yaml" --out "$out" 2>"$tmp/err"; then
+         --allow-overload --quiet --no-trajectories "$tmp/c$n.yaml" --out "$out" 2>"$tmp/err"; then
       printf '%-8s %4s failed: %s\n' "$row" "$n" "$(tail -1 "$tmp/err")"
       continue
     fi

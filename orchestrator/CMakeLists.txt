@@ -28,9 +28,10 @@ target_include_directories(swarmsim_inproc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(swarmsim_inproc PUBLIC swarmsim_results PRIVATE swarmsim_agent_step swarmsim_plant_step swarmsim_plant)
 
 # The dds backend: the collector (lockstep, real time) and the launcher of swarm-plant and swarm-agent.
-add_library(swarmsim_dds dds/src/collector.cpp dds/src/collector_realtime.cpp dds/src/status_json.cpp dds/src/launcher.cpp)
+add_library(swarmsim_dds dds/src/collector.cpp dds/src/collector_realtime.cpp dds/src/status_json.cpp dds/src/launcher.cpp
+                         dds/src/realtime_load.cpp dds/src/machine_cost.cpp)
 target_include_directories(swarmsim_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
-target_link_libraries(swarmsim_dds PUBLIC swarmsim_node swarmsim_results PRIVATE swarmsim_agent_step swarmsim_plant_step)
+target_link_libraries(swarmsim_dds PUBLIC swarmsim_node swarmsim_results PRIVATE swarmsim_agent_step swarmsim_plant_step fmt::fmt)
 target_compile_definitions(swarmsim_dds PRIVATE SWARMSIM_PLANT_EXE="$<TARGET_FILE:swarm_plant>"
                                                 SWARMSIM_AGENT_EXE="$<TARGET_FILE:swarm_agent>")
 add_dependencies(swarmsim_dds swarm_plant swarm_agent)
@@ -52,7 +53,7 @@ add_executable(swarm
   cli/test_command.cpp
   cli/echo_command.cpp
 )
-target_link_libraries(swarm PRIVATE swarmsim_scenario swarmsim_inproc swarmsim_dds swarmsim_sweep CLI11::CLI11)
+target_link_libraries(swarm PRIVATE swarmsim_scenario swarmsim_inproc swarmsim_dds swarmsim_sweep CLI11::CLI11 fmt::fmt)
 
 # swarm view: the page (cli/view/viewer.html, no library: canvases only) compiled into the binary.
 set(SWARMSIM_VIEWER_HTML ${CMAKE_CURRENT_SOURCE_DIR}/cli/view/viewer.html)

@@ -3,6 +3,8 @@
 // refused in milliseconds with what it needs, instead of failing with std::bad_alloc or a full disk.
 #include <sys/statvfs.h>
 
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "swarmsim/dds/machine_cost.hpp"
+#include "swarmsim/dds/realtime_load.hpp"
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/inproc.hpp"
@@ -91,6 +95,38 @@ inline std::string memory_problem(const Scenario& s, int copies, bool link_recor
   else
     what += " and " + bytes_text(static_cast<double>(avail)) + " are available: use fewer drones";
   return what;
+}
+
+// A real-time dds run of `s`: the load estimate in one line (realtime_load.hpp, measured now) and,
+// if the deliveries alone need more CPU than the cores have and `allow_overload` is false, why it is
+// refused with the alternatives (else "").
+struct RealtimeFit {
+  std::string line;
+  std::string refused;
+  std::string warning;  // marginal, or over but allowed
+};
+inline RealtimeFit realtime_fit(const Scenario& s, const std::string& vendor, const std::string& fast_transport,
+                                bool allow_overload) {
+  double datagram_us = 14.0;  // the busy-hour floor of docs/DDS.md section 9, if it cannot be measured
+  std::string unmeasured;
+  try {
+    datagram_us = dds::measure_datagram_cpu_us();
+  } catch (const std::runtime_error& e) {
+    unmeasured = std::string(" [") + e.what() + ": 14 us assumed]";
+  }
+  const dds::RealtimeLoad l = dds::estimate_realtime_load(s, vendor, fast_transport, datagram_us, dds::usable_cores());
+  RealtimeFit f{dds::load_line(l) + unmeasured, "", ""};
+  if (l.fit == dds::LoadFit::holds) return f;
+  std::string alt;
+  for (const std::string& a : dds::load_alternatives(l, vendor)) alt += "\n  " + a;
+  if (l.fit == dds::LoadFit::over && !allow_overload)
+    f.refused = fmt::format("--time realtime: this machine cannot hold this run's rate (load {:.2f} of its {:g} cores "
+                            "for the deliveries alone); refused (--allow-overload runs it anyway, to see how it fails). "
+                            "Instead:{}", l.load, l.cores, alt);
+  else
+    f.warning = std::string(l.fit == dds::LoadFit::over ? "--allow-overload: over capacity" : "marginal") +
+                ": the run may miss deadlines and lose agents; the alternatives:" + alt;
+  return f;
 }
 
 }  // namespace swarmsim::cli

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "commands.hpp"
 #include "fits.hpp"
 #include "out_dir.hpp"
@@ -53,6 +55,7 @@ struct RunArgs {
   std::string dds_flag_given;  // the first dds-only flag on the command line ("" if none)
   int threads = 1;
   bool threads_given = false;
+  bool allow_overload = false;  // dds real time: run even when the load estimate is over capacity
 };
 
 dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
@@ -108,6 +111,15 @@ int run(const RunArgs& a) {
     } catch (const std::invalid_argument& e) {
       std::cerr << "swarm run: --backend dds: " << e.what() << "\n";
       return kExitUsage;
+    }
+    if (a.time_mode == "realtime") {  // what this machine can hold, before anything starts (--attach: agents may be elsewhere)
+      const RealtimeFit f = realtime_fit(s, a.vendor, a.fast_transport, a.allow_overload || a.attach);
+      if (!a.quiet || !f.refused.empty()) fmt::print(stderr, "swarm run: {}\n", f.line);
+      if (!f.warning.empty()) fmt::print(stderr, "swarm run: {}\n", f.warning);
+      if (!f.refused.empty()) {
+        fmt::print(stderr, "swarm run: {}\n", f.refused);
+        return kExitUsage;
+      }
     }
   }
   const std::string run_id = sim::make_run_id(s.name, a.backend);
@@ -234,6 +246,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"udp", "udp-shm", "tcp"}));
   cmd->add_option("--discovery-timeout", a->discovery_timeout_s, "dds: seconds to wait for every process")
       ->check(node::seconds_in(1e-3));
+  cmd->add_flag("--allow-overload", a->allow_overload,
+                "dds real time: run even when this machine's load estimate says it cannot hold the rate (docs/DDS.md 9)");
   cmd->add_option("--secure", a->secure_dir, "dds: DDS-Security with the files of scripts/make-security.sh DIR N")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default <results root>/<run-id>");
@@ -274,7 +288,7 @@ void add_run_command(CLI::App& app) {
   cmd->callback([a, cmd]() {
     a->threads_given = cmd->get_option("--threads")->count() > 0;
     for (const char* flag : {"--vendor", "--time", "--domain", "--attach", "--network", "--fast-transport",
-                             "--discovery-timeout", "--secure"})
+                             "--discovery-timeout", "--secure", "--allow-overload"})
       if (a->dds_flag_given.empty() && cmd->get_option(flag)->count() > 0) a->dds_flag_given = flag;
     const int rc = run(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -19,6 +19,11 @@ set_tests_properties(test_dds_faults PROPERTIES LABELS "dds;faults")
 set_tests_properties(test_dds_teardown test_dds_stall test_dds_faults PROPERTIES RUN_SERIAL TRUE)
 # Fast DDS 2.9 TCP discovery fails more often on a loaded machine (docs/DDS.md): run it alone.
 set_tests_properties(test_dds_tcp PROPERTIES RUN_SERIAL TRUE)
+# The real-time load estimate, and swarm check / run refusing what this machine cannot hold (no DDS runs;
+# domain 137 is given but refused before any process starts).
+swarmsim_add_test(test_realtime_load SOURCES test_realtime_load.cpp LIBS swarmsim_dds swarmsim_scenario LABELS dds)
+target_compile_definitions(test_realtime_load PRIVATE ${SWARMSIM_DDS_EXES})
+add_dependencies(test_realtime_load swarm swarm_plant swarm_agent)
 add_executable(rogue_writer rogue_writer.cpp)  # a hostile participant (test_dds_faults)
 target_link_libraries(rogue_writer PRIVATE swarmsim_bus swarmsim_scenario)
 add_dependencies(test_dds_faults rogue_writer)

@@ -235,7 +235,7 @@ TEST_CASE("overload: real time beyond this machine's capacity is reported consis
   REQUIRE(gen.finish(30s) == 0);
   SwarmRun run;
   auto args = dds_args("cyclone", 129);
-  args.insert(args.end(), {"--time", "realtime", "--no-trajectories"});
+  args.insert(args.end(), {"--time", "realtime", "--no-trajectories", "--allow-overload"});  // refused up front without it
   const int rc = run_swarm(dir, "rt24", file, args, &run);
   const std::string out = read_file(run.stdout_file);
   INFO(read_file(run.stderr_file) << out);
