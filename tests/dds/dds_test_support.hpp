@@ -283,6 +283,19 @@ inline int run_swarm(const TempDir& dir, const std::string& tag, const fs::path&
   return rc;
 }
 
+// A command's exit code and what it printed, run with its output in `dir` (case.out, case.err).
+struct CommandResult {
+  int rc;
+  std::string out, err;
+};
+inline CommandResult run_captured(const TempDir& dir, const std::vector<std::string>& argv,
+                                  std::chrono::nanoseconds timeout = 120s) {
+  const fs::path o = dir / "case.out", e = dir / "case.err";
+  Process p(argv, Process::Options{o, e, {}, false});
+  const int rc = p.finish(timeout);
+  return {rc, read_file(o), read_file(e)};
+}
+
 // The words of the agent command `swarm run --attach` printed after "waiting for agent ID: ".
 inline std::vector<std::string> printed_command(const std::string& err, int id) {
   const std::string tag = "waiting for agent " + std::to_string(id) + ": ";

@@ -34,17 +34,8 @@ std::string circle(int n, const std::string& links = "", double duration = 1.0) 
 
 Scenario circle_scenario(int n, const std::string& links = "") { return load_scenario_string(circle(n, links), "circle"); }
 
-struct Result {
-  int rc;
-  std::string out, err;
-};
-
-Result run(const TempDir& dir, const std::vector<std::string>& argv) {
-  const fs::path o = dir / "case.out", e = dir / "case.err";
-  Process p(argv, Process::Options{o, e, {}, false});
-  const int rc = p.finish(60s);
-  return {rc, read_file(o), read_file(e)};
-}
+using Result = CommandResult;
+Result run(const TempDir& dir, const std::vector<std::string>& argv) { return run_captured(dir, argv, 60s); }
 
 }  // namespace
 

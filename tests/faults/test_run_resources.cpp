@@ -28,17 +28,8 @@ namespace {
 constexpr int kRunFailed = 1;  // core/exit_codes.hpp
 constexpr int kUsage = 3;
 
-struct Result {
-  int rc;
-  std::string out, err;
-};
-
-Result run(const TempDir& dir, const std::vector<std::string>& argv) {
-  const fs::path o = dir / "case.out", e = dir / "case.err";
-  Process p(argv, Process::Options{o, e, {}, false});
-  const int rc = p.finish(120s);
-  return {rc, read_file(o), read_file(e)};
-}
+using Result = CommandResult;
+Result run(const TempDir& dir, const std::vector<std::string>& argv) { return run_captured(dir, argv); }
 
 std::string crossing_with(const std::string& duration) {
   return replace_line(read_file(thesis_scenario("crossing-k5-0.5")), "duration:", "duration: " + duration);

@@ -57,6 +57,19 @@ Scenario crossing(double duration) {
   return s;
 }
 
+// A links section whose default is the named preset (as a scenario file reads it).
+netem::LinksSpec preset_links(const std::string& preset) {
+  return load_scenario_string(R"(
+name: x
+duration: 1
+formation: {rho_f: [0, 0, -1.5]}
+drones:
+  - {id: 1, reference: [-0.5, 0, 0], start: {position: [0.3, -0.01, 0]}}
+  - {id: 2, reference: [0.5, 0, 0], start: {position: [-0.3, 0.01, 0]}}
+links:
+  default: )" + preset + "\n", "links.yaml").links;
+}
+
 }  // namespace
 
 TEST_CASE("link record: a 2 s scheduled outage of link 1 -> 2 is one held row of 400 ticks, its samples lost", "[sim]") {
@@ -105,15 +118,7 @@ TEST_CASE("link record: rows cover every tick once and agree with the link count
   for (const char* preset : {"thesis-udp", "thesis-tcp", "thesis-tcp-backlog"}) {
     CAPTURE(preset);
     Scenario s = crossing(4.0);
-    s.links = load_scenario_string(R"(
-name: x
-duration: 1
-formation: {rho_f: [0, 0, -1.5]}
-drones:
-  - {id: 1, reference: [-0.5, 0, 0], start: {position: [0.3, -0.01, 0]}}
-  - {id: 2, reference: [0.5, 0, 0], start: {position: [-0.3, 0.01, 0]}}
-links:
-  default: )" + std::string(preset) + "\n", "links.yaml").links;
+    s.links = preset_links(preset);
     s.seed = 7;
     sim::LinkRecorder record;
     const sim::RunOutput out = sim::run_inproc(s, {.trajectories = nullptr, .stop = nullptr, .link_record = &record, .on_frame = {}});
@@ -168,15 +173,7 @@ TEST_CASE("link record: streamed to its file as the run goes, in bounded memory"
   // holds at most one 4 MiB piece plus a tick's rows; what it wrote is on disk before the run ends.
   Scenario s = load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/swap8-kavoid.yaml");
   s.duration_s = 40.0;
-  s.links.default_link = load_scenario_string(R"(
-name: x
-duration: 1
-formation: {rho_f: [0, 0, -1.5]}
-drones:
-  - {id: 1, reference: [-0.5, 0, 0], start: {position: [0.3, -0.01, 0]}}
-  - {id: 2, reference: [0.5, 0, 0], start: {position: [-0.3, 0.01, 0]}}
-links: {default: thesis-udp}
-)", "links.yaml").links.default_link;
+  s.links = preset_links("thesis-udp");
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("swarmsim-lr-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
