@@ -248,6 +248,10 @@ TEST_CASE("overload: real time beyond this machine's capacity is reported consis
   REQUIRE((rc == 0 || rc == kAgentLost));
   const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
   const auto& rt = m.at("realtime");
+  // The run waited for the plant's end-of-run report (agents the plant lost report too, counted once):
+  // without it the misses were never counted (they read 0 %).
+  REQUIRE(rt.at("plant").is_object());
+  CHECK(m.at("ticks_recorded").get<long long>() == 3 * 200 - rt.at("frames_missing").get<long long>());  // 3 s at 200 Hz
   // The verdict must agree with itself wherever it is said (a faster host may hold N = 24: not asserted):
   // misses >= 1 % <=> holds_rate false <=> the verdict says not_held <=> the summary says NOT held.
   const double miss = rt.at("command_deadline_miss_fraction").get<double>();

@@ -30,8 +30,6 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::vector<std::map<std::int64_t, bus::ErrorStateMsg>> errors(N);
   std::vector<double> err_latency_us, cmd_latency_us;
   nlohmann::json agents = nlohmann::json::array(), plant_report;
-  std::size_t done = 0;
-  const std::size_t expected_done = 1 + static_cast<std::size_t>(flying_count(s));
   const std::int64_t give_up = in.start.t0_wall_ns + K * tick_ns + 10'000'000'000;
   std::vector<bus::SwarmStateMsg> st;
   std::vector<bus::ErrorStateMsg> er;
@@ -41,7 +39,15 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::set<std::int32_t> agents_done;
   std::string failure;  // why the run cannot end whole: what was recorded is still written (RunFailed)
   nlohmann::json reports_missing = nlohmann::json::array();  // processes that sent no end-of-run report
-  while (done + silent.size() < expected_done && failure.empty()) {
+  // Over when the plant and every flying agent not lost reported. An agent the plant lost may still
+  // report: it is counted once, so that the run never ends before the plant's report.
+  auto all_reported = [&] {
+    if (plant_report.is_null()) return false;
+    for (const DroneSpec& d : s.drones)
+      if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id)) return false;
+    return true;
+  };
+  while (!all_reported() && failure.empty()) {
     check_alive();
     if (stop.load()) throw sim::Interrupted();
     if (bus::wall_clock_ns() > give_up) {
@@ -98,7 +104,6 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
         break;
       }
       if (m.state != bus::ProcessState::done) continue;
-      ++done;
       if (m.kind == bus::ProcessKind::plant) {
         plant_report = realtime_report_json(m);
       } else {
