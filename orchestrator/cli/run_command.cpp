@@ -7,6 +7,8 @@
 #include <iostream>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "commands.hpp"
 #include "fits.hpp"
 #include "out_dir.hpp"
@@ -53,6 +55,7 @@ struct RunArgs {
   std::string dds_flag_given;  // the first dds-only flag on the command line ("" if none)
   int threads = 1;
   bool threads_given = false;
+  bool allow_overload = false;  // dds real time: run even when the load estimate is over capacity
 };
 
 dds::LaunchOptions launch_options(const RunArgs& a, const std::string& run_id) {
@@ -109,6 +112,15 @@ int run(const RunArgs& a) {
       std::cerr << "swarm run: --backend dds: " << e.what() << "\n";
       return kExitUsage;
     }
+    if (a.time_mode == "realtime") {  // what this machine can hold, before anything starts (--attach: agents may be elsewhere)
+      const RealtimeFit f = realtime_fit(s, a.vendor, a.fast_transport, a.allow_overload || a.attach);
+      if (!a.quiet || !f.refused.empty()) fmt::print(stderr, "swarm run: {}\n", f.line);
+      if (!f.warning.empty()) fmt::print(stderr, "swarm run: {}\n", f.warning);
+      if (!f.refused.empty()) {
+        fmt::print(stderr, "swarm run: {}\n", f.refused);
+        return kExitUsage;
+      }
+    }
   }
   const std::string run_id = sim::make_run_id(s.name, a.backend);
   const ResultsRoot root = results_root(a.results_root);
@@ -122,8 +134,8 @@ int run(const RunArgs& a) {
     return kExitUsage;
   }
   const sim::TrajectoryOptions topt{sim::parse_trajectory_format(a.trajectories_format), a.trajectories_every};
-  std::string why = a.no_trajectories ? "" : disk_problem(s, dir, topt);  // refused before anything runs
-  if (why.empty() && a.backend == "inproc") why = memory_problem(s, 1);
+  std::string why = a.backend == "inproc" ? memory_problem(s, 1, a.link_record) : "";  // refused before anything runs
+  if (why.empty()) why = disk_problem(s, dir, {!a.no_trajectories, topt, a.link_record});
   if (!why.empty()) {
     std::cerr << "swarm run: " << why << "\n";
     return kExitFailed;
@@ -132,13 +144,16 @@ int run(const RunArgs& a) {
   sim::RunOutput out;
   std::optional<sim::ResultsDir> rd;          // first: the trajectories stream into its staging directory
   std::optional<sim::TrajectorySink> traj;
+  std::optional<sim::LinkRecorder> lrec;      // --link-record: streamed there too
   try {
     rd.emplace(dir);
     if (!a.no_trajectories) traj.emplace(rd->staged(sim::trajectory_file_name(topt.format)), topt);
+    if (a.link_record) lrec.emplace(rd->staged("link_record.csv"));
     sim::TrajectorySink* sink = traj ? &*traj : nullptr;
     if (a.backend == "dds") {
       dds::LaunchOptions opt = launch_options(a, run_id);
       opt.trajectories = sink;
+      opt.link_recorder = lrec ? &*lrec : nullptr;
       if (!a.quiet)  // where to watch it: swarm echo, ddsperf, tshark (docs/DDS.md, live topics)
         std::cerr << "swarm run: dds domain " << dds::domain_of(opt) << ", partition " << dds::partition_of(run_id)
                   << " (swarm echo --domain " << dds::domain_of(opt) << " --partition " << dds::partition_of(run_id)
@@ -147,13 +162,14 @@ int run(const RunArgs& a) {
     } else {
       sim::InprocOptions opt;
       opt.trajectories = sink;
-      opt.link_record = a.link_record;
+      opt.link_record = lrec ? &*lrec : nullptr;
       opt.stop = &g_stop;
       opt.threads = a.threads;
       out = sim::run_inproc(s, opt);
     }
     out.metrics["results_dir"] = dir.string();
     if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s.expect, out.metrics, out.links));
+    if (lrec) lrec->finish();
     sim::write_results(*rd, s, out, sink);
   } catch (const sim::Interrupted&) {
     std::cerr << "swarm run: interrupted; no results written\n";
@@ -161,6 +177,7 @@ int run(const RunArgs& a) {
   } catch (sim::RunFailed& e) {  // keep what was measured, whole, and say it failed
     e.partial.metrics["results_dir"] = dir.string();  // its verdict (failed) is the backend's
     try {
+      if (lrec) lrec->finish();
       sim::write_results(*rd, s, e.partial, traj ? &*traj : nullptr);
       std::cerr << "swarm run: " << e.what() << "; the " << e.partial.metrics.value("ticks", 0)
                 << " ticks recorded are in " << dir.string() << " (verdict: failed)\n";
@@ -224,6 +241,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"udp", "udp-shm", "tcp"}));
   cmd->add_option("--discovery-timeout", a->discovery_timeout_s, "dds: seconds to wait for every process")
       ->check(node::seconds_in(1e-3));
+  cmd->add_flag("--allow-overload", a->allow_overload,
+                "dds real time: run even when this machine's load estimate says it cannot hold the rate (docs/DDS.md 9)");
   cmd->add_option("--secure", a->secure_dir, "dds: DDS-Security with the files of scripts/make-security.sh DIR N")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "Results directory (must not exist); default <results root>/<run-id>");
@@ -264,7 +283,7 @@ void add_run_command(CLI::App& app) {
   cmd->callback([a, cmd]() {
     a->threads_given = cmd->get_option("--threads")->count() > 0;
     for (const char* flag : {"--vendor", "--time", "--domain", "--attach", "--network", "--fast-transport",
-                             "--discovery-timeout", "--secure"})
+                             "--discovery-timeout", "--secure", "--allow-overload"})
       if (a->dds_flag_given.empty() && cmd->get_option(flag)->count() > 0) a->dds_flag_given = flag;
     const int rc = run(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -6,9 +6,12 @@
 // once. inproc only: no DDS.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <sstream>
@@ -25,17 +28,8 @@ namespace {
 constexpr int kRunFailed = 1;  // core/exit_codes.hpp
 constexpr int kUsage = 3;
 
-struct Result {
-  int rc;
-  std::string out, err;
-};
-
-Result run(const TempDir& dir, const std::vector<std::string>& argv) {
-  const fs::path o = dir / "case.out", e = dir / "case.err";
-  Process p(argv, Process::Options{o, e, {}, false});
-  const int rc = p.finish(120s);
-  return {rc, read_file(o), read_file(e)};
-}
+using Result = CommandResult;
+Result run(const TempDir& dir, const std::vector<std::string>& argv) { return run_captured(dir, argv); }
 
 std::string crossing_with(const std::string& duration) {
   return replace_line(read_file(thesis_scenario("crossing-k5-0.5")), "duration:", "duration: " + duration);
@@ -65,11 +59,62 @@ TEST_CASE("trajectories that cannot fit the disk are refused before the run, wit
   const Result r = run(dir, {kSwarm, "run", f.string(), "--out", (dir / "out").string()});
   INFO(r.err);
   CHECK(r.rc == kRunFailed);
-  CHECK(r.err.find("trajectories.csv would take about 200 PB (200000000000000 ticks x 2 drones x about 500 bytes)") !=
-        std::string::npos);
+  CHECK(r.err.find("the results would take about 200 PB and ") != std::string::npos);
+  CHECK(r.err.find("trajectories.csv 200 PB (200000000000000 ticks x 2 drones x 500 bytes)") != std::string::npos);
   CHECK(r.err.find("--no-trajectories") != std::string::npos);
   CHECK(std::chrono::steady_clock::now() - t0 < 30s);  // refused, not run
   CHECK(dir_entries(dir.path()).size() == 3);         // forever.yaml, case.out, case.err
+}
+
+// The first n drones of the 1000-point-mass swarm (scenarios/thesis/ch3-double-swarm.yaml), `duration`
+// seconds, links `preset`.
+std::string point_swarm(int n, const std::string& duration, const std::string& preset) {
+  std::istringstream in(read_file(fs::path(SWARMSIM_SOURCE_DIR) / "scenarios/thesis/ch3-double-swarm.yaml"));
+  std::string y, line;
+  int drones = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("duration:", 0) == 0) line = "duration: " + duration;
+    if (line.rfind("  - {id:", 0) == 0 && ++drones > n) continue;
+    if (line.rfind("  default:", 0) == 0) line = "  default: " + preset;
+    y += line + "\n";
+  }
+  return y;
+}
+
+TEST_CASE("the pre-run disk check counts every file the run writes, not the trajectories only", "[faults][resources]") {
+  // 60 point masses for 1 s over thesis-udp, every file on: each file's estimate (results_size.hpp)
+  // is at least what the run wrote, and not wildly more. A 3000-drone run writes 4.8 GB of links.json
+  // with --no-trajectories, which the old check never counted.
+  TempDir dir("every-file");
+  const fs::path f = dir / "points.yaml";
+  write_file(f, point_swarm(60, "1", "thesis-udp"));
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--quiet", "--link-record", "--out", (dir / "out").string()});
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  struct Bound {
+    const char* file;
+    double estimate;  // bytes, derived below
+  };
+  // 1 s at 200 Hz: 200 ticks. 60 x 59 = 3540 links x 700 B; 1770 pairs x 280 B + 60 drones x 1000 B + 8192 B;
+  // 200 ticks x 60 rows x 500 B; link_record: thesis-udp's jitter can read anew every tick, 200 x 3540
+  // rows of 40 B, and the header.
+  for (const Bound& b : {Bound{"links.json", 3540.0 * 700}, Bound{"metrics.json", 1770.0 * 280 + 60 * 1000 + 8192},
+                         Bound{"trajectories.csv", 200.0 * 60 * 500}, Bound{"link_record.csv", (200.0 * 3540 + 1) * 40}}) {
+    const double actual = static_cast<double>(fs::file_size(dir / "out" / b.file));
+    INFO(b.file << ": " << actual << " B written, " << b.estimate << " B estimated");
+    CHECK(actual <= b.estimate);
+    CHECK(b.estimate <= 4 * actual);
+  }
+  // The refusal names every file that matters: a swarm whose links.json alone exceeds any disk, without trajectories.
+  const fs::path huge = dir / "huge.yaml";
+  write_file(huge, point_swarm(1000, "1e9", "thesis-udp"));
+  const Result h = run(dir, {kSwarm, "run", huge.string(), "--no-trajectories", "--link-record", "--out", (dir / "h").string()});
+  INFO(h.err);
+  CHECK(h.rc == kRunFailed);
+  CHECK(h.err.find("the results would take about ") != std::string::npos);
+  CHECK(h.err.find("link_record.csv ") != std::string::npos);  // 2e11 ticks x 999000 links: exabytes
+  CHECK(h.err.find("trajectories.csv") == std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "h"));
 }
 
 TEST_CASE("a swarm that cannot fit the memory is refused before the run, with what it needs", "[faults][resources]") {
@@ -117,25 +162,65 @@ TEST_CASE("a write that fails mid-run (file size limit) names the file and the r
   CHECK(dir_entries(dir / "res").empty());
 }
 
+namespace {
+// Makes `dir` look left alone for an hour (its mtime), past sim::kAbandonedAfterS.
+void age(const fs::path& dir) { fs::last_write_time(dir, fs::file_time_type::clock::now() - std::chrono::hours(1)); }
+// Holds flock(LOCK_EX) on `dir` while it lives, as a live run does on its staging directory.
+struct HeldLock {
+  explicit HeldLock(const fs::path& dir) : fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  }
+  ~HeldLock() { ::close(fd); }
+  int fd;
+};
+}  // namespace
+
 TEST_CASE("the staging directory of a killed run is removed by the next run in the same parent",
           "[faults][resources]") {
   TempDir dir("staging");
   const fs::path f = dir / "short.yaml";
   write_file(f, crossing_with("0.05"));
-  const pid_t gone = ::fork();  // a pid that ran and no longer runs
-  if (gone == 0) ::_exit(0);
-  ::waitpid(gone, nullptr, 0);
   const fs::path res = dir / "res";
-  const fs::path killed = res / (".crossing-inproc-x.partial-" + std::to_string(gone));
-  const fs::path live = res / (".other.partial-" + std::to_string(::getpid()));  // a run still writing
+  const fs::path killed = res / ".crossing-inproc-x.partial-123.AbCdEf";  // nobody holds it
+  const fs::path live = res / (".other.partial-" + std::to_string(::getpid()) + ".GhIjKl");  // a run still writing
+  const fs::path fresh = res / ".new.partial-124.MnOpQr";  // just made: its owner is about to lock it
   fs::create_directories(killed);
   write_file(killed / "trajectories.csv", "t,id\n");
+  age(killed);
   fs::create_directories(live);
+  age(live);
+  const HeldLock held(live);
+  fs::create_directories(fresh);
   const Result r = run(dir, {kSwarm, "run", f.string(), "--quiet", "--out", (res / "next").string()});
   INFO(r.err);
   CHECK(r.rc == 0);
   CHECK_FALSE(fs::exists(killed));
   CHECK(fs::exists(live));
+  CHECK(fs::exists(fresh));
+  CHECK(fs::exists(res / "next/metrics.json"));
+}
+
+TEST_CASE("a live run's staging directory survives a run that cannot see its pid (another pid namespace)",
+          "[faults][resources]") {
+  // The owner runs in another pid namespace: the pid in the name runs nowhere here, yet the owner
+  // holds its lock. Stand-in: a pid that ran and is gone, the lock held by this test.
+  TempDir dir("namespace");
+  const fs::path f = dir / "short.yaml";
+  write_file(f, crossing_with("0.05"));
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const fs::path res = dir / "res";
+  const fs::path live = res / (".crossing-inproc-x.partial-" + std::to_string(gone));
+  fs::create_directories(live);
+  write_file(live / "trajectories.csv", "t,id\n");
+  age(live);
+  const HeldLock held(live);
+  const Result r = run(dir, {kSwarm, "run", f.string(), "--quiet", "--out", (res / "next").string()});
+  INFO(r.err);
+  CHECK(r.rc == 0);
+  CHECK(fs::exists(live / "trajectories.csv"));
   CHECK(fs::exists(res / "next/metrics.json"));
 }
 

@@ -30,12 +30,17 @@ const char* trajectory_csv_header();
 // (shortest round-trip numbers), an HDF5 row kHdf5RowBytes; one row per drone per recorded tick.
 inline constexpr std::uint64_t kTypicalRowBytes = 500;
 inline constexpr std::uint64_t kHdf5RowBytes = 220;  // 24 doubles, an int32 id, a 24-byte status
+// HDF5 writes whole chunks of this many rows (about 0.9 MB: the first one even for a single row),
+// and its superblock, object headers and chunk index take at most kHdf5OverheadBytes beside them.
+inline constexpr std::uint64_t kHdf5ChunkRows = 4096;
+inline constexpr std::uint64_t kHdf5OverheadBytes = 65536;
 std::uint64_t trajectory_bytes_estimate(const Scenario& s, const TrajectoryOptions& o = {});
 
 // Appends the rows of one frame to `out`.
 void append_trajectory_rows(const TickFrame& f, std::string& out);
 
 class Hdf5TrajectoryWriter;
+class StreamedFile;
 
 // Where a run's rows go as they are produced: kept in memory as CSV (tests), or streamed to a file
 // in bounded memory (a day of 10 drones is about 60 GB of CSV). CSV: the header comes first.
@@ -58,9 +63,8 @@ class TrajectorySink {
 
  private:
   void flush();
-  std::filesystem::path file_;
   std::int64_t every_ = 1;
-  int fd_ = -1;
+  std::unique_ptr<StreamedFile> file_;  // CSV streamed
   std::string buf_;
   std::unique_ptr<Hdf5TrajectoryWriter> h5_;
 };
