@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "swarmsim/core/check.hpp"
 #include "swarmsim/scenario/setup.hpp"
 
 namespace swarmsim::sim {
@@ -85,7 +86,9 @@ void MetricsAccumulator::add(const TickFrame& f) {
     p.f_min = std::min(p.f_min, d.u.f_N);
     p.f_max = std::max(p.f_max, d.u.f_N);
     p.last = d.e;
-    ++p.status_ticks[static_cast<int>(d.status)];
+    const auto status = static_cast<std::size_t>(d.status);
+    SWARMSIM_DEMAND(status < p.status_ticks.size());  // the edge refuses a status outside the enum
+    ++p.status_ticks[status];
     ++p.samples;
   }
   sanity_.add(f);
@@ -136,7 +139,7 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
     const char* axes[3] = {"x", "y", "z"};
     for (int k = 0; k < 3; ++k) reach[axes[k]] = p.first_reach[k] < 0 ? json(nullptr) : json(p.first_reach[k]);
     json status;
-    for (int s = 0; s < 6; ++s)
+    for (std::size_t s = 0; s < p.status_ticks.size(); ++s)
       if (p.status_ticks[s]) status[agent::to_string(static_cast<agent::Status>(s))] = p.status_ticks[s];
     drones.push_back({{"id", spec.id},
                       {"rms_modified", xyz(rms_mod)},

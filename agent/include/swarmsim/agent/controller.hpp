@@ -16,6 +16,7 @@
 // (§5.2), personal space (§5.2, in position_law), and the take-off as flown (§4.2.2): until its
 // altitude first reaches the reference's (plus hold_s), the agent tracks its start x, y at the
 // reference's altitude; what it publishes stays (3.81) against its formation reference.
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -39,6 +40,8 @@ enum class Status : std::uint8_t {
   thrust_singular = 4,       // f_3d <= -1 or |f_r e3 + m R_r^T R_f u_e| = 0: (3.118) undefined
   state_invalid = 5,         // non-finite own state, time or result: hover thrust, zero torque
 };
+inline constexpr std::size_t kStatusCount = 6;  // Status values 0 .. kStatusCount - 1: what arrays by status are sized by
+static_assert(static_cast<std::size_t>(Status::state_invalid) + 1 == kStatusCount);
 const char* to_string(Status s);
 
 // Neighbours' true rates, only the inproc backend can supply them (Feedforward::full).

@@ -35,7 +35,7 @@ class MetricsAccumulator {
     double max_tilt_rad = 0.0, f_min = std::numeric_limits<double>::infinity(), f_max = 0.0;
     ErrorState last;
     std::int64_t samples = 0;
-    std::array<std::int64_t, 6> status_ticks{0, 0, 0, 0, 0, 0};
+    std::array<std::int64_t, agent::kStatusCount> status_ticks{};
   };
   const Scenario& s_;
   double contact_distance_;
