@@ -63,6 +63,7 @@ bool Edge::pass(const bus::ErrorStateMsg& m, std::int64_t k, std::int64_t ahead)
 bool Edge::pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead) {
   if (!std::isfinite(m.f) || !finite(m.tau) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
   if (!flying(m.id)) return reject(Reject::unknown_id);
+  if (m.status < 0 || m.status >= kCommandStatusCount) return reject(Reject::absurd);  // no controller status
   return tick_ok(m.tick, k, ahead);
 }
 

@@ -1,7 +1,8 @@
 // A hostile participant for test_dds_faults: joins a run's domain and partition and, every 5 ms until
 // killed, writes on every topic samples the nodes' edge must reject (node/include/swarmsim/node/edge.hpp):
 // NaN and inf, ids no drone has, absurd samples (a time that is not its tick's, a non-unit attitude),
-// stale (replayed) and future ticks. Its times are the scenario's, so each sample fails one check only.
+// stale (replayed) and future ticks, command statuses no controller has; its strings are not UTF-8 (a
+// Status message, a RunControl of no run). Its times are the scenario's, so each sample fails one check only.
 //   rogue_writer VENDOR DOMAIN PARTITION RUN_ID MAX_PARTICIPANTS SCENARIO
 #include <chrono>
 #include <cstdio>
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
   auto record_w = p->writer<TickRecordMsg>(q);
   auto clock_w = p->writer<ClockMsg>();
   auto status_w = p->writer<StatusMsg>();
+  auto ctl_w = p->writer<RunControlMsg>();
+  const std::string not_utf8 = "rogue \xff\xfe \xc3( \xed\xa0\x80";  // bad bytes, a cut sequence, a surrogate
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const std::int64_t far = std::int64_t{1} << 50;
   for (std::int64_t n = 0;; ++n) {
@@ -63,6 +66,10 @@ int main(int argc, char** argv) {
     cmd_w->write(m);                                      // stale
     m.tick = far;
     cmd_w->write(m);                                      // future
+    m = {.id = 2, .tick = 1, .f = 0.5, .tau = {}, .status = 6, .stamp_wall_ns = 0};
+    cmd_w->write(m);                                      // absurd: agent::Status has 6 values, 0 .. 5
+    m.status = -1;
+    cmd_w->write(m);                                      // absurd
     // Keyless topics share one KEEP_LAST history per reader: one sample each per round, the kinds in turn.
     SwarmStateMsg s{.tick = 0, .t = 0, .drones = {DroneStateMsg{.id = 1}, DroneStateMsg{.id = 2}}};
     switch (n % 5) {
@@ -87,9 +94,10 @@ int main(int argc, char** argv) {
     else
       clock_w->write(ClockMsg{.tick = 1, .t = nan});  // non_finite
     StatusMsg st{.kind = ProcessKind::agent, .id = 99, .run_id = run_id, .pid = 1, .vendor = c.vendor,
-                 .participant_guid = p->guid(), .state = ProcessState::failed, .message = "rogue", .event = {}, .report = {}, .tick = 0,
+                 .participant_guid = p->guid(), .state = ProcessState::failed, .message = not_utf8, .event = {}, .report = {}, .tick = 0,
                  .samples_sent = 0, .samples_received = 0, .deadline_misses = 0, .stamp_wall_ns = 0};
     status_w->write(st);                                  // no such process in the run
+    ctl_w->write(RunControlMsg{.run_id = not_utf8, .command = RunCommand::stop});  // no such run
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }

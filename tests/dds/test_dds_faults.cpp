@@ -3,7 +3,8 @@
 // neighbour; the run ends whole with exit 5. A dead plant: the agents notice by liveliness, the
 // orchestrator writes what it recorded, marked failed, exit 1. No process is left over.
 // Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Also: rogue writers on every
-// topic, real-time overload, a stalled control loop, a dead agent in real time. Domains 127, 129, 139, 187..189, 197.
+// topic (lockstep, real time), real-time overload, a stalled control loop, a dead agent or plant in real time.
+// Domains 44..46, 127, 129, 139, 187..189, 197.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "dds_test_support.hpp"
@@ -335,4 +337,38 @@ TEST_CASE("kill -9 of one agent in real time: named lost within two leases, the 
   CHECK(silent <= 2 * kLease + 0.35);  // the deadline after one lease, or the plant's backstop after two
   CHECK(events_named(m, "agent_back").empty());
   CHECK(m.at("realtime").at("frames_missing") == 0);
+}
+
+TEST_CASE("rogue writers beside a real-time run: the orchestrator's edge refuses them too, statuses out of range",
+          "[dds][faults]") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("rogue-rt");
+  const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 4.0);
+  auto args = dds_args("cyclone", 46);
+  args.insert(args.end(), {"--time", "realtime"});
+  SwarmRun run = start_swarm(dir, "rt", file, args, dir / "tmp");
+  INFO(read_file(run.stderr_file));
+  REQUIRE(wait_for_text(run.stderr_file, "processes ready after", *run.process, 30s));
+  const auto children = children_of(run.process->pid());
+  REQUIRE(!children.empty());
+  const std::string partition = arg_of(children.front(), "--partition");
+  REQUIRE(partition.rfind("swarmsim.", 0) == 0);
+  Process rogue(std::vector<std::string>{SWARMSIM_ROGUE_EXE, "cyclone", "46", partition, partition.substr(9), "48", file.string()},
+                Process::Options{{}, dir / "rogue.err", {}, false});
+  const int rc = run.process->finish(120s);
+  INFO(read_file(run.stderr_file));
+  CHECK(rc == 0);
+  CHECK(rogue.running());
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  const auto& mine = m.at("rejected_at_edge").at("orchestrator");
+  // Not stale: in real time the collector has no current tick, any tick of the run is taken (its first sample).
+  for (const char* reason : {"non_finite", "unknown_id", "absurd", "future", "unknown_process_status"}) {
+    INFO(reason);
+    CHECK(mine.at(reason).get<double>() > 0);
+  }
+  // No row carries a status no controller has (the rogue's 6 and -1 would print as "unknown").
+  const std::string csv = read_file(run.out_dir / "trajectories.csv");
+  CHECK(csv.find(",unknown") == std::string::npos);
+  for (const auto& d : m.at("drones"))
+    for (const auto& [status, n] : d.at("controller_status_ticks").items()) CHECK(status != "unknown");
 }

@@ -159,3 +159,65 @@ TEST_CASE("edge: with actuator limits, an actuation the plant cannot apply is ab
   CHECK_FALSE(edge.pass(r, 3));
   CHECK(edge.count(Reject::absurd) == 3);
 }
+
+TEST_CASE("edge: a command status outside the controller's enum is absurd", "[dds][edge]") {
+  const Scenario s = crossing();
+  Edge edge(s);
+  // agent::Status has 6 values, 0 (ok) .. 5 (state_invalid): both ends pass, one past either end does not.
+  auto r = record(3);
+  r.commands[0].status = 0;
+  r.commands[1].status = 5;
+  CHECK(edge.pass(r, 3));
+  for (std::int32_t bad : {6, -1, std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::min()}) {
+    r = record(3);
+    r.commands[1].status = bad;
+    CHECK_FALSE(edge.pass(r, 3));  // inside a record
+    CHECK_FALSE(edge.pass(r.commands[1], 3));  // alone, as the plant takes it
+  }
+  CHECK(edge.count(Reject::absurd) == 8);
+  CHECK(edge.total() == 8);
+}
+
+TEST_CASE("edge: only a flying drone's id passes, on every topic: not a virtual drone's, not an unknown one", "[dds][edge]") {
+  // virtual-k5-0: drone 1 flies, drone 2 is virtual (fixed in space, no process of its own sends for it).
+  const Scenario s = load_scenario_file(std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/virtual-k5-0.yaml");
+  REQUIRE(s.drones.size() == 2);
+  REQUIRE(s.drones[0].id == 1);
+  REQUIRE(s.drones[0].kind == DroneKind::flying);
+  REQUIRE(s.drones[1].id == 2);
+  REQUIRE(s.drones[1].kind == DroneKind::virtual_drone);
+  const double t3 = tick_time(s, 3);
+  for (std::int32_t id : {2, 3}) {  // virtual, then no such drone
+    Edge edge(s);
+    bus::ErrorStateMsg e{.id = 1, .seq = 3, .t_send = t3, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
+    CHECK(edge.pass(e, 3));
+    e.id = id;
+    CHECK_FALSE(edge.pass(e, 3));
+
+    bus::CommandMsg c{.id = 1, .tick = 3, .f = 0.5};
+    CHECK(edge.pass(c, 3));
+    c.id = id;
+    CHECK_FALSE(edge.pass(c, 3));
+
+    bus::SwarmStateMsg st{.tick = 3, .t = t3, .drones = {bus::DroneStateMsg{.id = 1}}};
+    CHECK(edge.pass(st, 3));
+    st.drones.push_back(bus::DroneStateMsg{.id = id});
+    CHECK_FALSE(edge.pass(st, 3));
+
+    bus::TickRecordMsg r{.tick = 3, .t = t3, .drones = {bus::DroneStateMsg{.id = 1}},
+                         .commands = {bus::CommandMsg{.id = 1, .tick = 3}}, .applied = {bus::ActuationMsg{.id = 1}}};
+    CHECK(edge.pass(r, 3));
+    auto bad = r;
+    bad.drones[0].id = id;
+    CHECK_FALSE(edge.pass(bad, 3));
+    bad = r;
+    bad.commands[0].id = id;
+    CHECK_FALSE(edge.pass(bad, 3));
+    bad = r;
+    bad.applied[0].id = id;
+    CHECK_FALSE(edge.pass(bad, 3));
+
+    CHECK(edge.count(Reject::unknown_id) == 6);
+    CHECK(edge.total() == 6);
+  }
+}

@@ -101,7 +101,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
       if (m.state == bus::ProcessState::done) rejected[who] = rejected_json(m.report.rejected);
       if (m.state == bus::ProcessState::ready) ready.insert(who);
       if (m.state == bus::ProcessState::failed) {
-        const std::string why = who + " (pid " + std::to_string(m.pid) + ") failed: " + m.message;
+        const std::string why = who + " (pid " + std::to_string(m.pid) + ") failed: " + peer_text(m.message);
         if (!running) throw std::runtime_error(why);
         if (fatal.empty()) fatal = why;  // running: keep what was recorded
         nlohmann::json ev = event_json(s, m);
@@ -256,7 +256,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
         d.u = node::to_command(*find(r.applied, d.id));  // what the plant integrated with
         if (const bus::CommandMsg* c = find(r.commands, d.id)) {  // a lost agent's last e and status stay
           d.e = node::to_error(*c);
-          d.status = static_cast<agent::Status>(c->status);
+          d.status = controller_status(*c);
         }
       }
       if (exchange.limited())

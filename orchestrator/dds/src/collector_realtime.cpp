@@ -2,6 +2,7 @@
 // tick, or its newest earlier one.
 #include "collector_realtime.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -10,6 +11,7 @@
 #include "status_json.hpp"
 #include "swarmsim/bus/wall_clock.hpp"
 #include "swarmsim/node/convert.hpp"
+#include "swarmsim/node/edge.hpp"
 #include "swarmsim/plant/plant_step.hpp"
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/frame.hpp"
@@ -40,6 +42,11 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::set<std::int32_t> silent;  // agents the plant has lost: no `done` will come from them
   std::set<std::int32_t> agents_done;
   std::string failure;  // why the run cannot end whole: what was recorded is still written (RunFailed)
+  // Every sample passes the edge as at the nodes; a tick only within the run (no lockstep window in real
+  // time). The first sample of a tick is kept, as in lockstep.
+  node::Edge edge(s);
+  std::uint64_t unknown_statuses = 0;
+  const auto in_run = [K](std::int64_t tick) { return std::clamp<std::int64_t>(tick, 0, K - 1); };
   while (done + silent.size() < expected_done && failure.empty()) {
     check_alive();
     if (stop.load()) throw sim::Interrupted();
@@ -61,26 +68,32 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
     in.status_r.take(ss);
     const std::int64_t now = bus::wall_clock_ns();
     for (const auto& m : st) {
-      if (m.tick < 0 || m.tick >= K) continue;
+      if (!edge.pass(m, in_run(m.tick))) continue;
       for (const auto& d : m.drones) {
         auto it = index.find(d.id);
-        if (it != index.end()) states[static_cast<std::size_t>(m.tick)][it->second] = d;
+        auto& held = states[static_cast<std::size_t>(m.tick)][it->second];
+        if (!held) held = d;  // the first of a tick: a later copy (a replay) changes nothing
       }
     }
     for (const auto& m : er) {
+      if (!edge.pass(m, in_run(m.seq), 0)) continue;
       auto it = index.find(m.id);
-      if (it == index.end()) continue;
       err_latency_us.push_back(1e-3 * static_cast<double>(now - m.stamp_wall_ns));
-      errors[it->second][m.seq] = m;
+      errors[it->second].emplace(m.seq, m);
     }
     for (const auto& m : cm) {
+      if (!edge.pass(m, in_run(m.tick))) continue;
       auto it = index.find(m.id);
-      if (it == index.end()) continue;
       cmd_latency_us.push_back(1e-3 * static_cast<double>(now - m.stamp_wall_ns));
-      commands[it->second][m.tick] = m;
+      commands[it->second].emplace(m.tick, m);
     }
     for (const auto& m : ss) {
       if (m.run_id != o.node.run_id) continue;
+      if (!(m.kind == bus::ProcessKind::plant && m.id == 0) && !(m.kind == bus::ProcessKind::agent && index.count(m.id) &&
+                                                               s.drones[index.at(m.id)].kind == DroneKind::flying)) {
+        ++unknown_statuses;  // no such process in this run
+        continue;
+      }
       if (m.state == bus::ProcessState::running && m.kind == bus::ProcessKind::plant && m.event.kind != bus::EventKind::none) {
         in.events.push_back(event_json(s, m));
         if (m.event.kind == bus::EventKind::agent_lost) silent.insert(m.event.drone);
@@ -88,7 +101,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
         continue;
       }
       if (m.state == bus::ProcessState::failed) {
-        failure = std::string(bus::to_string(m.kind)) + " " + std::to_string(m.id) + " failed: " + m.message;
+        failure = process_name(m.kind, m.id) + " failed: " + peer_text(m.message);
         break;
       }
       if (m.state != bus::ProcessState::done) continue;
@@ -131,7 +144,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
       if (c != commands[i].begin()) {
         --c;
         d.u = plant::limited(s, node::to_command(c->second));
-        d.status = static_cast<agent::Status>(c->second.status);
+        d.status = controller_status(c->second);
       }
       auto e = errors[i].upper_bound(k);
       if (e != errors[i].begin()) d.e = node::to_error(std::prev(e)->second);
@@ -150,6 +163,9 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   out.metrics["time_mode"] = "realtime";
   out.metrics["discovery_s"] = in.discovery_s;
   out.metrics["events"] = in.events;
+  nlohmann::json mine = rejected_json(edge.counts());
+  mine["unknown_process_status"] = unknown_statuses;
+  out.metrics["rejected_at_edge"] = {{"orchestrator", mine}};
   const node::Percentiles le = node::percentiles(err_latency_us), lc = node::percentiles(cmd_latency_us);
   const double misses = plant_report.is_object() ? plant_report.value("command_misses", 0.0) : 0.0;  // none: failed
   const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));

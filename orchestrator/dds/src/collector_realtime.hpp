@@ -6,8 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swarmsim/agent/controller.hpp"
 #include "swarmsim/bus/bus.hpp"
+#include "swarmsim/core/check.hpp"
 #include "swarmsim/dds/collector.hpp"
+#include "swarmsim/node/edge.hpp"
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/run_output.hpp"
 
@@ -26,5 +29,12 @@ struct RealtimeInputs {
 };
 sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, RealtimeInputs& in,
                                 const std::function<void()>& check_alive, const std::atomic<bool>& stop);
+
+// A command's status as the controller's enum; the edge has refused any other value (node/src/edge.cpp).
+inline agent::Status controller_status(const bus::CommandMsg& c) {
+  static_assert(static_cast<std::size_t>(node::kCommandStatusCount) == agent::kStatusCount);
+  SWARMSIM_DEMAND(c.status >= 0 && c.status < node::kCommandStatusCount);
+  return static_cast<agent::Status>(c.status);
+}
 
 }  // namespace swarmsim::dds

@@ -4,6 +4,11 @@
 
 namespace swarmsim::dds {
 
+std::string peer_text(const std::string& bytes) {
+  const std::string quoted = nlohmann::json(bytes).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return nlohmann::json::parse(quoted).get<std::string>();
+}
+
 std::string process_name(bus::ProcessKind k, std::int32_t id) { return std::string(bus::to_string(k)) + " " + std::to_string(id); }
 
 nlohmann::json event_json(const Scenario& s, const bus::StatusMsg& m) {
@@ -28,7 +33,7 @@ nlohmann::json event_json(const Scenario& s, const bus::StatusMsg& m) {
     }
   }
   j["process"] = process_name(m.kind, m.id);
-  j["message"] = m.message;
+  j["message"] = peer_text(m.message);
   return j;
 }
 
@@ -55,7 +60,7 @@ nlohmann::json realtime_report_json(const bus::StatusMsg& m) {
   }
   j["deadline_misses"] = m.deadline_misses;
   j["rejected"] = rejected_json(r.rejected);
-  j["message"] = m.message;
+  j["message"] = peer_text(m.message);
   return j;
 }
 

@@ -7,6 +7,9 @@
 
 namespace swarmsim::dds {
 
+// A peer's string as valid UTF-8 (each invalid byte U+FFFD): what metrics.json and its summary can hold.
+std::string peer_text(const std::string& bytes);
+
 // "plant 0", "agent 3": how results name a process.
 std::string process_name(bus::ProcessKind k, std::int32_t id);
 

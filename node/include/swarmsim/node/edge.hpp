@@ -19,8 +19,10 @@ const char* to_string(Reject r);
 
 // Absurd: a sample no correct node can send, whatever the swarm does (any finite magnitude can be
 // legal, so none is bounded): a time that is not its tick's, a non-unit attitude, an actuation
-// outside the scenario's actuator limits, a tick before the first.
+// outside the scenario's actuator limits, a tick before the first, a command status no controller has.
 inline constexpr double kUnitQuatTolerance = 1e-6;  // the plant renormalises q_WB every RK4 substep
+// CommandMsg::status takes the values 0 .. kCommandStatusCount - 1 (agent::Status; any other is absurd).
+inline constexpr std::int32_t kCommandStatusCount = 6;
 
 class Edge {
  public:
