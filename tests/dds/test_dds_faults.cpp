@@ -339,6 +339,52 @@ TEST_CASE("kill -9 of one agent in real time: named lost within two leases, the 
   CHECK(m.at("realtime").at("frames_missing") == 0);
 }
 
+namespace {
+// Real time, the plant killed mid-run: the ticks recorded until then are written, marked failed, exit 1.
+void plant_lost_realtime(const std::string& vendor, int domain) {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("plant-lost-rt");
+  const fs::path file = dir / "trio4.yaml";
+  write_file(file, replace_line(read_file(trio()), "duration:", "duration: 4"));
+  auto args = dds_args(vendor, domain);
+  args.insert(args.end(), {"--time", "realtime"});
+  SwarmRun run = start_swarm(dir, "rt", file, args, dir / "tmp");
+  INFO(read_file(run.stderr_file));
+  REQUIRE(wait_for_text(run.stderr_file, "processes ready after", *run.process, 30s));
+  pid_t plant = -1;
+  for (pid_t c : children_of(run.process->pid()))
+    if (cmdline_of(c).find("swarm-plant ") != std::string::npos) plant = c;
+  REQUIRE(plant > 0);
+  std::this_thread::sleep_for(2000ms);  // t0 is 0.5 s after the start: about 1.5 s of the 4 s flown
+  ::kill(plant, SIGKILL);
+  const int rc = run.process->finish(60s);
+  const std::string err = read_file(run.stderr_file);
+  INFO(err);
+  CHECK(rc == kRunFailed);
+  CHECK(err.find("swarm-plant (pid " + std::to_string(plant) + ") killed by signal") != std::string::npos);
+  REQUIRE(fs::exists(run.out_dir / "metrics.json"));
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  CHECK(m.at("run_status") == "failed");
+  const auto ticks = m.at("ticks_recorded").get<long long>();
+  CHECK(ticks > 0);
+  CHECK(ticks < 800);  // 4 s at 200 Hz
+  for (int id : {1, 2, 3}) CHECK(trajectory_rows(run.out_dir / "trajectories.csv", id).size() == static_cast<std::size_t>(ticks));
+  CHECK(m.at("realtime").at("plant").is_null());  // it never reported: the misses are unknown, not 0
+  CHECK(m.at("realtime").at("command_deadline_miss_fraction").is_null());
+  CHECK(m.at("realtime").at("holds_rate").is_null());
+}
+}  // namespace
+
+TEST_CASE("kill -9 of the plant in real time (Cyclone): what was recorded is written, marked failed, exit 1",
+          "[dds][faults]") {
+  plant_lost_realtime("cyclone", 44);
+}
+
+TEST_CASE("kill -9 of the plant in real time (Fast DDS): what was recorded is written, marked failed, exit 1",
+          "[dds][faults]") {
+  plant_lost_realtime("fast", 45);
+}
+
 TEST_CASE("rogue writers beside a real-time run: the orchestrator's edge refuses them too, statuses out of range",
           "[dds][faults]") {
   REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);

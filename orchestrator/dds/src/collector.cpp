@@ -152,7 +152,7 @@ sim::RunOutput run_collector(const Scenario& s, bus::Participant& p, const Colle
     RealtimeInputs in{*state_r, *err_r, *cmd_r, *status_r, *ctl_w, start, discovery_s, events};
     return collect_realtime(s, o, in, [&] {
       check_alive();
-      if (!fatal.empty()) throw std::runtime_error(fatal);
+      return fatal;
     }, stop);
   }
 

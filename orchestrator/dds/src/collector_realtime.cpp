@@ -21,7 +21,7 @@
 namespace swarmsim::dds {
 
 sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, RealtimeInputs& in,
-                                const std::function<void()>& check_alive, const std::atomic<bool>& stop) {
+                                const std::function<std::string()>& fatal, const std::atomic<bool>& stop) {
   const std::size_t N = s.drones.size();
   const std::int64_t K = tick_count(s);
   const std::int64_t tick_ns = node::tick_ns(s);
@@ -48,7 +48,8 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::uint64_t unknown_statuses = 0;
   const auto in_run = [K](std::int64_t tick) { return std::clamp<std::int64_t>(tick, 0, K - 1); };
   while (done + silent.size() < expected_done && failure.empty()) {
-    check_alive();
+    failure = fatal();
+    if (!failure.empty()) break;
     if (stop.load()) throw sim::Interrupted();
     if (bus::wall_clock_ns() > give_up) {
       failure = "real-time run did not finish 10 s after its end: no end-of-run report from";
@@ -167,14 +168,19 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   mine["unknown_process_status"] = unknown_statuses;
   out.metrics["rejected_at_edge"] = {{"orchestrator", mine}};
   const node::Percentiles le = node::percentiles(err_latency_us), lc = node::percentiles(cmd_latency_us);
-  const double misses = plant_report.is_object() ? plant_report.value("command_misses", 0.0) : 0.0;  // none: failed
+  // Without the plant's report the misses are unknown: null, never 0.
   const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));
+  nlohmann::json miss_fraction, holds;
+  if (plant_report.is_object() && slots > 0) {
+    miss_fraction = plant_report.value("command_misses", 0.0) / slots;
+    holds = miss_fraction.get<double>() < 0.01;
+  }
   out.metrics["realtime"] = {
       {"plant", plant_report},
       {"agents", agents},
       {"frames_missing", frames_missing},
-      {"command_deadline_miss_fraction", slots > 0 ? misses / slots : 0.0},
-      {"holds_rate", slots > 0 && misses / slots < 0.01},
+      {"command_deadline_miss_fraction", miss_fraction},
+      {"holds_rate", holds},
       {"one_hop_latency_us",
        {{"error_state", {{"median", le.median}, {"p99", le.p99}, {"max", le.max}}},
         {"command", {{"median", lc.median}, {"p99", lc.p99}, {"max", lc.max}}}}}};

@@ -27,8 +27,10 @@ struct RealtimeInputs {
   double discovery_s;
   nlohmann::json events;
 };
+// `fatal()`: why the run cannot go on (the plant died), or "": the ticks recorded until then are still
+// written (sim::RunFailed).
 sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, RealtimeInputs& in,
-                                const std::function<void()>& check_alive, const std::atomic<bool>& stop);
+                                const std::function<std::string()>& fatal, const std::atomic<bool>& stop);
 
 // A command's status as the controller's enum; the edge has refused any other value (node/src/edge.cpp).
 inline agent::Status controller_status(const bus::CommandMsg& c) {

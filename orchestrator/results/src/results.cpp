@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 #include "swarmsim/scenario/load.hpp"
 
@@ -93,9 +95,14 @@ std::string format_summary(const nlohmann::json& m) {
   }
   if (m.contains("realtime")) {
     const auto& rt = m["realtime"];
-    const double miss = rt.value("command_deadline_miss_fraction", 0.0);
-    std::snprintf(b, sizeof b, "real time: %.2f %% command deadline misses%s; one-hop latency median %.0f us, p99 %.0f us\n",
-                  100.0 * miss, rt.value("holds_rate", false) ? "" : " -- the rate was NOT held (>= 1 %)",
+    const nlohmann::json& miss = rt.value("command_deadline_miss_fraction", nlohmann::json());  // null: no plant report
+    std::ostringstream misses;
+    if (miss.is_number())
+      misses << std::fixed << std::setprecision(2) << 100.0 * miss.get<double>() << " % command deadline misses";
+    else
+      misses << "command deadline misses unknown (no report from the plant)";
+    std::snprintf(b, sizeof b, "real time: %s%s; one-hop latency median %.0f us, p99 %.0f us\n", misses.str().c_str(),
+                  rt.value("holds_rate", nlohmann::json()) == false ? " -- the rate was NOT held (>= 1 %)" : "",
                   rt["one_hop_latency_us"]["error_state"].value("median", 0.0),
                   rt["one_hop_latency_us"]["error_state"].value("p99", 0.0));
     s += b;
