@@ -337,6 +337,26 @@ TEST_CASE("kill -9 of one agent in real time: named lost within two leases, the 
   CHECK(silent <= 2 * kLease + 0.35);  // the deadline after one lease, or the plant's backstop after two
   CHECK(events_named(m, "agent_back").empty());
   CHECK(m.at("realtime").at("frames_missing") == 0);
+  // links.json has every directed link of the trio; the dead agent's incoming ones (its statistics died with
+  // it) say so and carry no figure an expectation could pass over.
+  const nlohmann::json links = nlohmann::json::parse(read_file(run.out_dir / "links.json"));
+  std::set<std::pair<int, int>> seen;
+  for (const auto& l : links) {
+    const int from = l.at("from"), to = l.at("to");
+    INFO(l.dump());
+    CHECK(seen.insert({from, to}).second);
+    if (to == 2) {
+      REQUIRE(l.contains("receiver_lost"));
+      CHECK(l.at("receiver_lost").at("t") == lost[0].at("t"));
+      CHECK(l.at("receiver_lost").at("detected_by") == lost[0].at("detected_by"));
+      CHECK_FALSE(l.contains("delivered"));
+      CHECK_FALSE(l.contains("latency_s"));
+    } else {
+      CHECK_FALSE(l.contains("receiver_lost"));
+      CHECK(l.at("delivered").get<double>() > 0);
+    }
+  }
+  CHECK(seen == std::set<std::pair<int, int>>{{1, 2}, {1, 3}, {2, 1}, {2, 3}, {3, 1}, {3, 2}});
 }
 
 namespace {

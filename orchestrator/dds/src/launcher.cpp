@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "swarmsim/agent/inbox.hpp"
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/bus/wall_clock.hpp"
 #include "swarmsim/core/exit_codes.hpp"
@@ -154,15 +155,27 @@ class RunScratch {
   RunScratch& operator=(const RunScratch&) = delete;
   std::string scenario_path() const { return (dir_ / "scenario.yaml").string(); }
   std::string stats_path() const { return (dir_ / "links").string(); }
-  // Every agent's links-<id>.json, concatenated in drone order.
-  nlohmann::json merged_links(const Scenario& s) const {
+  // Every agent's links-<id>.json, concatenated in drone order. An agent that wrote none (killed) still
+  // has its incoming links: their configuration and "receiver_lost" (when, detected by what, from the
+  // plant's agent_lost event in `events`), without figures: those died with it.
+  nlohmann::json merged_links(const Scenario& s, const nlohmann::json& events) const {
     nlohmann::json all = nlohmann::json::array();
-    for (const DroneSpec& d : s.drones) {
+    for (std::size_t i = 0; i < s.drones.size(); ++i) {
+      const DroneSpec& d = s.drones[i];
+      if (d.kind != DroneKind::flying) continue;
       std::ifstream f(dir_ / "links" / ("links-" + std::to_string(d.id) + ".json"));
-      if (!f) continue;
-      nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
-      if (j.is_array())
+      nlohmann::json j = f ? nlohmann::json::parse(f, nullptr, false) : nlohmann::json();
+      if (j.is_array()) {
         for (auto& l : j) all.push_back(l);
+        continue;
+      }
+      nlohmann::json lost = {{"t", nullptr}, {"tick", nullptr}, {"detected_by", "report_missing"}};
+      for (const auto& e : events)
+        if (e.value("event", "") == "agent_lost" && e.value("id", -1) == d.id)
+          lost = {{"t", e.at("t")}, {"tick", e.at("tick")}, {"detected_by", e.value("detected_by", "none")}};
+      for (const auto& l : agent::Inbox(s, i).stats_json())
+        all.push_back({{"from", l.at("from")}, {"to", l.at("to")}, {"preset", l.at("preset")}, {"mode", l.at("mode")},
+                       {"stale", l.at("stale")}, {"receiver_lost", lost}});
     }
     return all;
   }
@@ -311,6 +324,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   } catch (sim::RunFailed& e) {
     children.terminate(std::chrono::seconds(3));
     annotate(e.partial);
+    if (o.time_mode == bus::TimeMode::realtime) e.partial.links = sim::LinksJson(scratch.merged_links(s, e.partial.metrics["events"]));
     throw;
   } catch (const std::runtime_error& e) {
     children.terminate(std::chrono::seconds(3));
@@ -321,7 +335,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   // The nodes end by themselves after the last tick; give them a bounded grace.
   if (!children.wait_all(std::chrono::seconds(10))) children.terminate(std::chrono::seconds(3));
   annotate(out);
-  if (o.time_mode == bus::TimeMode::realtime) out.links = sim::LinksJson(scratch.merged_links(s));  // lockstep: replayed, identical
+  if (o.time_mode == bus::TimeMode::realtime) out.links = sim::LinksJson(scratch.merged_links(s, out.metrics["events"]));  // lockstep: replayed, identical
   return out;
 }
 
