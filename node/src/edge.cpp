@@ -53,15 +53,17 @@ bool Edge::tick_ok(std::int64_t tick, std::int64_t k, std::int64_t ahead) {
   return true;
 }
 
+// A state or an error state may be non-finite: the physics of a run that diverged, data as in the in-process
+// run (recorded, and flagged by the sanity monitor). Times, thrust and torque are never, from a correct node.
 bool Edge::pass(const bus::ErrorStateMsg& m, std::int64_t k, std::int64_t ahead) {
-  if (!std::isfinite(m.t_send) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
+  if (!std::isfinite(m.t_send)) return reject(Reject::non_finite);
   if (!flying(m.id)) return reject(Reject::unknown_id);
   if (!at_tick(m.t_send, m.seq)) return reject(Reject::absurd);  // an agent sends tick_time(seq)
   return tick_ok(m.seq, k, ahead);
 }
 
 bool Edge::pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead) {
-  if (!std::isfinite(m.f) || !finite(m.tau) || !finite(m.p_e) || !finite(m.v_e)) return reject(Reject::non_finite);
+  if (!std::isfinite(m.f) || !finite(m.tau)) return reject(Reject::non_finite);  // the safe output is finite
   if (!flying(m.id)) return reject(Reject::unknown_id);
   if (m.status < 0 || m.status >= kCommandStatusCount) return reject(Reject::absurd);  // no controller status
   return tick_ok(m.tick, k, ahead);
@@ -69,9 +71,8 @@ bool Edge::pass(const bus::CommandMsg& m, std::int64_t k, std::int64_t ahead) {
 
 bool Edge::pass_drones(const std::vector<bus::DroneStateMsg>& drones) {
   for (const auto& d : drones) {
-    if (!finite(d.rho) || !finite(d.v) || !finite(d.q) || !finite(d.w)) return reject(Reject::non_finite);
     if (!flying(d.id)) return reject(Reject::unknown_id);
-    if (!unit(d.q)) return reject(Reject::absurd);
+    if (finite(d.q) && !unit(d.q)) return reject(Reject::absurd);  // a non-finite q_WB: a diverged state
   }
   return true;
 }

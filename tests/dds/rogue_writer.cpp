@@ -45,9 +45,10 @@ int main(int argc, char** argv) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const std::int64_t far = std::int64_t{1} << 50;
   for (std::int64_t n = 0;; ++n) {
-    ErrorStateMsg e{.id = 1, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {nan, 0, 0}, .v_e = {}};
+    // Non-finite: a time, a thrust, a torque (a state may be non-finite: a diverged run's, data; edge.hpp).
+    ErrorStateMsg e{.id = 1, .seq = 1, .t_send = nan, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
     err_w->write(e);                                      // non_finite
-    e = {.id = 2, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {}, .v_e = {0, -inf, 0}};
+    e = {.id = 2, .seq = 1, .t_send = -inf, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
     err_w->write(e);                                      // non_finite
     e = {.id = 99, .seq = 1, .t_send = 0, .stamp_wall_ns = 0, .p_e = {}, .v_e = {}};
     err_w->write(e);                                      // unknown_id
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
     switch (n % 5) {
       case 0: s.tick = far, s.t = at(far); break;             // future
       case 1: break;                                          // stale (a replay of tick 0)
-      case 2: s.drones[0].rho = {0, 0, nan}; break;           // non_finite
+      case 2: s.t = nan; break;                               // non_finite
       case 3: s.drones[1].q = {2, 0, 0, 0}; break;            // absurd: not a unit quaternion
       default: s.drones[0] = DroneStateMsg{.id = 55}; break;  // unknown_id
     }
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     switch (n % 4) {
       case 0: r.tick = r.commands[0].tick = far, r.t = at(far); break;  // future
       case 1: r.tick = r.commands[0].tick = 0; break;            // stale (a replay of tick 0)
-      case 2: r.commands[0].p_e = {inf, 0, 0}; break;            // non_finite (the command's error state)
+      case 2: r.commands[0].tau = {inf, 0, 0}; break;            // non_finite (the command's torque)
       default: r.drones[1] = DroneStateMsg{.id = 44}; break;     // unknown_id
     }
     record_w->write(r);

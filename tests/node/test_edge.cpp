@@ -44,7 +44,7 @@ TEST_CASE("edge: a tick record passes whole, or is refused for the first thing w
   CHECK(edge.count(Reject::future) == 1);
 
   auto r = record(7);
-  r.commands[1].v_e[2] = inf;  // the error state a command carries is checked like the command itself
+  r.commands[1].tau[2] = inf;  // the commands in a record are checked as the plant checks them
   CHECK_FALSE(edge.pass(r, 7));
   CHECK(edge.count(Reject::non_finite) == 1);
 
@@ -78,9 +78,48 @@ TEST_CASE("edge: a record without commands (every agent lost) still needs sane s
   auto r = record(3);
   r.commands.clear();
   CHECK(edge.pass(r, 3));
-  r.drones[0].q = {std::numeric_limits<double>::quiet_NaN(), 0, 0, 0};
+  r.drones[0].q = {0.9, 0, 0, 0};
   CHECK_FALSE(edge.pass(r, 3));
-  CHECK(edge.count(Reject::non_finite) == 1);
+  CHECK(edge.count(Reject::absurd) == 1);
+}
+
+TEST_CASE("edge: a diverged run's non-finite states and error states pass as data, as inproc records them",
+          "[dds][edge]") {
+  // inproc integrates and records whatever the dynamics give (a state that left physics is the sanity
+  // monitor's non_finite_state); the nodes must carry the same states, or the two backends disagree.
+  const Scenario s = crossing();
+  Edge edge(s);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  auto r = record(3);
+  r.drones[0].rho = {nan, inf, -inf};
+  r.drones[0].v = {nan, 0, 0};
+  r.drones[0].q = {nan, nan, nan, nan};  // no unit test on a non-finite attitude
+  r.drones[1].w = {0, -inf, 0};
+  r.commands[0].p_e = {nan, nan, nan};  // the error state of a non-finite state
+  r.commands[0].v_e = {inf, 0, 0};
+  CHECK(edge.pass(r, 3));
+  bus::SwarmStateMsg st{.tick = 3, .t = 0.005 * 3, .drones = r.drones};
+  CHECK(edge.pass(st, 3));
+  bus::ErrorStateMsg e{.id = 1, .seq = 3, .t_send = 0.005 * 3, .stamp_wall_ns = 0, .p_e = {nan, 0, 0}, .v_e = {0, inf, 0}};
+  CHECK(edge.pass(e, 3));
+  CHECK(edge.pass(r.commands[0], 3));
+  CHECK(edge.total() == 0);
+  // What a correct node never sends non-finite still does not pass: times, commanded and applied thrust and torque.
+  e.t_send = nan;
+  CHECK_FALSE(edge.pass(e, 3));
+  auto c = r.commands[0];
+  c.f = nan;
+  CHECK_FALSE(edge.pass(c, 3));
+  c = r.commands[0];
+  c.tau[1] = -inf;
+  CHECK_FALSE(edge.pass(c, 3));
+  st.t = inf;
+  CHECK_FALSE(edge.pass(st, 3));
+  auto a = record(3);
+  a.applied[0].f = nan;
+  CHECK_FALSE(edge.pass(a, 3));
+  CHECK(edge.count(Reject::non_finite) == 5);
+  CHECK(edge.total() == 5);
 }
 
 TEST_CASE("edge: what the plant says it applied is checked like a command", "[dds][edge]") {

@@ -1,6 +1,9 @@
 #pragma once
 // The nodes' edge: every sample taken from the bus is checked before it can reach a controller, the
 // integrator or the metrics. A rejected sample is dropped and counted by reason (docs/FAULTS.md).
+// Non-finite: a time, a thrust or a torque (a correct controller's output is finite, its safe output
+// too). A drone's state and an error state may be non-finite: a run that diverged, which the in-process
+// run records and the sanity monitor flags (non_finite_state); the dds run carries it the same way.
 // Pure: no DDS, no clocks. k is the taking node's current control tick.
 #include <array>
 #include <cstdint>
