@@ -96,6 +96,9 @@ json as_json(const bus::StatusMsg& m) {
           {"stamp_wall_ns", m.stamp_wall_ns}};
 }
 
+// A peer's strings are its bytes, UTF-8 or not: invalid sequences print as U+FFFD, never end the echo.
+std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 bool scalar_list(const json& j) {
   if (!j.is_array()) return false;
   for (const json& e : j)
@@ -119,7 +122,7 @@ void yaml(std::ostream& os, const json& j, const std::string& indent) {
         os << t;
       }
     } else {
-      os << indent << k << ": " << v.dump() << "\n";
+      os << indent << k << ": " << dump(v) << "\n";
     }
   }
 }
@@ -175,7 +178,7 @@ int echo_topic(bus::Participant& p, const EchoArgs& a, const std::atomic<bool>& 
     for (const T& m : got) {
       const json j = as_json(m);
       if (a.json_lines) {
-        std::cout << j.dump() << "\n";
+        std::cout << dump(j) << "\n";
       } else {
         yaml(std::cout, j, "");
         std::cout << "---\n";

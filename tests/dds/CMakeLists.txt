@@ -59,7 +59,8 @@ set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_
 # `swarm echo` beside a 6 s real-time run (domain 49).
 swarmsim_add_test(test_dds_echo SOURCES test_dds_echo.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
 target_compile_definitions(test_dds_echo PRIVATE ${SWARMSIM_DDS_EXES})
-add_dependencies(test_dds_echo swarm swarm_plant swarm_agent)
+add_dependencies(test_dds_echo swarm swarm_plant swarm_agent rogue_writer)
+target_compile_definitions(test_dds_echo PRIVATE SWARMSIM_ROGUE_EXE="$<TARGET_FILE:rogue_writer>")
 set_tests_properties(test_dds_echo PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 # A lost neighbour is read as its last sample (docs/FAULTS.md), at the agent's Inbox: no DDS.
 swarmsim_add_test(test_dds_lost_neighbour SOURCES test_dds_lost_neighbour.cpp LIBS swarmsim_agent_step LABELS dds)

@@ -1,6 +1,7 @@
 // `swarm echo` joins a running real-time dds run and prints its samples decoded: the states it
 // prints are the ones the run records (trajectories.csv), bit for bit; its error states carry the
-// sender, a rising tick and t_send = tick / control_rate. Domain 49 (dds_test_support.hpp).
+// sender, a rising tick and t_send = tick / control_rate. A peer's strings that are not UTF-8 print
+// replaced, and the echo goes on. Domains 49 and 47 (dds_test_support.hpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -88,4 +89,37 @@ TEST_CASE("swarm echo refuses an unknown topic and names the known ones", "[dds]
   Process p({kSwarm, "echo", "--domain", "49", "--partition", "x", "Telemetry"}, {{}, dir / "err", {}, false});
   CHECK(p.finish(10s) == 3);
   CHECK(read_file(dir / "err").find("unknown topic 'Telemetry' (one of ErrorState, SwarmState") != std::string::npos);
+}
+
+TEST_CASE("swarm echo Status and RunControl go on past a peer's strings that are not UTF-8", "[dds][echo]") {
+  TempDir dir("echo-utf8");
+  // rogue_writer (tests/dds): Status and RunControl whose message and run id are invalid UTF-8.
+  Process rogue({SWARMSIM_ROGUE_EXE, "cyclone", "47", "swarmsim.echo-utf8", "echo-utf8", "48",
+                 thesis_scenario("crossing-k5-0.5")},
+                {{}, dir / "rogue.err", {}, false});
+  for (const std::string topic : {"Status", "RunControl"}) {
+    INFO(topic);
+    for (const bool as_json : {true, false}) {
+      std::vector<std::string> argv{kSwarm, "echo", "--domain", "47", "--partition", "swarmsim.echo-utf8", topic, "--count", "5"};
+      if (as_json) argv.push_back("--json");
+      Process echo(argv, {dir / "echo.out", dir / "echo.err", {}, false});
+      const int rc = echo.finish(60s);
+      INFO(read_file(dir / "echo.err"));
+      CHECK(rc == 0);
+      const std::string out = read_file(dir / "echo.out");
+      // 0xff 0xfe: a U+FFFD (EF BF BD in UTF-8) each.
+      CHECK(out.find("rogue \xEF\xBF\xBD\xEF\xBF\xBD") != std::string::npos);
+      CHECK(out.find('\xff') == std::string::npos);
+      if (as_json) {
+        const auto lines = json_lines(out);  // every line whole and valid JSON (parse throws on invalid UTF-8)
+        CHECK(lines.size() == 5);
+        for (const json& j : lines) CHECK(j.at(topic == "Status" ? "message" : "run_id").get<std::string>().rfind("rogue ", 0) == 0);
+      } else {
+        std::size_t docs = 0;
+        for (std::size_t at = out.find("---\n"); at != std::string::npos; at = out.find("---\n", at + 4)) ++docs;
+        CHECK(docs == 5);
+      }
+    }
+  }
+  CHECK(rogue.running());
 }
