@@ -105,6 +105,7 @@ int run(const RunArgs& a) {
   if (a.backend == "dds") {
     try {
       dds::validate_dds_scenario(s);
+      dds::validate_secure_dir(s, a.secure_dir);
     } catch (const std::invalid_argument& e) {
       std::cerr << "swarm run: --backend dds: " << e.what() << "\n";
       return kExitUsage;

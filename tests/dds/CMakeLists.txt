@@ -49,7 +49,8 @@ add_test(NAME test_point_mass_equals_inproc_processes COMMAND test_distributed_e
 set_tests_properties(test_point_mass_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
 
 # Documented behaviours checked as processes (domains 211..222, dds_test_support.hpp): Fast DDS udp-shm.
-foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant)
+# test_dds_preflight: refusals before any process starts (domain 43, never joined).
+foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant preflight)
   swarmsim_add_test(test_dds_${t} SOURCES test_dds_${t}.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
   target_compile_definitions(test_dds_${t} PRIVATE ${SWARMSIM_DDS_EXES})
   add_dependencies(test_dds_${t} swarm swarm_plant swarm_agent)

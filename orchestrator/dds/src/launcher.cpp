@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -239,6 +240,27 @@ void validate_dds_scenario(const Scenario& s) {
                                 " and the orchestrator, and room for another run; docs/DDS.md section 7)");
 }
 
+void validate_secure_dir(const Scenario& s, const std::string& secure_dir) {
+  if (secure_dir.empty()) return;
+  std::vector<std::string> names{"plant", "orchestrator"};
+  DroneId most = 0;
+  for (const DroneSpec& d : s.drones)
+    if (d.kind == DroneKind::flying) {
+      names.push_back("agent-" + std::to_string(d.id));
+      most = std::max(most, d.id);
+    }
+  for (const std::string& f : {std::string("ca.pem"), std::string("governance.p7s")})
+    if (!fs::is_regular_file(fs::path(secure_dir) / f))
+      throw std::invalid_argument("--secure " + secure_dir + ": no " + f + " (make the files with scripts/make-security.sh DIR " +
+                                  std::to_string(most) + ")");
+  for (const std::string& n : names)
+    for (const std::string& f : {n + ".pem", n + ".key", n + ".permissions.p7s"})
+      if (!fs::is_regular_file(fs::path(secure_dir) / f))
+        throw std::invalid_argument("--secure " + secure_dir + ": no identity for " + n + " (" + f + " is missing); the scenario flies " +
+                                    std::to_string(names.size() - 2) + " agents with ids up to " + std::to_string(most) +
+                                    ": make the files with scripts/make-security.sh NEW_DIR " + std::to_string(most));
+}
+
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id) {
   std::string cmd = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE) + " --id " + std::to_string(id);
   auto args = node_args("", o, scenario_file, o.vendor == "fast" ? "fast" : "cyclone");
@@ -249,6 +271,7 @@ std::string agent_command(const LaunchOptions& o, const std::string& scenario_fi
 sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::atomic<bool>& stop) {
   validate_dds_scenario(s);
   validate_launch(o);
+  validate_secure_dir(s, o.secure_dir);  // before any process starts
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
   };

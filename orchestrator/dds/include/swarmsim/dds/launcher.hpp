@@ -43,6 +43,10 @@ void validate_launch(const LaunchOptions& o);
 // node::bus_capacity's margin; at most bus::kMaxSwarmDrones in a SwarmState).
 void validate_dds_scenario(const Scenario& s);
 
+// With --secure DIR: throws std::invalid_argument naming the first process of `s` without its files in DIR
+// (plant, orchestrator, agent-<id> for every flying drone) and the N to give scripts/make-security.sh.
+void validate_secure_dir(const Scenario& s, const std::string& secure_dir);
+
 // The command that starts agent `id` by hand for an --attach run.
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id);
 
