@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "agent_loops.hpp"
@@ -27,6 +28,19 @@ void positions_of(const Scenario& s, const bus::SwarmStateMsg& m, std::vector<Ve
 }
 
 namespace {
+
+// What to raise when the plant seems lost: on a loaded machine or with many drones a live plant can miss
+// its liveliness (half a lease) or a tick's timeout.
+std::string plant_lost_hint(const Scenario& s, bus::Detection by) {
+  std::ostringstream h;
+  if (by == bus::Detection::liveliness)
+    h << ": its liveliness lapsed for half of faults.lease = " << s.faults.lease_s << " s; if the machine is loaded or the"
+      << " swarm large (" << flying_count(s) << " agents), raise faults.lease (e.g. --set faults.lease="
+      << 4 * s.faults.lease_s << ")";
+  else
+    h << ": no state within the tick timeout; if the machine is loaded, raise faults.lease or run fewer drones";
+  return h.str();
+}
 
 // Lockstep: per tick k, this drone's state from the plant; publish the error state (3.81); every flying
 // neighbour's error state of tick k (a lost neighbour is not waited for) into the links; answer.
@@ -94,7 +108,8 @@ int agent_lockstep_loop(const Scenario& s, AgentStep& step, AgentEndpoints& io, 
       const bus::Detection by = lapsed ? bus::Detection::liveliness : bus::Detection::timeout;
       io.status.publish_event(bus::ProcessState::failed,
                               node::peer_event(bus::EventKind::plant_lost, 0, k, tick_time(s, k), by, Clock::now() - last_state),
-                              std::string("the plant was lost at tick ") + std::to_string(k) + " (" + bus::to_string(by) + ")");
+                              std::string("the plant was lost at tick ") + std::to_string(k) + " (" + bus::to_string(by) + ")" +
+                                  plant_lost_hint(s, by));
       break;
     }
     if (!running) {

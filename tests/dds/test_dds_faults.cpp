@@ -162,6 +162,9 @@ TEST_CASE("kill -9 of the plant mid-run: agents notice by liveliness, what was r
   CHECK(lost.size() == 3);
   for (const auto& e : lost) {
     CHECK(e.at("detected_by") == "liveliness");
+    // What to raise if a live plant was taken for lost (a loaded machine, a large swarm).
+    CHECK(e.at("message").get<std::string>().find("half of faults.lease = 0.5 s") != std::string::npos);
+    CHECK(e.at("message").get<std::string>().find("--set faults.lease=2") != std::string::npos);
     const double silent = e.at("silent_s").get<double>();
     WARN(e.at("process").get<std::string>() << " noticed the plant's death after " << silent << " s; lease " << kLease << " s");
     CHECK(silent <= 1.5 * kLease + 0.35);  // the lease, then half a lease to confirm it stays lapsed
