@@ -56,7 +56,8 @@ foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant p
   add_dependencies(test_dds_${t} swarm swarm_plant swarm_agent)
   set_tests_properties(test_dds_${t} PROPERTIES TIMEOUT 240)
 endforeach()
-set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_SERIAL TRUE)  # wall clock
+# Wall clock: real time, or a SIGSTOP measured against the plant's 10 s tick-timeout.
+set_tests_properties(test_dds_realtime_links test_dds_agent_back test_dds_stopped_recording PROPERTIES RUN_SERIAL TRUE)
 # `swarm echo` beside a 6 s real-time run (domain 49).
 swarmsim_add_test(test_dds_echo SOURCES test_dds_echo.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
 target_compile_definitions(test_dds_echo PRIVATE ${SWARMSIM_DDS_EXES})

@@ -2,12 +2,12 @@
 // (`agent_back`, real time)"; docs/ARCHITECTURE.md section 4: `agent_back` (plant) "its commands came
 // back; it flies again", `neighbour_back` (agent) "they came back". A real-time trio-hover run: agent 2
 // is SIGSTOPped for three leases (its drone is held, then falls to the ground), then SIGCONTed.
-// metrics.json must have agent_lost then agent_back for drone 2, and drone 2 must fly again (it climbs
-// back towards its 1.5 m reference after it had been on the ground). Domain 214. Wall clock: RUN_SERIAL.
-// Known to fail in about 1 run of 4 here: the real-time plant (plant/src/plant_realtime.cpp) declares an
-// agent lost only on the DDS deadline (take_silenced), with no backstop on its own clock (FAULTS.md: "Each
-// wait also has a backstop"); when the deadline does not fire (FAULTS.md, Limitations) a stopped agent is
-// never reported: no agent_lost, no agent_back, run_status unphysical, exit 0.
+// metrics.json must have one agent_lost then one agent_back for drone 2 (FAULTS.md, Limitations: a miss
+// counts after half a lease of silence, so none is reported again at the return), and drone 2 must fly
+// again (it climbs back towards its 1.5 m reference after it had been on the ground). The plant names it
+// by the Command deadline (one lease) or by its backstop (two leases): either, so the time between the
+// loss and the return is not fixed; the time from its last command to its return is the stop's length.
+// Domain 214. Wall clock: RUN_SERIAL.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -56,8 +56,10 @@ TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, th
   std::this_thread::sleep_for(3000ms);  // t0 is 0.5 s after the start message: about 2.5 s of sim time
   REQUIRE(r.process->running());
   ::kill(victim, SIGSTOP);
+  const auto stopped_at = Clock::now();
   std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(3 * kLease * 1000)));
   ::kill(victim, SIGCONT);
+  const double stopped_s = std::chrono::duration<double>(Clock::now() - stopped_at).count();
   const int rc = r.process->finish(60s);
   ::kill(victim, SIGKILL);  // if it still runs (it should not)
   const std::string err = read_file(r.stderr_file);
@@ -72,31 +74,30 @@ TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, th
   std::vector<json> seq;  // drone 2's agent_* events in the order reported
   for (const auto& e : m.at("events"))
     if (e.value("id", -1) == 2 && e.value("event", "").rfind("agent_", 0) == 0) seq.push_back(e);
-  REQUIRE(lost.size() >= 1);
-  REQUIRE(back.size() == lost.size());
+  REQUIRE(lost.size() == 1);
+  REQUIRE(back.size() == 1);
   for (std::size_t k = 0; k < seq.size(); ++k) {
     CHECK(seq[k].at("event") == (k % 2 == 0 ? "agent_lost" : "agent_back"));
     CHECK(seq[k].at("process").get<std::string>().rfind("plant", 0) == 0);  // reported by the plant
     if (k > 0) CHECK(seq[k].at("tick").get<long>() >= seq[k - 1].at("tick").get<long>());
   }
   const double t_lost = lost.front().at("t").get<double>(), t_back = back.front().at("t").get<double>();
-  CHECK(lost.front().at("silent_s").get<double>() >= 0.9 * kLease);  // not before a lease
-  // Stopped for 1.5 s of wall time = sim time in real time, of which about a lease passed before the
-  // plant declared it lost: back 1.5 - 0.5 = 1 s later, give or take scheduling.
-  CHECK(t_back - t_lost > 0.5);
-  CHECK(t_back - t_lost < 3 * kLease + 0.5);
-  // FAULTS.md: a deadline miss counts only after part of a lease unanswered; a loss reported again at
-  // the return, with silent_s 0, contradicts that (seen: lost at 602, back at 802, lost at 802 with
-  // silent_s 0 by "deadline", back at 803). Reported, not failed here.
-  if (lost.size() > 1)
-    WARN("drone 2 reported lost " << lost.size() << " times; a later loss: " << lost[1].dump());
+  const double silent = lost.front().at("silent_s").get<double>();
+  const std::string by = lost.front().at("detected_by");
+  CHECK((by == "deadline" || by == "timeout"));
+  CHECK(silent >= 0.9 * kLease);  // not before a lease
+  CHECK(silent <= 2 * kLease + 0.35);  // the deadline after one lease, or the backstop after two
+  // Sim time is wall time in real time: from its last command (t_lost - silent) to its return is the stop,
+  // plus the time to wake and answer a state (scheduling on a loaded machine; one tick at least).
+  const double gap = t_back - (t_lost - silent);
+  INFO("stopped " << stopped_s << " s; last command to return " << gap << " s");
+  CHECK(gap >= stopped_s - 0.05);
+  CHECK(gap <= stopped_s + 0.35);
   // The others should not be lost, but on a loaded machine a starved agent is (FAULTS.md, Overload).
   for (int id : {1, 3})
     if (!events_named(m, "agent_lost", id).empty()) WARN("agent " << id << " lost too (machine loaded?)");
-  // FAULTS.md's "the other agents publish neighbour_lost" is not checked here: the real-time agent loop
-  // (agent/src/agent_realtime.cpp) reports no neighbour_lost / neighbour_back (nor plant_lost) at all.
-  if (events_named(m, "neighbour_lost", 2).empty())
-    WARN("no neighbour_lost event for drone 2 in real time (lockstep agents report it; docs/FAULTS.md)");
+  // FAULTS.md, Limitations: the real-time agents do not watch their neighbours.
+  CHECK(events_named(m, "neighbour_lost", 2).empty());
 
   // It flies again: on the ground (z = 0, NED) after the hold, then climbing back to its reference
   // 1.5 m up at the end.

@@ -67,15 +67,21 @@ TEST_CASE("lockstep: an orchestrator that stops recording ends the plant with ex
   CHECK(o.plant_state == 'Z');
   CHECK(o.ended_after >= 10.0 - 0.1);  // not before tick-timeout
   CHECK(o.ended_after <= 10.0 + 2.0);  // nor long after (polling, scheduling)
-  // The launcher names the plant and its exit code 5 (a peer lost).
-  CHECK(o.err.find("swarm-plant (pid " + std::to_string(o.plant) + ") exited with code 5") != std::string::npos);
   CHECK(o.rc == 1);  // the plant died mid-run: failed
+  // The plant's exit code 5 (a peer lost), in the processes of metrics.json: the launcher's stderr line for
+  // it comes only if the resumed collector polls its children before it reads the failed Statuses.
+  const auto m = nlohmann::json::parse(read_file(o.out_dir / "metrics.json"));
+  bool plant_exit_5 = false;
+  for (const auto& p : m.at("processes"))
+    if (p.at("process") == "swarm-plant")
+      plant_exit_5 = p.at("exit").get<std::string>() == "swarm-plant (pid " + std::to_string(o.plant) + ") exited with code 5";
+  CHECK(plant_exit_5);
 }
 
-// What was recorded before the plant stopped is written whole, marked failed (docs/RESULTS.md). The
-// collector ends by its own "no progress" timeout (2 x tick-timeout) after the SIGCONT: the plant's exit 5
-// reads as a whole run with agents lost to the launcher, and its failed Status, written while the
-// orchestrator was stopped, does not reach the collector.
+// What was recorded before the plant stopped is written whole, marked failed (docs/RESULTS.md). Which
+// failure the resumed collector meets first is a race, each side correct: a failed Status written while it
+// was stopped (the plant's "stopped recording", or an agent's "plant was lost": every agent saw the plant
+// end) or, when none reaches it, its own "no progress" timeout (2 x tick-timeout).
 TEST_CASE("lockstep: after the plant stopped for want of Clock, the orchestrator writes what it recorded",
           "[dds][process][faults]") {
   TempDir dir("stopped-recording-results");
@@ -86,7 +92,11 @@ TEST_CASE("lockstep: after the plant stopped for want of Clock, the orchestrator
   REQUIRE(fs::exists(o.out_dir / "trajectories.csv"));
   const auto m = nlohmann::json::parse(read_file(o.out_dir / "metrics.json"));
   CHECK(m.at("run_status") == "failed");
-  CHECK(m.at("failure").get<std::string>().find("no progress at tick") != std::string::npos);
+  const std::string failure = m.at("failure").get<std::string>();
+  INFO("failure: " << failure);
+  CHECK((failure.find("no progress at tick") != std::string::npos ||
+         failure.find("the orchestrator stopped recording at tick") != std::string::npos ||
+         failure.find("the plant was lost at tick") != std::string::npos));
   const long recorded = m.at("ticks_recorded").get<long>();
   CHECK(recorded > 0);
   CHECK(recorded < 6000);  // 30 s at 200 Hz: the run was cut
