@@ -32,8 +32,6 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::vector<std::map<std::int64_t, bus::ErrorStateMsg>> errors(N);
   std::vector<double> err_latency_us, cmd_latency_us;
   nlohmann::json agents = nlohmann::json::array(), plant_report;
-  std::size_t done = 0;
-  const std::size_t expected_done = 1 + static_cast<std::size_t>(flying_count(s));
   const std::int64_t give_up = in.start.t0_wall_ns + K * tick_ns + 10'000'000'000;
   std::vector<bus::SwarmStateMsg> st;
   std::vector<bus::ErrorStateMsg> er;
@@ -47,7 +45,15 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   node::Edge edge(s);
   std::uint64_t unknown_statuses = 0;
   const auto in_run = [K](std::int64_t tick) { return std::clamp<std::int64_t>(tick, 0, K - 1); };
-  while (done + silent.size() < expected_done && failure.empty()) {
+  // The end: the plant's report, and every agent's, or the plant's word that it is lost (an agent it lost
+  // may still report: counted once).
+  const auto ended = [&] {
+    if (!plant_report.is_object()) return false;
+    for (const DroneSpec& d : s.drones)
+      if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id)) return false;
+    return true;
+  };
+  while (!ended() && failure.empty()) {
     failure = fatal();
     if (!failure.empty()) break;
     if (stop.load()) throw sim::Interrupted();
@@ -106,12 +112,10 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
         break;
       }
       if (m.state != bus::ProcessState::done) continue;
-      ++done;
       if (m.kind == bus::ProcessKind::plant) {
         plant_report = realtime_report_json(m);
-      } else {
+      } else if (agents_done.insert(m.id).second) {
         agents.push_back(realtime_report_json(m));
-        agents_done.insert(m.id);
       }
     }
     in.err_r.wait(std::chrono::milliseconds(20));  // wakes as error states arrive: their latency is one hop
