@@ -115,6 +115,6 @@ TEST_CASE("real time: an agent SIGSTOPped then SIGCONTed rejoins (agent_lost, th
   // at the start; given 4 s after its return).
   if (d2.back().t - t_back > 4.0) CHECK(d2.back().z < -1.0);
   WARN("agent 2: lost at t = " << t_lost << " s (" << lost[0].at("detected_by") << "), back at t = " << t_back
-                               << " s; exit " << rc << ", run_status " << m.at("run_status")
+                               << " s; exit " << rc << ", verdict " << m.at("verdict").at("status")
                                << "; final altitude " << -d2.back().z << " m");
 }

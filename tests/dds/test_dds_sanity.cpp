@@ -22,8 +22,8 @@ TEST_CASE("the hexagon with stale zero is flagged in inproc and in dds, alike", 
   REQUIRE(run_swarm(dir, "dds", file, args, &dds) == 7);
   const auto a = nlohmann::json::parse(read_file(in.out_dir / "metrics.json"));
   const auto b = nlohmann::json::parse(read_file(dds.out_dir / "metrics.json"));
-  CHECK(a["run_status"] == "unphysical");
-  CHECK(b["run_status"] == "unphysical");
+  CHECK(a["verdict"]["status"] == "unphysical");
+  CHECK(b["verdict"] == a["verdict"]);
   CHECK(a["sanity"] == b["sanity"]);
   CHECK(a["sanity"]["counts"]["flip"].get<int>() > 0);
   CHECK(read_file(dds.out_dir / "trajectories.csv") == read_file(in.out_dir / "trajectories.csv"));
@@ -43,7 +43,8 @@ TEST_CASE("a run whose states go non-finite: the same whole, unphysical run in d
   SwarmRun in;
   REQUIRE(run_swarm(dir, "inproc", file, {"--quiet"}, &in) == 0);
   const auto a = nlohmann::json::parse(read_file(in.out_dir / "metrics.json"));
-  REQUIRE(a["run_status"] == "unphysical");
+  REQUIRE(a["verdict"]["status"] == "unphysical");
+  REQUIRE(a["verdict"]["whole"] == true);
   REQUIRE(a["sanity"]["counts"]["non_finite_state"].get<int>() > 0);
   for (const auto& [vendor, domain] : {std::pair{"cyclone", 82}, std::pair{"fast", 83}}) {
     INFO(vendor);
@@ -54,8 +55,11 @@ TEST_CASE("a run whose states go non-finite: the same whole, unphysical run in d
     INFO(read_file(dds.stderr_file));
     CHECK(rc == 0);
     const auto b = nlohmann::json::parse(read_file(dds.out_dir / "metrics.json"));
-    CHECK(b["run_status"] == "unphysical");
-    CHECK(b["ticks_recorded"] == 200);  // 1 s at 200 Hz: every tick
+    CHECK(b["verdict"]["status"] == "unphysical");
+    CHECK(b["verdict"]["whole"] == true);
+    CHECK(b["verdict"]["lost"].empty());
+    CHECK(b["verdict"]["ticks_recorded"] == 200);  // 1 s at 200 Hz: every tick
+    CHECK(b["verdict"]["left_physics"] == a["verdict"]["left_physics"]);
     CHECK(a["sanity"] == b["sanity"]);
     CHECK(read_file(dds.out_dir / "trajectories.csv") == read_file(in.out_dir / "trajectories.csv"));
   }

@@ -40,6 +40,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::set<std::int32_t> silent;  // agents the plant has lost: no `done` will come from them
   std::set<std::int32_t> agents_done;
   std::string failure;  // why the run cannot end whole: what was recorded is still written (RunFailed)
+  nlohmann::json reports_missing = nlohmann::json::array();  // processes that sent no end-of-run report
   // Every sample passes the edge as at the nodes; a tick only within the run (no lockstep window in real
   // time). The first sample of a tick is kept, as in lockstep.
   node::Edge edge(s);
@@ -59,10 +60,15 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
     if (stop.load()) throw sim::Interrupted();
     if (bus::wall_clock_ns() > give_up) {
       failure = "real-time run did not finish 10 s after its end: no end-of-run report from";
-      if (plant_report.is_null()) failure += " the plant";
+      if (plant_report.is_null()) {
+        failure += " the plant";
+        reports_missing.push_back("plant");
+      }
       for (const DroneSpec& d : s.drones)
-        if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id))
+        if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id)) {
           failure += " agent " + std::to_string(d.id);
+          reports_missing.push_back("agent " + std::to_string(d.id));
+        }
       break;
     }
     st.clear();
@@ -172,19 +178,20 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   mine["unknown_process_status"] = unknown_statuses;
   out.metrics["rejected_at_edge"] = {{"orchestrator", mine}};
   const node::Percentiles le = node::percentiles(err_latency_us), lc = node::percentiles(cmd_latency_us);
-  // Without the plant's report the misses are unknown: null, never 0.
+  // The plant counts the command deadline misses: without its report they are unknown (null), not 0.
   const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));
-  nlohmann::json miss_fraction, holds;
+  nlohmann::json miss_fraction = nullptr, holds_rate = nullptr;
   if (plant_report.is_object() && slots > 0) {
     miss_fraction = plant_report.value("command_misses", 0.0) / slots;
-    holds = miss_fraction.get<double>() < 0.01;
+    holds_rate = miss_fraction.get<double>() < 0.01;
   }
   out.metrics["realtime"] = {
       {"plant", plant_report},
       {"agents", agents},
       {"frames_missing", frames_missing},
+      {"reports_missing", reports_missing},
       {"command_deadline_miss_fraction", miss_fraction},
-      {"holds_rate", holds},
+      {"holds_rate", holds_rate},
       {"one_hop_latency_us",
        {{"error_state", {{"median", le.median}, {"p99", le.p99}, {"max", le.max}}},
         {"command", {{"median", lc.median}, {"p99", lc.p99}, {"max", lc.max}}}}}};
