@@ -54,17 +54,20 @@ add_test(NAME test_point_mass_equals_inproc_processes COMMAND test_distributed_e
 set_tests_properties(test_point_mass_equals_inproc_processes PROPERTIES LABELS dds TIMEOUT 600)
 
 # Documented behaviours checked as processes (domains 211..222, dds_test_support.hpp): Fast DDS udp-shm.
-foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant)
+# test_dds_preflight: refusals before any process starts (domain 43, never joined).
+foreach(t fast_shm realtime_links agent_back stopped_recording duplicate_plant preflight)
   swarmsim_add_test(test_dds_${t} SOURCES test_dds_${t}.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
   target_compile_definitions(test_dds_${t} PRIVATE ${SWARMSIM_DDS_EXES})
   add_dependencies(test_dds_${t} swarm swarm_plant swarm_agent)
   set_tests_properties(test_dds_${t} PROPERTIES TIMEOUT 240)
 endforeach()
-set_tests_properties(test_dds_realtime_links test_dds_agent_back PROPERTIES RUN_SERIAL TRUE)  # wall clock
+# Wall clock: real time, or a SIGSTOP measured against the plant's 10 s tick-timeout.
+set_tests_properties(test_dds_realtime_links test_dds_agent_back test_dds_stopped_recording PROPERTIES RUN_SERIAL TRUE)
 # `swarm echo` beside a 6 s real-time run (domain 49).
 swarmsim_add_test(test_dds_echo SOURCES test_dds_echo.cpp LIBS nlohmann_json::nlohmann_json LABELS dds)
 target_compile_definitions(test_dds_echo PRIVATE ${SWARMSIM_DDS_EXES})
-add_dependencies(test_dds_echo swarm swarm_plant swarm_agent)
+add_dependencies(test_dds_echo swarm swarm_plant swarm_agent rogue_writer)
+target_compile_definitions(test_dds_echo PRIVATE SWARMSIM_ROGUE_EXE="$<TARGET_FILE:rogue_writer>")
 set_tests_properties(test_dds_echo PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 # A lost neighbour is read as its last sample (docs/FAULTS.md), at the agent's Inbox: no DDS.
 swarmsim_add_test(test_dds_lost_neighbour SOURCES test_dds_lost_neighbour.cpp LIBS swarmsim_agent_step LABELS dds)

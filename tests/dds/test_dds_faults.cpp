@@ -3,7 +3,8 @@
 // neighbour; the run ends whole with exit 5. A dead plant: the agents notice by liveliness, the
 // orchestrator writes what it recorded, marked failed, exit 1. No process is left over.
 // Scenario: scenarios/faults/trio-hover.yaml (3 drones hovering, lease 0.5 s). Also: rogue writers on every
-// topic, real-time overload, a stalled control loop, a dead agent in real time. Domains 127, 129, 139, 187..189, 197.
+// topic (lockstep, real time), real-time overload, a stalled control loop, a dead agent or plant in real time.
+// Domains 44..46, 127, 129, 139, 187..189, 197.
 #include <catch2/catch.hpp>
 
 #include <sys/prctl.h>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "dds_test_support.hpp"
@@ -164,6 +166,9 @@ TEST_CASE("kill -9 of the plant mid-run: agents notice by liveliness, what was r
   CHECK(lost.size() == 3);
   for (const auto& e : lost) {
     CHECK(e.at("detected_by") == "liveliness");
+    // What to raise if a live plant was taken for lost (a loaded machine, a large swarm).
+    CHECK(e.at("message").get<std::string>().find("half of faults.lease = 0.5 s") != std::string::npos);
+    CHECK(e.at("message").get<std::string>().find("--set faults.lease=2") != std::string::npos);
     const double silent = e.at("silent_s").get<double>();
     WARN(e.at("process").get<std::string>() << " noticed the plant's death after " << silent << " s; lease " << kLease << " s");
     CHECK(silent <= 1.5 * kLease + 0.35);  // the lease, then half a lease to confirm it stays lapsed
@@ -344,4 +349,111 @@ TEST_CASE("kill -9 of one agent in real time: named lost within two leases, the 
   CHECK(silent <= 2 * kLease + 0.35);  // the deadline after one lease, or the plant's backstop after two
   CHECK(events_named(m, "agent_back").empty());
   CHECK(m.at("realtime").at("frames_missing") == 0);
+  // links.json has every directed link of the trio; the dead agent's incoming ones (its statistics died with
+  // it) say so and carry no figure an expectation could pass over.
+  const nlohmann::json links = nlohmann::json::parse(read_file(run.out_dir / "links.json"));
+  std::set<std::pair<int, int>> seen;
+  for (const auto& l : links) {
+    const int from = l.at("from"), to = l.at("to");
+    INFO(l.dump());
+    CHECK(seen.insert({from, to}).second);
+    if (to == 2) {
+      REQUIRE(l.contains("receiver_lost"));
+      CHECK(l.at("receiver_lost").at("t") == lost[0].at("t"));
+      CHECK(l.at("receiver_lost").at("detected_by") == lost[0].at("detected_by"));
+      CHECK_FALSE(l.contains("delivered"));
+      CHECK_FALSE(l.contains("latency_s"));
+    } else {
+      CHECK_FALSE(l.contains("receiver_lost"));
+      CHECK(l.at("delivered").get<double>() > 0);
+    }
+  }
+  CHECK(seen == std::set<std::pair<int, int>>{{1, 2}, {1, 3}, {2, 1}, {2, 3}, {3, 1}, {3, 2}});
+}
+
+namespace {
+// Real time, the plant killed mid-run: the ticks recorded until then are written, marked failed, exit 1.
+void plant_lost_realtime(const std::string& vendor, int domain) {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("plant-lost-rt");
+  const fs::path file = dir / "trio4.yaml";
+  write_file(file, replace_line(read_file(trio()), "duration:", "duration: 4"));
+  auto args = dds_args(vendor, domain);
+  args.insert(args.end(), {"--time", "realtime"});
+  SwarmRun run = start_swarm(dir, "rt", file, args, dir / "tmp");
+  INFO(read_file(run.stderr_file));
+  REQUIRE(wait_for_text(run.stderr_file, "processes ready after", *run.process, 30s));
+  pid_t plant = -1;
+  for (pid_t c : children_of(run.process->pid()))
+    if (cmdline_of(c).find("swarm-plant ") != std::string::npos) plant = c;
+  REQUIRE(plant > 0);
+  std::this_thread::sleep_for(2000ms);  // t0 is 0.5 s after the start: about 1.5 s of the 4 s flown
+  ::kill(plant, SIGKILL);
+  const int rc = run.process->finish(60s);
+  const std::string err = read_file(run.stderr_file);
+  INFO(err);
+  CHECK(rc == kRunFailed);
+  CHECK(err.find("swarm-plant (pid " + std::to_string(plant) + ") killed by signal") != std::string::npos);
+  REQUIRE(fs::exists(run.out_dir / "metrics.json"));
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  const auto& v = m.at("verdict");
+  CHECK(v.at("status") == "failed");
+  CHECK(v.at("whole") == false);
+  CHECK(v.at("realtime") == "unknown");  // the plant never reported its misses
+  bool plant_lost = false;
+  for (const auto& l : v.at("lost")) plant_lost = plant_lost || (l.at("who") == "plant" && l.at("detected_by") == "exit");
+  CHECK(plant_lost);
+  const auto ticks = m.at("ticks_recorded").get<long long>();
+  CHECK(v.at("ticks_recorded") == ticks);
+  CHECK(ticks > 0);
+  CHECK(ticks < 800);  // 4 s at 200 Hz
+  for (int id : {1, 2, 3}) CHECK(trajectory_rows(run.out_dir / "trajectories.csv", id).size() == static_cast<std::size_t>(ticks));
+  CHECK(m.at("realtime").at("plant").is_null());  // it never reported: the misses are unknown, not 0
+  CHECK(m.at("realtime").at("command_deadline_miss_fraction").is_null());
+  CHECK(m.at("realtime").at("holds_rate").is_null());
+}
+}  // namespace
+
+TEST_CASE("kill -9 of the plant in real time (Cyclone): what was recorded is written, marked failed, exit 1",
+          "[dds][faults]") {
+  plant_lost_realtime("cyclone", 44);
+}
+
+TEST_CASE("kill -9 of the plant in real time (Fast DDS): what was recorded is written, marked failed, exit 1",
+          "[dds][faults]") {
+  plant_lost_realtime("fast", 45);
+}
+
+TEST_CASE("rogue writers beside a real-time run: the orchestrator's edge refuses them too, statuses out of range",
+          "[dds][faults]") {
+  REQUIRE(::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  TempDir dir("rogue-rt");
+  const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 4.0);
+  auto args = dds_args("cyclone", 46);
+  args.insert(args.end(), {"--time", "realtime"});
+  SwarmRun run = start_swarm(dir, "rt", file, args, dir / "tmp");
+  INFO(read_file(run.stderr_file));
+  REQUIRE(wait_for_text(run.stderr_file, "processes ready after", *run.process, 30s));
+  const auto children = children_of(run.process->pid());
+  REQUIRE(!children.empty());
+  const std::string partition = arg_of(children.front(), "--partition");
+  REQUIRE(partition.rfind("swarmsim.", 0) == 0);
+  Process rogue(std::vector<std::string>{SWARMSIM_ROGUE_EXE, "cyclone", "46", partition, partition.substr(9), "48", file.string()},
+                Process::Options{{}, dir / "rogue.err", {}, false});
+  const int rc = run.process->finish(120s);
+  INFO(read_file(run.stderr_file));
+  CHECK(rc == 0);
+  CHECK(rogue.running());
+  const nlohmann::json m = nlohmann::json::parse(read_file(run.out_dir / "metrics.json"));
+  const auto& mine = m.at("rejected_at_edge").at("orchestrator");
+  // Not stale: in real time the collector has no current tick, any tick of the run is taken (its first sample).
+  for (const char* reason : {"non_finite", "unknown_id", "absurd", "future", "unknown_process_status"}) {
+    INFO(reason);
+    CHECK(mine.at(reason).get<double>() > 0);
+  }
+  // No row carries a status no controller has (the rogue's 6 and -1 would print as "unknown").
+  const std::string csv = read_file(run.out_dir / "trajectories.csv");
+  CHECK(csv.find(",unknown") == std::string::npos);
+  for (const auto& d : m.at("drones"))
+    for (const auto& [status, n] : d.at("controller_status_ticks").items()) CHECK(status != "unknown");
 }

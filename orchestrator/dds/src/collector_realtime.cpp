@@ -2,6 +2,7 @@
 // tick, or its newest earlier one.
 #include "collector_realtime.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -10,6 +11,7 @@
 #include "status_json.hpp"
 #include "swarmsim/bus/wall_clock.hpp"
 #include "swarmsim/node/convert.hpp"
+#include "swarmsim/node/edge.hpp"
 #include "swarmsim/plant/plant_step.hpp"
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/frame.hpp"
@@ -19,7 +21,7 @@
 namespace swarmsim::dds {
 
 sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, RealtimeInputs& in,
-                                const std::function<void()>& check_alive, const std::atomic<bool>& stop) {
+                                const std::function<std::string()>& fatal, const std::atomic<bool>& stop) {
   const std::size_t N = s.drones.size();
   const std::int64_t K = tick_count(s);
   const std::int64_t tick_ns = node::tick_ns(s);
@@ -39,16 +41,22 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   std::set<std::int32_t> agents_done;
   std::string failure;  // why the run cannot end whole: what was recorded is still written (RunFailed)
   nlohmann::json reports_missing = nlohmann::json::array();  // processes that sent no end-of-run report
-  // Over when the plant and every flying agent not lost reported. An agent the plant lost may still
-  // report: it is counted once, so that the run never ends before the plant's report.
-  auto all_reported = [&] {
-    if (plant_report.is_null()) return false;
+  // Every sample passes the edge as at the nodes; a tick only within the run (no lockstep window in real
+  // time). The first sample of a tick is kept, as in lockstep.
+  node::Edge edge(s);
+  std::uint64_t unknown_statuses = 0;
+  const auto in_run = [K](std::int64_t tick) { return std::clamp<std::int64_t>(tick, 0, K - 1); };
+  // The end: the plant's report, and every agent's, or the plant's word that it is lost (an agent it lost
+  // may still report: counted once).
+  const auto ended = [&] {
+    if (!plant_report.is_object()) return false;
     for (const DroneSpec& d : s.drones)
       if (d.kind == DroneKind::flying && !agents_done.count(d.id) && !silent.count(d.id)) return false;
     return true;
   };
-  while (!all_reported() && failure.empty()) {
-    check_alive();
+  while (!ended() && failure.empty()) {
+    failure = fatal();
+    if (!failure.empty()) break;
     if (stop.load()) throw sim::Interrupted();
     if (bus::wall_clock_ns() > give_up) {
       failure = "real-time run did not finish 10 s after its end: no end-of-run report from";
@@ -73,26 +81,32 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
     in.status_r.take(ss);
     const std::int64_t now = bus::wall_clock_ns();
     for (const auto& m : st) {
-      if (m.tick < 0 || m.tick >= K) continue;
+      if (!edge.pass(m, in_run(m.tick))) continue;
       for (const auto& d : m.drones) {
         auto it = index.find(d.id);
-        if (it != index.end()) states[static_cast<std::size_t>(m.tick)][it->second] = d;
+        auto& held = states[static_cast<std::size_t>(m.tick)][it->second];
+        if (!held) held = d;  // the first of a tick: a later copy (a replay) changes nothing
       }
     }
     for (const auto& m : er) {
+      if (!edge.pass(m, in_run(m.seq), 0)) continue;
       auto it = index.find(m.id);
-      if (it == index.end()) continue;
       err_latency_us.push_back(1e-3 * static_cast<double>(now - m.stamp_wall_ns));
-      errors[it->second][m.seq] = m;
+      errors[it->second].emplace(m.seq, m);
     }
     for (const auto& m : cm) {
+      if (!edge.pass(m, in_run(m.tick))) continue;
       auto it = index.find(m.id);
-      if (it == index.end()) continue;
       cmd_latency_us.push_back(1e-3 * static_cast<double>(now - m.stamp_wall_ns));
-      commands[it->second][m.tick] = m;
+      commands[it->second].emplace(m.tick, m);
     }
     for (const auto& m : ss) {
       if (m.run_id != o.node.run_id) continue;
+      if (!(m.kind == bus::ProcessKind::plant && m.id == 0) && !(m.kind == bus::ProcessKind::agent && index.count(m.id) &&
+                                                               s.drones[index.at(m.id)].kind == DroneKind::flying)) {
+        ++unknown_statuses;  // no such process in this run
+        continue;
+      }
       if (m.state == bus::ProcessState::running && m.kind == bus::ProcessKind::plant && m.event.kind != bus::EventKind::none) {
         in.events.push_back(event_json(s, m));
         if (m.event.kind == bus::EventKind::agent_lost) silent.insert(m.event.drone);
@@ -100,15 +114,14 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
         continue;
       }
       if (m.state == bus::ProcessState::failed) {
-        failure = std::string(bus::to_string(m.kind)) + " " + std::to_string(m.id) + " failed: " + m.message;
+        failure = process_name(m.kind, m.id) + " failed: " + peer_text(m.message);
         break;
       }
       if (m.state != bus::ProcessState::done) continue;
       if (m.kind == bus::ProcessKind::plant) {
         plant_report = realtime_report_json(m);
-      } else {
+      } else if (agents_done.insert(m.id).second) {
         agents.push_back(realtime_report_json(m));
-        agents_done.insert(m.id);
       }
     }
     in.err_r.wait(std::chrono::milliseconds(20));  // wakes as error states arrive: their latency is one hop
@@ -142,7 +155,7 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
       if (c != commands[i].begin()) {
         --c;
         d.u = plant::limited(s, node::to_command(c->second));
-        d.status = static_cast<agent::Status>(c->second.status);
+        d.status = controller_status(c->second);
       }
       auto e = errors[i].upper_bound(k);
       if (e != errors[i].begin()) d.e = node::to_error(std::prev(e)->second);
@@ -161,6 +174,9 @@ sim::RunOutput collect_realtime(const Scenario& s, const CollectorOptions& o, Re
   out.metrics["time_mode"] = "realtime";
   out.metrics["discovery_s"] = in.discovery_s;
   out.metrics["events"] = in.events;
+  nlohmann::json mine = rejected_json(edge.counts());
+  mine["unknown_process_status"] = unknown_statuses;
+  out.metrics["rejected_at_edge"] = {{"orchestrator", mine}};
   const node::Percentiles le = node::percentiles(err_latency_us), lc = node::percentiles(cmd_latency_us);
   // The plant counts the command deadline misses: without its report they are unknown (null), not 0.
   const double slots = static_cast<double>(K) * static_cast<double>(flying_count(s));

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "swarmsim/agent/inbox.hpp"
 #include "swarmsim/bus/bus.hpp"
 #include "swarmsim/bus/wall_clock.hpp"
 #include "swarmsim/core/exit_codes.hpp"
@@ -145,15 +147,27 @@ class RunScratch {
   RunScratch& operator=(const RunScratch&) = delete;
   std::string scenario_path() const { return (dir_ / "scenario.yaml").string(); }
   std::string stats_path() const { return (dir_ / "links").string(); }
-  // Every agent's links-<id>.json, concatenated in drone order.
-  nlohmann::json merged_links(const Scenario& s) const {
+  // Every agent's links-<id>.json, concatenated in drone order. An agent that wrote none (killed) still
+  // has its incoming links: their configuration and "receiver_lost" (when, detected by what, from the
+  // plant's agent_lost event in `events`), without figures: those died with it.
+  nlohmann::json merged_links(const Scenario& s, const nlohmann::json& events) const {
     nlohmann::json all = nlohmann::json::array();
-    for (const DroneSpec& d : s.drones) {
+    for (std::size_t i = 0; i < s.drones.size(); ++i) {
+      const DroneSpec& d = s.drones[i];
+      if (d.kind != DroneKind::flying) continue;
       std::ifstream f(dir_ / "links" / ("links-" + std::to_string(d.id) + ".json"));
-      if (!f) continue;
-      nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
-      if (j.is_array())
+      nlohmann::json j = f ? nlohmann::json::parse(f, nullptr, false) : nlohmann::json();
+      if (j.is_array()) {
         for (auto& l : j) all.push_back(l);
+        continue;
+      }
+      nlohmann::json lost = {{"t", nullptr}, {"tick", nullptr}, {"detected_by", "report_missing"}};
+      for (const auto& e : events)
+        if (e.value("event", "") == "agent_lost" && e.value("id", -1) == d.id)
+          lost = {{"t", e.at("t")}, {"tick", e.at("tick")}, {"detected_by", e.value("detected_by", "none")}};
+      for (const auto& l : agent::Inbox(s, i).stats_json())
+        all.push_back({{"from", l.at("from")}, {"to", l.at("to")}, {"preset", l.at("preset")}, {"mode", l.at("mode")},
+                       {"stale", l.at("stale")}, {"receiver_lost", lost}});
     }
     return all;
   }
@@ -227,6 +241,27 @@ void validate_dds_scenario(const Scenario& s) {
                                 " and the orchestrator, and room for another run; docs/DDS.md section 7)");
 }
 
+void validate_secure_dir(const Scenario& s, const std::string& secure_dir) {
+  if (secure_dir.empty()) return;
+  std::vector<std::string> names{"plant", "orchestrator"};
+  DroneId most = 0;
+  for (const DroneSpec& d : s.drones)
+    if (d.kind == DroneKind::flying) {
+      names.push_back("agent-" + std::to_string(d.id));
+      most = std::max(most, d.id);
+    }
+  for (const std::string& f : {std::string("ca.pem"), std::string("governance.p7s")})
+    if (!fs::is_regular_file(fs::path(secure_dir) / f))
+      throw std::invalid_argument("--secure " + secure_dir + ": no " + f + " (make the files with scripts/make-security.sh DIR " +
+                                  std::to_string(most) + ")");
+  for (const std::string& n : names)
+    for (const std::string& f : {n + ".pem", n + ".key", n + ".permissions.p7s"})
+      if (!fs::is_regular_file(fs::path(secure_dir) / f))
+        throw std::invalid_argument("--secure " + secure_dir + ": no identity for " + n + " (" + f + " is missing); the scenario flies " +
+                                    std::to_string(names.size() - 2) + " agents with ids up to " + std::to_string(most) +
+                                    ": make the files with scripts/make-security.sh NEW_DIR " + std::to_string(most));
+}
+
 std::string agent_command(const LaunchOptions& o, const std::string& scenario_file, DroneId id) {
   std::string cmd = exe(o.agent_exe, "swarm-agent", SWARMSIM_AGENT_EXE) + " --id " + std::to_string(id);
   auto args = node_args("", o, scenario_file, o.vendor == "fast" ? "fast" : "cyclone");
@@ -237,6 +272,7 @@ std::string agent_command(const LaunchOptions& o, const std::string& scenario_fi
 sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::atomic<bool>& stop) {
   validate_dds_scenario(s);
   validate_launch(o);
+  validate_secure_dir(s, o.secure_dir);  // before any process starts
   auto log = [&](const std::string& l) {
     if (o.log) o.log(l);
   };
@@ -312,6 +348,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   } catch (sim::RunFailed& e) {
     children.terminate(std::chrono::seconds(3));
     annotate(e.partial);
+    if (o.time_mode == bus::TimeMode::realtime) e.partial.links = sim::LinksJson(scratch.merged_links(s, e.partial.metrics["events"]));
     e.partial.metrics["failure"] = e.what();
     sim::add_verdict(e.partial.metrics, s);
     throw;
@@ -324,7 +361,7 @@ sim::RunOutput run_dds(const Scenario& s, const LaunchOptions& o, const std::ato
   // The nodes end by themselves after the last tick; give them a bounded grace.
   if (!children.wait_all(std::chrono::seconds(10))) children.terminate(std::chrono::seconds(3));
   annotate(out);
-  if (o.time_mode == bus::TimeMode::realtime) out.links = sim::LinksJson(scratch.merged_links(s));  // lockstep: replayed, identical
+  if (o.time_mode == bus::TimeMode::realtime) out.links = sim::LinksJson(scratch.merged_links(s, out.metrics["events"]));  // lockstep: replayed, identical
   sim::add_verdict(out.metrics, s);
   return out;
 }

@@ -1,6 +1,9 @@
 #pragma once
 // The nodes' edge: every sample taken from the bus is checked before it can reach a controller, the
 // integrator or the metrics. A rejected sample is dropped and counted by reason (docs/FAULTS.md).
+// Non-finite: a time, a thrust or a torque (a correct controller's output is finite, its safe output
+// too). A drone's state and an error state may be non-finite: a run that diverged, which the in-process
+// run records and the sanity monitor flags (non_finite_state); the dds run carries it the same way.
 // Pure: no DDS, no clocks. k is the taking node's current control tick.
 #include <array>
 #include <cstdint>
@@ -19,8 +22,10 @@ const char* to_string(Reject r);
 
 // Absurd: a sample no correct node can send, whatever the swarm does (any finite magnitude can be
 // legal, so none is bounded): a time that is not its tick's, a non-unit attitude, an actuation
-// outside the scenario's actuator limits, a tick before the first.
+// outside the scenario's actuator limits, a tick before the first, a command status no controller has.
 inline constexpr double kUnitQuatTolerance = 1e-6;  // the plant renormalises q_WB every RK4 substep
+// CommandMsg::status takes the values 0 .. kCommandStatusCount - 1 (agent::Status; any other is absurd).
+inline constexpr std::int32_t kCommandStatusCount = 6;
 
 class Edge {
  public:
