@@ -2,7 +2,7 @@
 // 10.231.0.2/30 inside the namespaces only; nothing leaves the machine). `swarm run --network
 // system --attach` (the orchestrator and the swarm-plant it spawns) runs in namespace A, the
 // swarm-agents it prints in namespace B (every interface, the vendors' multicast discovery); the
-// run equals inproc byte for byte, and the agents' traffic demonstrably crossed the veth. Needs root and iproute2: otherwise SKIPPED (77).
+// run equals inproc byte for byte, and the agents' traffic demonstrably crossed the veth. Needs root and iproute2: otherwise SKIPPED (77), a failure with CI set.
 // Domains 120..122.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
@@ -10,8 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <regex>
+#include <string>
 
 #include "dds_test_support.hpp"
 
@@ -167,23 +169,28 @@ TEST_CASE("swarm run --network system --attach in one namespace, its agents in a
   check_across_namespaces("mixed", 122);
 }
 
+// What it needs is missing: SKIPPED (77) with the reason, or with CI set (not 0/false) a failure.
+int missing(const std::string& why) {
+  const char* ci = std::getenv("CI");
+  const std::string v = ci ? ci : "";
+  if (!v.empty() && v != "0" && v != "false" && v != "FALSE" && v != "False") {
+    std::cout << "FAILED: under CI this test must run: " << why << "\n";
+    return 1;
+  }
+  std::cout << "SKIPPED: " << why << "\n";
+  return kSkip;
+}
+
 int main(int argc, char** argv) {
-  if (::geteuid() != 0) {
-    std::cout << "SKIPPED: network namespaces need root (euid " << ::geteuid() << ")\n";
-    return kSkip;
-  }
+  if (::geteuid() != 0) return missing("network namespaces need root (euid " + std::to_string(::geteuid()) + ")");
   const std::string ip = find_ip();
-  if (ip.empty()) {
-    std::cout << "SKIPPED: iproute2's ip not found\n";
-    return kSkip;
-  }
+  if (ip.empty()) return missing("iproute2's ip not found");
   remove_stale(ip);
   try {
     g_net = std::make_unique<NetnsPair>(ip);
   } catch (const std::exception& e) {
-    std::cout << "SKIPPED: cannot set up the namespaces: " << e.what() << "\n";
     g_net.reset();
-    return kSkip;
+    return missing(std::string("cannot set up the namespaces: ") + e.what());
   }
   const int rc = Catch::Session().run(argc, argv);
   g_net.reset();

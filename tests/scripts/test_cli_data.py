@@ -14,7 +14,7 @@
 - `swarm test`: the thesis scenarios pass (exit 0; the k5 = 0 crossing's collision also over dds,
   domain 50) and the report parses with junitparser as one
   passing testcase each; a scenario whose expectation fails gives exit 1 and a failed testcase.
-Exit 1 if any check failed; 77 (skipped) without Debian's python3-junitparser.
+Exit 1 if any check failed; 77 (skipped) without Debian's python3-junitparser, a failure with CI set.
 """
 
 import argparse
@@ -25,7 +25,7 @@ import os
 import subprocess
 import sys
 import tempfile
-from checks import Checks
+from checks import Checks, missing
 
 try:
     import junitparser
@@ -49,8 +49,7 @@ def main():
     ap.add_argument("--scenarios", required=True)
     args = ap.parse_args()
     if junitparser is None:
-        print("SKIPPED: no junitparser module (Debian's python3-junitparser, scripts/install-deps.sh)")
-        return 77
+        return missing("no junitparser module (Debian's python3-junitparser, scripts/install-deps.sh)")
     swarm = args.swarm
     crossing = os.path.join(args.scenarios, "thesis", "crossing-k5-0.5.yaml")
     check = Checks()

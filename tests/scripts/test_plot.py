@@ -12,7 +12,7 @@ pandas is installed. plot.py: one PNG at --out, of the figure's pixel size, not 
 drones' colours, the fresh and held colours of the link timeline and the collision line drawn;
 without trajectories.csv it exits 2 naming the file. The same for the point masses of chapter 3 (the 1D
 and 2D scenarios of scenarios/thesis/, 2 s each): the loader's smallest d_12 and both agents drawn. `--link-record --time realtime` is refused (exit 3). Exits 77 (CTest SKIP_RETURN_CODE) when this
-interpreter has no matplotlib or numpy.
+interpreter has no matplotlib or numpy; with CI set (not 0/false) that is a failure instead.
 """
 
 import argparse
@@ -23,9 +23,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import Checks  # noqa: E402
+from checks import Checks, missing  # noqa: E402
 
-SKIP = 77
 SCENARIO = """\
 name: plot-smoke
 duration: 6
@@ -58,8 +57,7 @@ def main():
     args = parser.parse_args()
     for module, package in (("matplotlib", "python3-matplotlib"), ("numpy", "python3-numpy")):
         if importlib.util.find_spec(module) is None:
-            print(f"SKIPPED: {sys.executable} has no {module} (install {package})")
-            return SKIP
+            return missing(f"{sys.executable} has no {module} (install {package})")
     import numpy as np
     sys.path.insert(0, args.scripts)
     import swarmsim_results as sr

@@ -5,7 +5,7 @@ ticks k with k % K == 0 of the every-tick file (docs/RESULTS.md).
 
     test_trajectories_hdf5.py --swarm PATH
 
-Exits 77 (CTest SKIP_RETURN_CODE) when this interpreter has no h5py (python3-h5py).
+Exits 77 (CTest SKIP_RETURN_CODE) when this interpreter has no h5py (python3-h5py); with CI set that is a failure.
 """
 
 import argparse
@@ -16,9 +16,8 @@ import subprocess
 import sys
 import tempfile
 
-from checks import Checks
+from checks import Checks, missing
 
-SKIP = 77
 EVERY = 3
 
 # Two flying drones in a near head-on crossing (the avoidance term acts, statuses vary) and a
@@ -85,8 +84,7 @@ def main():
         import h5py  # noqa: PLC0415  (optional: python3-h5py)
         import numpy  # noqa: PLC0415
     except ImportError as e:
-        print(f"SKIPPED: no h5py/numpy in {sys.executable} ({e}); install python3-h5py")
-        return SKIP
+        return missing(f"no h5py/numpy in {sys.executable} ({e}); install python3-h5py")
     check = Checks("trajectories.h5: ")
     with tempfile.TemporaryDirectory(prefix="swarmsim-h5-") as tmp:
         scen = os.path.join(tmp, "s.yaml")
