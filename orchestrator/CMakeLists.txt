@@ -46,11 +46,13 @@ add_executable(swarm
   cli/view_command.cpp
   cli/export_command.cpp
   cli/view/run_data.cpp
+  cli/view/run_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.cpp
   cli/test_command.cpp
   cli/echo_command.cpp
 )
 target_link_libraries(swarm PRIVATE swarmsim_scenario swarmsim_inproc swarmsim_dds swarmsim_sweep CLI11::CLI11)
+target_link_libraries(swarm PRIVATE spdlog::spdlog)  # and fmt, which Debian's spdlog uses
 
 # swarm view: the page (cli/view/viewer.html, no library: canvases only) compiled into the binary.
 set(SWARMSIM_VIEWER_HTML ${CMAKE_CURRENT_SOURCE_DIR}/cli/view/viewer.html)
