@@ -42,6 +42,26 @@ void write_whole(const std::filesystem::path& file, const std::string& text) {
   }
 }
 
+// The data as JSON text that cannot end or change its <script> element: <, >, & and U+2028/U+2029 written
+// as \u escapes (in JSON text they occur only inside strings, where the escape means the same character);
+// bytes that are not UTF-8 become U+FFFD.
+std::string script_safe_json(const nlohmann::json& data) {
+  const std::string text = data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string out;
+  out.reserve(text.size() + text.size() / 16);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '<') out += "\\u003c";
+    else if (c == '>') out += "\\u003e";
+    else if (c == '&') out += "\\u0026";
+    else if (c == '\xE2' && i + 2 < text.size() && text[i + 1] == '\x80' && (text[i + 2] == '\xA8' || text[i + 2] == '\xA9')) {
+      out += text[i + 2] == '\xA8' ? "\\u2028" : "\\u2029";
+      i += 2;
+    } else out += c;
+  }
+  return out;
+}
+
 int view(const ViewArgs& a) {
   nlohmann::json data;
   try {
@@ -50,8 +70,7 @@ int view(const ViewArgs& a) {
     std::cerr << "swarm view: " << e.what() << "\n";
     return kExitInvalidScenario;
   }
-  std::string json = data.dump();
-  for (std::size_t p = 0; (p = json.find("</", p)) != std::string::npos; p += 3) json.replace(p, 2, "<\\/");  // stays in its <script>
+  const std::string json = script_safe_json(data);
   std::string page = kViewerHtml;
   const std::string slot = "/*SWARM_VIEW_DATA*/";
   page.replace(page.find(slot), slot.size(), json);

@@ -17,6 +17,8 @@ or Chromium cannot start; with CI set (not 0/false) that is a failure instead.
 
 import argparse
 import base64
+import json
+import math
 import os
 import shutil
 import subprocess
@@ -24,28 +26,14 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__))))
-from checks import Checks  # noqa: E402
+from checks import Checks, missing  # noqa: E402
 
-SKIP = 77
 RUNS = (  # name, scenario (relative to --scenarios), duration override, extra swarm run arguments
     ("crossing", "thesis/crossing-k5-0.yaml", 8.0, []),
     ("swap8", "thesis/swap8-kavoid.yaml", 6.0, []),
     ("outage", "faults/crossing-outage.yaml", None, ["--link-record"]),
     ("ch3-double-2d", "thesis/ch3-double-2d.yaml", 6.0, []),  # a point mass (docs/POINT_MASS.md)
 )
-
-
-def in_ci():
-    v = os.environ.get("CI", "")
-    return v not in ("", "0", "false", "FALSE")
-
-
-def skip(why):
-    if in_ci():
-        print(f"FAILED: under CI the viewer test must run: {why}")
-        return 1
-    print(f"SKIPPED: {why}")
-    return SKIP
 
 
 def with_duration(src, dst, duration):
@@ -181,6 +169,137 @@ def check_page(check, driver, name, page, run_dir, artefacts):
     print(f"screenshot: {shot}")
 
 
+def load_page(check, driver, name, page):
+    """Opens the page; True when it started without a console error or warning."""
+    driver.get_log("browser")
+    driver.get("file://" + os.path.abspath(page))
+    ready = driver.execute_script("return !!(window.swarmView && window.swarmView.ready)")
+    check(ready, f"{name}: the page did not start (window.swarmView.ready)")
+    logs = [e for e in driver.get_log("browser") if e.get("level") in ("SEVERE", "WARNING")]
+    check(not logs, f"{name}: console errors or warnings: {logs}")
+    return ready and not logs
+
+
+def view(check, swarm, name, run_dir, page, extra=()):
+    proc = subprocess.run([swarm, "view", run_dir, "--out", page, *extra], capture_output=True, text=True, check=False)
+    return check(proc.returncode == 0 and os.path.isfile(page), f"{name}: swarm view exited {proc.returncode}: {proc.stderr}")
+
+
+def edit_json(path, edit):
+    with open(path, encoding="utf-8") as f:
+        m = json.load(f)
+    edit(m)
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(m, f, ensure_ascii=False)
+
+
+def check_escaping(check, driver, swarm, base, tmp):
+    """Strings of the run that would end or change the page's <script> are shown as text."""
+    name = "x</script> & <b>&amp;</b> \u2028\u2029 <!--<script>"  # <!--<script> unclosed: the script would run on
+    run_dir = os.path.join(tmp, "escaping")
+    shutil.copytree(base, run_dir)
+    edit_json(os.path.join(run_dir, "metrics.json"), lambda m: m.update(scenario=name))
+    page = os.path.join(tmp, "escaping.html")
+    if not view(check, swarm, "escaping", run_dir, page):
+        return
+    with open(page, encoding="utf-8") as f:
+        text = f.read()
+    data = text[text.index('<script id="swarm-data"'):]
+    data = data[data.index(">") + 1:data.index("</script>")]
+    check(not any(c in data for c in "<>&\u2028\u2029"), "escaping: <, >, &, U+2028 or U+2029 left in the embedded JSON")
+    if load_page(check, driver, "escaping", page):
+        title = driver.execute_script("return document.getElementById('title').textContent")
+        check(title == f"swarm view: {name} (inproc)", f"escaping: the title reads {title!r}")
+
+
+def with_non_finite(run_dir, t_from):
+    """trajectories.csv with every drone's position NaN from t_from on (a run that went non-finite)."""
+    path = os.path.join(run_dir, "trajectories.csv")
+    with open(path, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    head = lines[0].split(",")
+    cols = [head.index(c) for c in ("x", "y", "z")]
+    out = [lines[0]]
+    for line in lines[1:]:
+        f = line.split(",")
+        if float(f[head.index("t")]) >= t_from - 1e-9:
+            for c in cols:
+                f[c] = "nan"
+        out.append(",".join(f))
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def pair_colour_in_column(driver, t):
+    """Pixels of the first pair's colour (#1f77b4) in the d_ij plot's column at time t."""
+    return driver.execute_script(f"""
+      const c = document.getElementById('dist'), g = c.getContext('2d'), L = 44, R = 8;
+      const x = Math.round(L + ({t} - window.swarmView.t0) / (window.swarmView.t1 - window.swarmView.t0) * (c.width - L - R));
+      let n = 0;
+      for (let dx = -1; dx <= 1; ++dx) {{
+        const d = g.getImageData(x + dx, 0, 1, c.height).data;
+        for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 0x1f) < 40 && Math.abs(d[i + 1] - 0x77) < 40 && Math.abs(d[i + 2] - 0xb4) < 40) ++n;
+      }}
+      return n;""")
+
+
+def check_non_finite(check, driver, swarm, base, tmp):
+    """Positions NaN from t = 0.5 s on: no drone drawn, no distance read as 0, the readout says non-finite."""
+    run_dir = os.path.join(tmp, "non-finite")
+    shutil.copytree(base, run_dir)
+    with_non_finite(run_dir, 0.5)
+    page = os.path.join(tmp, "non-finite.html")
+    if not view(check, swarm, "non-finite", run_dir, page) or not load_page(check, driver, "non-finite", page):
+        return
+    driver.execute_script("window.swarmView.setFrame(window.swarmView.frameAt(0.8))")
+    readout = driver.execute_script("return document.getElementById('readout').textContent")
+    check("non-finite" in readout and "0.0000 m" not in readout and "drone 1 (since t = 0.500 s)" in readout,
+          f"non-finite: at t = 0.8 s the readout says {readout!r}")
+    top = driver.execute_script("return window.swarmView.screen().top")
+    check(top == [None, None], f"non-finite: at t = 0.8 s the top view places the drones at {top}")
+    summary = driver.execute_script("return document.getElementById('summary').textContent")
+    check("non-finite positions: drone 1 from t = 0.500 s" in summary, f"non-finite: the summary says {summary!r}")
+    check(pair_colour_in_column(driver, 0.8) == 0, "non-finite: d_12 is drawn at t = 0.8 s (a value for a NaN distance)")
+    check(pair_colour_in_column(driver, 0.25) > 0, "non-finite: d_12 is not drawn at t = 0.25 s, where it is finite")
+    driver.execute_script("window.swarmView.setFrame(window.swarmView.frameAt(0.25))")
+    readout = driver.execute_script("return document.getElementById('readout').textContent")
+    check("closest now: d_1,2 = " in readout and "non-finite position now" not in readout,
+          f"non-finite: at t = 0.25 s the readout says {readout!r}")
+    top = driver.execute_script("return window.swarmView.screen().top")
+    check(all(p is not None for p in top), f"non-finite: at t = 0.25 s the top view places the drones at {top}")
+
+
+def check_long_run(check, driver, swarm, base, tmp, frames=200_000):
+    """A 200 000-frame run drawn with --every 1: the page starts and draws every frame."""
+    run_dir = os.path.join(tmp, "long")
+    os.makedirs(run_dir)
+    shutil.copy(os.path.join(base, "scenario.yaml"), run_dir)
+    with open(os.path.join(run_dir, "trajectories.csv"), "w", encoding="utf-8") as f:
+        f.write("t,id,x,y,z,p_e_x,p_e_y,p_e_z\n")
+        for k in range(frames):
+            t = k * 0.005
+            a = 2 * math.pi * k / frames
+            f.write(f"{t:.3f},1,{math.cos(a):.4f},{math.sin(a):.4f},-1.5,0.01,0,0\n"
+                    f"{t:.3f},2,{-math.cos(a):.4f},{-math.sin(a):.4f},-1.5,0.02,0,0\n")
+    with open(os.path.join(base, "metrics.json"), encoding="utf-8") as f:
+        m = json.load(f)
+    m.update(ticks=frames, collisions=[], min_distance={"pair": [1, 2], "value": 2.0, "t": 0.0})
+    m["sanity"]["events"] = []
+    with open(os.path.join(run_dir, "metrics.json"), "w", encoding="utf-8") as f:
+        json.dump(m, f)
+    page = os.path.join(tmp, "long.html")
+    if not view(check, swarm, "long", run_dir, page, ["--every", "1"]) or not load_page(check, driver, "long", page):
+        return
+    n = driver.execute_script("return window.swarmView.frames")
+    check(n == frames, f"long: the page has {n} frames, expected {frames}")
+    ink = driver.execute_script(INK)
+    for canvas in ("view3d", "top", "side", "dist", "pe"):
+        check(ink.get(canvas, 0) > 0.002, f"long: canvas {canvas} looks blank ({ink.get(canvas, 0):.4f} inked)")
+    driver.execute_script(f"window.swarmView.setFrame({frames // 4})")
+    readout = driver.execute_script("return document.getElementById('readout').textContent")
+    check("closest now: d_1,2 = 2.0000 m" in readout, f"long: at a quarter the readout says {readout!r}")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--swarm", required=True)
@@ -191,10 +310,10 @@ def main():
     try:
         import numpy  # noqa: F401
     except ImportError:
-        return skip(f"{sys.executable} has no numpy (install python3-numpy)")
+        return missing(f"{sys.executable} has no numpy (install python3-numpy)")
     driver, why = start_browser()
     if driver is None:
-        return skip(why)
+        return missing(why)
     check = Checks("swarm view: ")
     os.makedirs(args.artefacts, exist_ok=True)
     try:
@@ -219,6 +338,11 @@ def main():
                 check("http://" not in text and "https://" not in text and "<script src" not in text,
                       f"{name}: the page refers to something outside itself")
                 check_page(check, driver, name, page, run_dir, args.artefacts)
+            base = os.path.join(tmp, "crossing")
+            if os.path.isdir(base):
+                check_escaping(check, driver, args.swarm, base, tmp)
+                check_non_finite(check, driver, args.swarm, base, tmp)
+                check_long_run(check, driver, args.swarm, base, tmp)
             # A directory that is not a results directory: exit 2, naming the file.
             proc = subprocess.run([args.swarm, "view", tmp], capture_output=True, text=True, check=False)
             check(proc.returncode == 2 and "metrics.json" in proc.stderr,
