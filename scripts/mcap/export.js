@@ -4,7 +4,10 @@
 //   /scene                    foxglove.SceneUpdate    every tick: a sphere of diameter 2r per drone
 //   /drone/ID/pose            foxglove.PoseInFrame    every tick, per drone: position and attitude
 //   /drone/ID/p_e             foxglove.Point3InFrame  every tick, per flying drone: p_e in F (3.81a)
-//   /events                   foxglove.Log            one per collision and sanity event
+//   /events                   foxglove.Log            the run's verdict (t = 0), one per collision and sanity event,
+//                                                     one per drone whose position stopped being finite
+// A position that was not finite (null in DATA) is never written as a number: that drone has no sphere
+// and no pose at those ticks.
 // Frames: Foxglove's 3D panel is z up, so W (NED) is written as world = ENU (x east, y north,
 // z up) and the body FRD as FLU. Log times are sim time since t = 0.
 "use strict";
@@ -25,6 +28,8 @@ class FileWritable {
 const ns = (t) => BigInt(Math.round(t * 1e9));
 const stamp = (t) => { const n = ns(t); return { sec: Number(n / 1000000000n), nsec: Number(n % 1000000000n) }; };
 const enu = (x, y, z) => ({ x: y, y: x, z: -z });  // W (NED) -> world (ENU)
+const finite = (d, k) => Number.isFinite(d.x[k]) && Number.isFinite(d.y[k]) && Number.isFinite(d.z[k]) &&
+                         (!d.q || d.q[k].every(Number.isFinite));
 
 // q (w, x, y, z) of B (FRD) -> W (NED) as the rotation FLU -> ENU: R' = P R Q, P = [[0,1,0],[1,0,0],[0,0,-1]], Q = diag(1,-1,-1).
 function attitudeEnu(q) {
@@ -63,7 +68,7 @@ async function main() {
     process.exit(3);
   }
   const D = JSON.parse(fs.readFileSync(dataFile, "utf8"));
-  const fd = fs.openSync(outFile, "wx");
+  const fd = fs.openSync(outFile, "wx");  // exclusive: never an existing file or a link
   const writer = new McapWriter({ writable: new FileWritable(fd), useStatistics: true, useChunks: true, useSummaryOffsets: true });
   await writer.start({ profile: "", library: "swarmsim swarm export (@mcap/core)" });
   const schemaIds = {};
@@ -89,10 +94,12 @@ async function main() {
   const r = D.collision_distance / 2;
   for (let k = 0; k < D.t.length; ++k) {
     const t = D.t[k], ts = stamp(t);
-    const entities = D.drones.map((d, n) => {
+    const entities = [];
+    D.drones.forEach((d, n) => {
+      if (!finite(d, k)) return;
       const [cr, cg, cb] = PALETTE[n % PALETTE.length];
       const p = enu(d.x[k], d.y[k], d.z[k]);
-      return {
+      entities.push({
         timestamp: ts, frame_id: "world", id: `drone-${d.id}`, lifetime: { sec: 0, nsec: 0 }, frame_locked: false,
         metadata: [{ key: "kind", value: d.kind }],
         arrows: [], cubes: [], cylinders: [], lines: [], triangles: [], models: [],
@@ -100,27 +107,34 @@ async function main() {
                     color: { r: cr, g: cg, b: cb, a: d.kind === "virtual" ? 0.4 : 1 } }],
         texts: [{ pose: { position: { x: p.x, y: p.y, z: p.z + 2 * r }, orientation: { x: 0, y: 0, z: 0, w: 1 } },
                   billboard: true, font_size: 14, scale_invariant: true, color: { r: 0, g: 0, b: 0, a: 1 }, text: String(d.id) }],
-      };
+      });
     });
     await put(scene, t, { deletions: [], entities });
     for (let n = 0; n < D.drones.length; ++n) {
       const d = D.drones[n];
-      await put(pose[n], t, { timestamp: ts, frame_id: "world",
+      if (finite(d, k))
+        await put(pose[n], t, { timestamp: ts, frame_id: "world",
                               pose: { position: enu(d.x[k], d.y[k], d.z[k]), orientation: attitudeEnu(d.q && d.q[k]) } });
-      if (pe[n] !== null) {
+      if (pe[n] !== null && d.pe_xyz[k].every(Number.isFinite)) {
         const v = d.pe_xyz[k];
         await put(pe[n], t, { timestamp: ts, frame_id: "F", point: { x: v[0], y: v[1], z: v[2] } });
       }
     }
   }
   const log = (t, level, message) => put(events, t, { timestamp: stamp(t), level, message, name: "swarmsim", file: "", line: 0 });
+  const V = D.verdict;
+  if (V) await log(D.t.length ? D.t[0] : 0, V.status === "ok" ? 2 : 4, `verdict: ${V.status}` + (V.reasons.length ? ": " + V.reasons.join("; ") : ""));
+  for (const d of D.drones) {
+    const k = d.x.findIndex((_, k) => !finite(d, k));
+    if (k >= 0) await log(D.t[k], 4, `drone ${d.id}: position or attitude not finite from t = ${D.t[k]} s`);
+  }
   for (const c of D.collisions) await log(c.t, 4, `collision ${c.pair.join("-")}: closest ${c.distance} m at t = ${c.t_min} s`);
   for (const e of D.sanity) await log(e.t, 3, `sanity: ${e.event} drone ${e.id}`);
   await writer.end();
   fs.closeSync(fd);
 }
 
-main().catch((e) => {
-  console.error("export.js: " + (e && e.stack ? e.stack : e));
+main().catch((e) => {  // a system error (e.code, e.g. EEXIST) in one line; anything else with its stack
+  console.error("export.js: " + (e && e.code ? e.message : e && e.stack ? e.stack : e));
   process.exit(1);
 });

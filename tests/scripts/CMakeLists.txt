@@ -23,6 +23,14 @@ add_test(NAME scripts_view
                  --artefacts ${CMAKE_CURRENT_BINARY_DIR}/artefacts)
 set_tests_properties(scripts_view PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# What swarm view and swarm export refuse of a results directory (links, FIFOs, size and line bounds,
+# metrics.json keys of the wrong shape) and how export ends on a bad --mcap, a failed node or SIGINT.
+add_test(NAME scripts_view_inputs
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_view_inputs.py
+                 --swarm $<TARGET_FILE:swarm> --scenarios ${PROJECT_SOURCE_DIR}/scenarios
+                 --node-modules ${PROJECT_BINARY_DIR}/npm/node_modules)
+set_tests_properties(scripts_view_inputs PROPERTIES LABELS scripts TIMEOUT 300)
+
 # swarm export --mcap, read back with @mcap/core (the build's npm step, orchestrator/CMakeLists.txt).
 add_test(NAME scripts_export
          COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_export.py

@@ -1,7 +1,8 @@
-// node mcap_read.js FILE.mcap: reads an MCAP file back with @mcap/core's indexed reader and prints
-// what test_export.py checks, as JSON: the library that wrote it, its statistics, every channel with
-// its schema's name and encoding, the messages per channel counted by iterating them, and the first
-// message of each channel decoded.
+// node mcap_read.js FILE.mcap [TOPIC...]: reads an MCAP file back with @mcap/core's indexed reader and
+// prints what test_export.py checks, as JSON: the library that wrote it, its statistics, every channel
+// with its schema's name and encoding, the messages per channel counted by iterating them, the first
+// message of each channel decoded, and every message of the TOPICs named, decoded, with its log time
+// (as a decimal string of nanoseconds).
 "use strict";
 const fs = require("fs");
 const { McapIndexedReader } = require("@mcap/core");
@@ -22,11 +23,13 @@ async function main() {
   for (const [id, ch] of reader.channelsById) {
     const schema = reader.schemasById.get(ch.schemaId);
     channels[id] = { topic: ch.topic, schema: schema.name, schema_encoding: schema.encoding, message_encoding: ch.messageEncoding, count: 0, first: null };
+    if (process.argv.slice(3).includes(ch.topic)) channels[id].all = [];
   }
   let total = 0, lastTime = -1n, ordered = true;
   for await (const m of reader.readMessages()) {
     const c = channels[m.channelId];
     if (c.count === 0) c.first = JSON.parse(Buffer.from(m.data).toString("utf8"));
+    if (c.all) c.all.push({ log_time_ns: String(m.logTime), message: JSON.parse(Buffer.from(m.data).toString("utf8")) });
     ++c.count;
     ++total;
     if (m.logTime < lastTime) ordered = false;

@@ -6,15 +6,20 @@ back with the same MCAP library (tests/scripts/mcap_read.js, @mcap/core's indexe
 
 Expected, from the scenario and metrics.json alone: channels /scene (foxglove.SceneUpdate), one
 /drone/ID/pose (foxglove.PoseInFrame) per drone and one /drone/ID/p_e (foxglove.Point3InFrame)
-per flying drone, /events (foxglove.Log); T = ticks messages on each per-tick channel and one
-/events message per collision and sanity episode; the statistics' counts equal the messages
-iterated; drone 1's first pose is its first trajectories.csv position in ENU (x = y_W, y = x_W,
-z = -z_W). An existing --mcap file is refused (exit 3). Exits 77 (SKIP_RETURN_CODE) when node or
-the npm packages are missing; with CI set that is a failure.
+per flying drone, /events (foxglove.Log); T = ticks messages on each per-tick channel and on /events
+one message for the verdict and one per collision and sanity episode; the statistics' counts equal the
+messages iterated; every pose of every drone, at its tick's log time, is that tick's trajectories.csv
+row transformed here on its own: the position (x, y, z)_W in NED as (y, x, -z) in ENU, bit for bit,
+and the attitude q (FRD -> NED) as q_P q q_Q with q_P the half turn about (1, 1, 0)/sqrt 2 (NED -> ENU)
+and q_Q the half turn about x (FLU -> FRD), to 1e-12 and up to sign. An existing --mcap file is
+refused (exit 3). Exits 77 (SKIP_RETURN_CODE) when node or the npm packages are missing; with CI set
+that is a failure.
 """
 
 import argparse
+import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -22,9 +27,43 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import Checks  # noqa: E402
+from checks import Checks, missing  # noqa: E402
 
-SKIP = 77
+
+def hamilton(a, b):
+    """The quaternion product a b, (w, x, y, z)."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
+
+
+Q_ENU_NED = (0.0, math.sqrt(0.5), math.sqrt(0.5), 0.0)  # half turn about (1, 1, 0)/sqrt 2: x <-> y, z -> -z
+Q_FRD_FLU = (0.0, 1.0, 0.0, 0.0)                        # half turn about x: y -> -y, z -> -z
+
+
+def check_poses(check, got, rows):
+    """Every /drone/ID/pose message against trajectories.csv rows {id: [row dict per tick]}."""
+    for i, drone_rows in rows.items():
+        msgs = next((c.get("all") for c in got["channels"] if c["topic"] == f"/drone/{i}/pose"), None)
+        if not check(msgs is not None and len(msgs) == len(drone_rows),
+                     f"drone {i}: {None if msgs is None else len(msgs)} poses for {len(drone_rows)} rows"):
+            continue
+        bad_pos, bad_q, bad_t = [], [], []
+        for k, (m, r) in enumerate(zip(msgs, drone_rows)):
+            if int(m["log_time_ns"]) != round(float(r["t"]) * 1e9):
+                bad_t.append(k)
+            p = m["message"]["pose"]["position"]
+            if (p["x"], p["y"], p["z"]) != (float(r["y"]), float(r["x"]), -float(r["z"])):
+                bad_pos.append(k)
+            q = m["message"]["pose"]["orientation"]
+            want = hamilton(hamilton(Q_ENU_NED, tuple(float(r[c]) for c in ("qw", "qx", "qy", "qz"))), Q_FRD_FLU)
+            have = (q["w"], q["x"], q["y"], q["z"])
+            if min(max(abs(a - b) for a, b in zip(have, want)), max(abs(a + b) for a, b in zip(have, want))) > 1e-12:
+                bad_q.append(k)
+        check(not bad_t, f"drone {i}: log times of poses {bad_t[:5]} are not their ticks' t")
+        check(not bad_pos, f"drone {i}: positions of poses {bad_pos[:5]} (of {len(msgs)}) are not (y, x, -z) of their rows")
+        check(not bad_q, f"drone {i}: orientations of poses {bad_q[:5]} (of {len(msgs)}) are not q_P q q_Q of their rows")
 
 
 def main():
@@ -33,15 +72,13 @@ def main():
     parser.add_argument("--scenarios", required=True)
     parser.add_argument("--node-modules", required=True)
     args = parser.parse_args()
-    ci = os.environ.get("CI", "") not in ("", "0", "false", "FALSE")
-    missing = None
+    why_not = None
     if not shutil.which("node"):
-        missing = "no node on PATH (install nodejs)"
+        why_not = "no node on PATH (install nodejs)"
     elif not os.path.isdir(os.path.join(args.node_modules, "@mcap", "core")):
-        missing = f"no @mcap/core in {args.node_modules} (the build's npm step did not run or failed: BUILD/npm/npm-ci.log)"
-    if missing:
-        print(("FAILED: under CI the export test must run: " if ci else "SKIPPED: ") + missing)
-        return 1 if ci else SKIP
+        why_not = f"no @mcap/core in {args.node_modules} (the build's npm step did not run or failed: BUILD/npm/npm-ci.log)"
+    if why_not:
+        return missing(why_not)
     check = Checks("swarm export: ")
     with tempfile.TemporaryDirectory(prefix="swarmsim-export-test-") as tmp:
         scenario = os.path.join(tmp, "crossing.yaml")
@@ -62,19 +99,20 @@ def main():
         with open(mcap, "rb") as f:
             check(f.read(8) == b"\x89MCAP0\r\n", "the file does not start with the MCAP magic")
         env = dict(os.environ, NODE_PATH=args.node_modules)
-        proc = subprocess.run(["node", os.path.join(os.path.dirname(os.path.abspath(__file__)), "mcap_read.js"), mcap],
-                              capture_output=True, text=True, env=env)
+        proc = subprocess.run(["node", os.path.join(os.path.dirname(os.path.abspath(__file__)), "mcap_read.js"), mcap,
+                               "/drone/1/pose", "/drone/2/pose"], capture_output=True, text=True, env=env)
         if not check(proc.returncode == 0, f"reading it back failed: {proc.stderr}"):
             return check.report()
         got = json.loads(proc.stdout)
         with open(os.path.join(run_dir, "metrics.json"), encoding="utf-8") as f:
             metrics = json.load(f)
-        with open(os.path.join(run_dir, "trajectories.csv"), encoding="utf-8") as f:
-            header = f.readline().strip().split(",")
-            first = dict(zip(header, f.readline().strip().split(",")))
+        rows = {}
+        with open(os.path.join(run_dir, "trajectories.csv"), encoding="utf-8", newline="") as f:
+            for r in csv.DictReader(f):
+                rows.setdefault(int(r["id"]), []).append(r)
         ticks = metrics["ticks"]
         ids = [1, 2]
-        expected = {"/scene": ("foxglove.SceneUpdate", ticks), "/events": ("foxglove.Log", len(metrics["collisions"]) + len(metrics["sanity"]["events"]))}
+        expected = {"/scene": ("foxglove.SceneUpdate", ticks), "/events": ("foxglove.Log", 1 + len(metrics["collisions"]) + len(metrics["sanity"]["events"]))}
         for i in ids:
             expected[f"/drone/{i}/pose"] = ("foxglove.PoseInFrame", ticks)
             expected[f"/drone/{i}/p_e"] = ("foxglove.Point3InFrame", ticks)
@@ -89,13 +127,7 @@ def main():
         check(got["statistics"]["channels"] == len(expected) and got["statistics"]["schemas"] == 4,
               f"statistics: {got['statistics']}")
         check("@mcap/core" in got["library"], f"library {got['library']!r}")
-        pose = next(c["first"] for c in got["channels"] if c["topic"] == "/drone/1/pose")
-        p = pose["pose"]["position"]
-        want = (float(first["y"]), float(first["x"]), -float(first["z"]))
-        check(max(abs(a - b) for a, b in zip((p["x"], p["y"], p["z"]), want)) < 1e-3,
-              f"drone 1's first pose {p}, expected ENU {want}")
-        q = pose["pose"]["orientation"]
-        check(abs(q["x"] ** 2 + q["y"] ** 2 + q["z"] ** 2 + q["w"] ** 2 - 1) < 1e-9, f"orientation not a unit quaternion: {q}")
+        check_poses(check, got, rows)
         proc = subprocess.run([args.swarm, "export", run_dir, "--mcap", mcap], capture_output=True, text=True)
         check(proc.returncode == 3 and "already exists" in proc.stderr, f"an existing --mcap: exit {proc.returncode} {proc.stderr!r}")
     return check.report()
