@@ -5,6 +5,7 @@
 
 Writes one PNG (default RESULTS_DIR/plots/run.png) with
   3D paths (altitude up), top view (y east right, x north up), side view (x north right, altitude up);
+    for a 1D point-mass run (scenario.yaml's `model: {..., dim: 1}`) x(t) of every drone instead;
   d_ij(t) of every pair with the collision distance 2 r;
   |p_e|(t) of every flying drone;
   the link timeline: what each receiver read of each link at every tick (link_record.csv, written
@@ -17,6 +18,7 @@ python3-numpy. Exit codes: 0 done, 2 bad input (names the file), 3 matplotlib or
 
 import argparse
 import os
+import re
 import sys
 
 EXIT_BAD_INPUT = 2
@@ -60,14 +62,36 @@ def time_marks(ax, run):
         ax.axvspan(e["t"], e["t"] + e.get("ticks", 1) * run.tick_s, color="orange", alpha=0.25, lw=0)
 
 
-def plot_run(plt, sr, run, out):
-    import numpy as np
-    pos = run.position()
-    alt = -pos[..., 2]
-    marks = space_marks(run)
-    lanes = run.link_record.links if run.link_record else []
-    fig = plt.figure(figsize=(15, 11 + 0.18 * max(0, len(lanes) - 4)))
-    gs = fig.add_gridspec(3, 3, height_ratios=[1.25, 1, 0.35 + 0.06 * max(len(lanes), 1)])
+def model_dim(run):
+    """dim of a point-mass model (scenario.yaml as run: one `model: {plant: ..., dim: N}` line), else 3."""
+    try:
+        with open(os.path.join(run.dir, "scenario.yaml"), encoding="utf-8") as f:
+            for line in f:
+                m = re.match(r"model:\s*\{.*\bdim:\s*([123])\b", line)
+                if m:
+                    return int(m.group(1))
+    except OSError:
+        pass
+    return 3
+
+
+def plot_x_of_t(ax, run, pos, marks):
+    """A 1D run: every position lies on W's x axis, so x(t) per drone (and the marks at their time)."""
+    for j, drone in enumerate(run.ids):
+        ax.plot(run.t, pos[:, j, 0], color=f"C{j % 10}", lw=1.2, label=f"{run.kinds[j]} {drone}")
+    for j, k, kind in marks:
+        style = dict(color="red", marker="x", s=90) if kind == "collision" else dict(color="orange", marker="^", s=60)
+        ax.scatter([run.t[k]], [pos[k, j, 0]], zorder=5, **style)
+    time_marks(ax, run)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("x [m] (W)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="x-small")
+    ax.set_title("x(t): a 1D run (red x: collision at its closest, orange: sanity event)")
+
+
+def plot_space(fig, gs, run, pos, alt, marks):
+    """3D paths, top and side views."""
     ax3 = fig.add_subplot(gs[0, 0], projection="3d")
     top = fig.add_subplot(gs[0, 1])
     side = fig.add_subplot(gs[0, 2])
@@ -109,6 +133,20 @@ def plot_run(plt, sr, run, out):
     top.scatter([], [], color="red", marker="x", label="collision (closest)")
     top.scatter([], [], color="orange", marker="^", label="sanity event")
     top.legend(loc="best", fontsize="x-small")
+
+
+def plot_run(plt, sr, run, out):
+    import numpy as np
+    pos = run.position()
+    alt = -pos[..., 2]
+    marks = space_marks(run)
+    lanes = run.link_record.links if run.link_record else []
+    fig = plt.figure(figsize=(15, 11 + 0.18 * max(0, len(lanes) - 4)))
+    gs = fig.add_gridspec(3, 3, height_ratios=[1.25, 1, 0.35 + 0.06 * max(len(lanes), 1)])
+    if model_dim(run) == 1:
+        plot_x_of_t(fig.add_subplot(gs[0, :]), run, pos, marks)
+    else:
+        plot_space(fig, gs, run, pos, alt, marks)
 
     dist = fig.add_subplot(gs[1, 0:2])
     pairs, d = run.distances()

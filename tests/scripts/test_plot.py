@@ -50,6 +50,30 @@ COLOURS = {"drone 1 (C0)": (0x1f, 0x77, 0xb4), "drone 2 (C1)": (0xff, 0x7f, 0x0e
 MIN_PIXELS, COLOUR_TOL = 40, 0.02
 
 
+def drawn_axes(scripts, sr, run_dir, png):
+    """The axes of the figure plot.py's plot_run draws for a run (the figure kept open to look at)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    sys.path.insert(0, scripts)
+    import plot
+    kept = []
+
+    class Keep:  # pyplot, except that close() keeps the figure
+        @staticmethod
+        def figure(*a, **k):
+            kept.append(plt.figure(*a, **k))
+            return kept[-1]
+
+        @staticmethod
+        def close(fig):
+            pass
+    plot.plot_run(Keep, sr, sr.load(run_dir), png)
+    axes = kept[0].axes
+    plt.close(kept[0])
+    return axes
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--swarm", required=True)
@@ -183,6 +207,16 @@ def main():
                 ref = np.array([c / 255 for c in COLOURS[what]])
                 n = int((np.abs(rgb - ref).max(axis=2) < COLOUR_TOL).sum())
                 check(n >= MIN_PIXELS, f"{png}: {what} not drawn ({n} pixels of its colour)")
+            # 1D: x(t) of each drone, no 3D / top / side views of a line; 2D: the views in space.
+            axes = drawn_axes(args.scripts, sr, run_dir, os.path.join(tmp, f"{name}-axes.png"))
+            has_3d = any(ax.name == "3d" for ax in axes)
+            if "1d" in name:
+                x = pm.position()[:, :, 0]
+                drawn = [any(np.array_equal(l.get_xdata(), pm.t) and np.array_equal(l.get_ydata(), x[:, j])
+                             for ax in axes for l in ax.get_lines()) for j in range(len(pm.ids))]
+                check(not has_3d and all(drawn), f"{name}: a 3D view ({has_3d}) or x(t) of drones not drawn ({drawn})")
+            else:
+                check(has_3d, f"{name}: no 3D view")
 
         # --link-record in real time is refused before anything starts (exit 3, naming the option).
         proc = subprocess.run([args.swarm, "run", scenario, "--backend", "dds", "--time", "realtime", "--link-record",
