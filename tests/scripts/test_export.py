@@ -112,7 +112,7 @@ def main():
                 rows.setdefault(int(r["id"]), []).append(r)
         ticks = metrics["ticks"]
         ids = [1, 2]
-        expected = {"/scene": ("foxglove.SceneUpdate", ticks), "/events": ("foxglove.Log", 1 + len(metrics["collisions"]) + len(metrics["sanity"]["events"]))}
+        expected = {"/scene": ("foxglove.SceneUpdate", ticks), "/events": ("foxglove.Log", ("verdict" in metrics) + len(metrics["collisions"]) + len(metrics["sanity"]["events"]))}
         for i in ids:
             expected[f"/drone/{i}/pose"] = ("foxglove.PoseInFrame", ticks)
             expected[f"/drone/{i}/p_e"] = ("foxglove.Point3InFrame", ticks)
