@@ -9,12 +9,28 @@ never against printed text. `swarm margin` prints text only, so its two margins 
 sweep points: the bracket's safe end collides for no seed, its other end for some seed. The
 expected values below are transcribed from docs/STRESS.md; a failure names the statement, what it
 says and what was measured. Exit 1 if any check failed.
+
+What each kind of figure guards:
+- Derived here, independent of the program: d_12(0) from the start positions (D0); every Wilson
+  interval of summary.csv recomputed from its collided / runs with z from the normal quantile; every
+  summary.csv min / median / max and collided count recomputed from the sweep.csv rows of that point
+  (collided: min d_12 < 2 r); the per-seed min d_12 and its time of the thesis-tcp seeds 1-10
+  recomputed from their trajectories.csv (positions, not the metrics); the margins' brackets run as
+  sweep points (safe: no seed collides, the other end: some seed does); the conclusions stated against
+  2 r (every thesis-tcp seed collides, no thesis-udp seed does). These detect an error.
+- Transcribed: the other figures (TABLE_20's distances, PER_SEED, K5_0, the approach's PEAK / TURN /
+  BELOW, UDP_STAY / UDP_DIPS, GRID's counts, GRID_K05_LOSS_D0, TILT_K2_DELAY_005) are the program's
+  own output when docs/STRESS.md was written, re-measured here. They are regression figures: they
+  detect a change of the simulation (the link models, the law, the integrator, the seeds' streams)
+  that the page would then misstate, not an error in it; when one fails because the program was
+  meant to change, re-measure the page.
 """
 
 import argparse
 import csv
 import math
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -116,10 +132,33 @@ def r4(v):
     return round(float(v), 4)
 
 
+def wilson(k, n, conf=0.95):
+    """The Wilson score interval of k successes in n (Wilson 1927), z the normal quantile."""
+    z = statistics.NormalDist().inv_cdf(0.5 + conf / 2)
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def check_aggregates(check, name, rows, summary):
+    """summary.csv's point (one: no grid) from the sweep.csv rows, and its Wilson interval from the counts."""
+    s = summary[0]
+    d = [float(r["min_distance"]) for r in rows]
+    want = (min(d), statistics.median(d), max(d), sum(v < COLLISION_M for v in d), len(d))
+    got = (float(s["min_distance_min"]), float(s["min_distance_median"]), float(s["min_distance_max"]),
+           int(s["collided"]), int(s["runs"]))
+    check(got == want, f"{name}: summary.csv min / median / max / collided / runs {got}, from sweep.csv {want}")
+    lo, hi = wilson(int(s["collided"]), int(s["runs"]))
+    check(abs(float(s["p_collision_lo95"]) - lo) < 1e-12 and abs(float(s["p_collision_hi95"]) - hi) < 1e-12,
+          f"{name}: Wilson 95 % [{s['p_collision_lo95']}, {s['p_collision_hi95']}], computed [{lo}, {hi}]")
+
+
 def check_table_20(check, swarm):
     rows = {}
     for name, ((lo, med, hi), collided, wilson) in TABLE_20.items():
         rows[name], summary = swarm.sweep(f"stress/{name}", 20)
+        check_aggregates(check, name, rows[name], summary)
         s = summary[0]
         got = (r4(s["min_distance_min"]), r4(s["min_distance_median"]), r4(s["min_distance_max"]))
         check(got == (lo, med, hi), f"{name}: 20-seed min d_12 min / median / max is "
@@ -163,8 +202,15 @@ def check_k5_0(check, swarm, rows):
 
 
 def check_approach(check, swarm, rows):
+    by_seed = {int(r["seed"]): r for r in rows["crossing-tcp-k5-0.5"]}
     for seed in APPROACH_SEEDS:
         times, d = swarm.d12("stress/crossing-tcp-k5-0.5", seed, 1.0)
+        # The per-seed table's min d_12 (before t = 1 s) from the positions, against sweep.csv's.
+        k_min = min(range(len(d)), key=d.__getitem__)
+        r = by_seed[seed]
+        check(abs(d[k_min] - float(r["min_distance"])) < 1e-12 and abs(times[k_min] - float(r["min_distance_t"])) < 1e-12,
+              f"thesis-tcp seed {seed}: min d_12 from trajectories.csv {d[k_min]} m at t = {times[k_min]} s, "
+              f"sweep.csv {r['min_distance']} m at t = {r['min_distance_t']} s")
         k = 0
         while k + 1 < len(d) and d[k + 1] >= d[k]:
             k += 1
