@@ -123,7 +123,7 @@ async function main() {
   }
   const log = (t, level, message) => put(events, t, { timestamp: stamp(t), level, message, name: "swarmsim", file: "", line: 0 });
   const V = D.verdict;
-  if (V) await log(D.t.length ? D.t[0] : 0, V.status === "ok" ? 2 : 4, `verdict: ${V.status}` + (V.reasons.length ? ": " + V.reasons.join("; ") : ""));
+  await log(D.t.length ? D.t[0] : 0, V.status === "ok" ? 2 : 4, `verdict: ${V.status}` + (V.reasons.length ? ": " + V.reasons.join("; ") : ""));
   for (const d of D.drones) {
     const k = d.x.findIndex((_, k) => !finite(d, k));
     if (k >= 0) await log(D.t[k], 4, `drone ${d.id}: position or attitude not finite from t = ${D.t[k]} s`);

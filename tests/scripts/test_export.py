@@ -12,7 +12,10 @@ messages iterated; every pose of every drone, at its tick's log time, is that ti
 row transformed here on its own: the position (x, y, z)_W in NED as (y, x, -z) in ENU, bit for bit,
 and the attitude q (FRD -> NED) as q_P q q_Q with q_P the half turn about (1, 1, 0)/sqrt 2 (NED -> ENU)
 and q_Q the half turn about x (FLU -> FRD), to 1e-12 and up to sign. An existing --mcap file is
-refused (exit 3). Exits 77 (SKIP_RETURN_CODE) when node or the npm packages are missing; with CI set
+refused (exit 3). The three broken runs of checks.broken_runs (an agent lost, non-finite, flipped):
+/events has "verdict: STATUS: reasons" at level error, every drone has one pose per row of
+trajectories.csv whose state is finite (none for the others, no null), and a drone that went
+non-finite has an /events message saying so. Exits 77 (SKIP_RETURN_CODE) when node or the npm packages are missing; with CI set
 that is a failure.
 """
 
@@ -27,7 +30,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import Checks, missing  # noqa: E402
+from checks import Checks, broken_runs, missing  # noqa: E402
 
 
 def hamilton(a, b):
@@ -64,6 +67,49 @@ def check_poses(check, got, rows):
         check(not bad_t, f"drone {i}: log times of poses {bad_t[:5]} are not their ticks' t")
         check(not bad_pos, f"drone {i}: positions of poses {bad_pos[:5]} (of {len(msgs)}) are not (y, x, -z) of their rows")
         check(not bad_q, f"drone {i}: orientations of poses {bad_q[:5]} (of {len(msgs)}) are not q_P q q_Q of their rows")
+
+
+def check_broken(check, args, tmp, env):
+    """The three broken runs: the export's /events says the verdict (status and reasons), and a drone whose
+    state is not finite at a tick has no pose there (never a null or a number standing for it)."""
+    try:
+        os.makedirs(os.path.join(tmp, "broken"), exist_ok=True)
+        runs = broken_runs(args.swarm, os.path.join(tmp, "broken"))
+    except RuntimeError as e:
+        check(False, f"broken runs: {e}")
+        return
+    for name, run_dir in runs.items():
+        with open(os.path.join(run_dir, "metrics.json"), encoding="utf-8") as f:
+            v = json.load(f)["verdict"]
+        rows = {}
+        with open(os.path.join(run_dir, "trajectories.csv"), encoding="utf-8", newline="") as f:
+            for r in csv.DictReader(f):
+                rows.setdefault(int(r["id"]), []).append(r)
+        mcap = os.path.join(tmp, f"broken-{name}.mcap")
+        proc = subprocess.run([args.swarm, "export", run_dir, "--mcap", mcap], capture_output=True, text=True)
+        if not check(proc.returncode == 0, f"{name}: export exited {proc.returncode}: {proc.stderr}"):
+            continue
+        topics = ["/events"] + [f"/drone/{i}/pose" for i in rows]
+        proc = subprocess.run(["node", os.path.join(os.path.dirname(os.path.abspath(__file__)), "mcap_read.js"), mcap, *topics],
+                              capture_output=True, text=True, env=env)
+        if not check(proc.returncode == 0, f"{name}: reading it back failed: {proc.stderr}"):
+            continue
+        got = {c["topic"]: c for c in json.loads(proc.stdout)["channels"]}
+        logs = [m["message"] for m in got["/events"]["all"]]
+        want = f"verdict: {v['status']}" + (": " + "; ".join(v["reasons"]) if v["reasons"] else "")
+        check(any(m["message"] == want and m["level"] == 4 for m in logs),
+              f"{name}: no /events message {want!r} (level 4) among {[m['message'] for m in logs][:4]}")
+        for i, drone_rows in rows.items():
+            keys = ("x", "y", "z", "qw", "qx", "qy", "qz")
+            finite = [all(math.isfinite(float(r[c])) for c in keys) for r in drone_rows]
+            poses = got[f"/drone/{i}/pose"].get("all", [])
+            check(len(poses) == sum(finite), f"{name}: drone {i}: {len(poses)} poses, {sum(finite)} finite rows")
+            check(all(isinstance(p["message"]["pose"]["position"][a], (int, float)) for p in poses for a in "xyz"),
+                  f"{name}: drone {i}: a pose position that is not a number")
+            if not all(finite):
+                k = finite.index(False)
+                check(any(m["message"].startswith(f"drone {i}: ") and "not finite" in m["message"] for m in logs),
+                      f"{name}: drone {i} is not finite from row {k}, no /events message says so")
 
 
 def main():
@@ -112,7 +158,7 @@ def main():
                 rows.setdefault(int(r["id"]), []).append(r)
         ticks = metrics["ticks"]
         ids = [1, 2]
-        expected = {"/scene": ("foxglove.SceneUpdate", ticks), "/events": ("foxglove.Log", ("verdict" in metrics) + len(metrics["collisions"]) + len(metrics["sanity"]["events"]))}
+        expected = {"/scene": ("foxglove.SceneUpdate", ticks), "/events": ("foxglove.Log", 1 + len(metrics["collisions"]) + len(metrics["sanity"]["events"]))}
         for i in ids:
             expected[f"/drone/{i}/pose"] = ("foxglove.PoseInFrame", ticks)
             expected[f"/drone/{i}/p_e"] = ("foxglove.Point3InFrame", ticks)
@@ -130,6 +176,7 @@ def main():
         check_poses(check, got, rows)
         proc = subprocess.run([args.swarm, "export", run_dir, "--mcap", mcap], capture_output=True, text=True)
         check(proc.returncode == 3 and "already exists" in proc.stderr, f"an existing --mcap: exit {proc.returncode} {proc.stderr!r}")
+        check_broken(check, args, tmp, env)
     return check.report()
 
 

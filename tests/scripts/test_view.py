@@ -11,6 +11,13 @@ has ink), the drones it places on the top view lie where trajectories.csv puts t
 scripts/swarmsim_results.py, mapped through the view's scale), and moving the slider with the
 keyboard moves them; the outage page's link timeline has the lane 1 -> 2 and shows the 2 s hole
 (held) at its time. Screenshots go to DIR/view-<name>.png (the test's artefacts).
+Then: a run whose scenario name would end or change the page's script (it starts, the title shows the
+name), the crossing with every position NaN from t = 0.5 s (no drone placed, no distance drawn or
+read as 0, "non-finite" in readout and summary), a 200 000-frame run drawn with --every 1, and the
+three broken runs of checks.broken_runs (an agent lost, non-finite, flipped): the verdict band shows
+metrics.json's status and each reason (and the recorded ticks when the run is not whole), and at 12
+frames and the first and last non-finite one each drone is placed exactly when trajectories.csv has
+it finite, the readout's closest distance is the finite pairs' minimum from trajectories.csv.
 Exits 77 (CTest SKIP_RETURN_CODE) with the reason when Chromium, its driver or selenium are missing
 or Chromium cannot start; with CI set (not 0/false) that is a failure instead.
 """
@@ -20,13 +27,14 @@ import base64
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__))))
-from checks import Checks, missing  # noqa: E402
+from checks import Checks, broken_runs, missing  # noqa: E402
 
 RUNS = (  # name, scenario (relative to --scenarios), duration override, extra swarm run arguments
     ("crossing", "thesis/crossing-k5-0.yaml", 8.0, []),
@@ -300,6 +308,62 @@ def check_long_run(check, driver, swarm, base, tmp, frames=200_000):
     check("closest now: d_1,2 = 2.0000 m" in readout, f"long: at a quarter the readout says {readout!r}")
 
 
+def check_verdicts(check, driver, swarm, tmp):
+    """The three broken runs (checks.broken_runs: an agent lost, non-finite, flipped): each page shows its
+    verdict's status and every reason, and no drone is placed or distance read where a position is not finite."""
+    import numpy as np
+    import swarmsim_results as sr
+    try:
+        os.makedirs(os.path.join(tmp, "broken"), exist_ok=True)
+        runs = broken_runs(swarm, os.path.join(tmp, "broken"))
+    except RuntimeError as e:
+        check(False, f"broken runs: {e}")
+        return
+    for name, run_dir in runs.items():
+        run = sr.load(run_dir)
+        v = run.metrics["verdict"]
+        page = os.path.join(tmp, f"broken-{name}.html")
+        if not view(check, swarm, name, run_dir, page) or not load_page(check, driver, name, page):
+            continue
+        band = driver.execute_script("""const e = document.getElementById('verdict');
+          return { cls: e.className, head: e.querySelector('b').textContent,
+                   reasons: Array.from(e.querySelectorAll('li')).map((li) => li.textContent), text: e.textContent };""")
+        check(v["status"] != "ok" and band["head"] == f"verdict: {v['status']}" and band["cls"] == "bad",
+              f"{name}: the verdict band says {band['head']!r} ({band['cls']}), metrics.json's status is {v['status']!r}")
+        check(band["reasons"] == v["reasons"] and v["reasons"], f"{name}: the band lists {band['reasons']}, the verdict {v['reasons']}")
+        if v["ticks_recorded"] < v["ticks_planned"]:
+            want = f"recorded {v['ticks_recorded']} of {v['ticks_planned']} ticks"
+            check(want in band["text"], f"{name}: the band does not say {want!r}: {band['text']!r}")
+        if v["lost"]:
+            want = "lost: " + ", ".join(l["who"] + ("" if l["id"] is None else f" {l['id']}") for l in v["lost"])
+            check(want in band["text"], f"{name}: the band does not say {want!r}: {band['text']!r}")
+        pos = run.position()
+        finite = np.isfinite(pos).all(axis=2)  # (T, N)
+        with np.errstate(invalid="ignore"):  # inf - inf of a drone gone non-finite
+            pairs, d = run.distances()
+        frames = driver.execute_script("return window.swarmView.frames")
+        check(frames == len(run.t), f"{name}: {frames} frames, trajectories.csv {len(run.t)} ticks")
+        bad_frames = [k for k in range(len(run.t)) if not finite[k].all()]
+        if name == "non-finite":
+            check(bad_frames, f"{name}: no position of the run is non-finite (the broken run is not broken)")
+        sample = sorted(set(np.linspace(0, len(run.t) - 1, 12).astype(int).tolist() + bad_frames[:1] + bad_frames[-1:]))
+        for k in sample:
+            driver.execute_script(f"window.swarmView.setFrame({k})")
+            top = driver.execute_script("return window.swarmView.screen().top")
+            placed = [p is not None for p in top]
+            check(placed == finite[k].tolist(), f"{name}: frame {k}: drones placed {placed}, finite in trajectories.csv {finite[k].tolist()}")
+            readout = driver.execute_script("return document.getElementById('readout').textContent")
+            if not finite[k].all():
+                check("non-finite position now" in readout, f"{name}: frame {k}: a non-finite position is not said: {readout!r}")
+            fin = d[k][np.isfinite(d[k])]
+            if len(pairs) and len(fin):
+                m = re.search(r"closest now: d_\d+,\d+ = ([0-9.]+) m", readout)  # from positions rounded to 0.1 mm
+                check(m and abs(float(m.group(1)) - fin.min()) < 5e-4,
+                      f"{name}: frame {k}: closest {fin.min():.4f} m, the readout says {readout!r}")
+            elif len(pairs):
+                check("closest now: none" in readout, f"{name}: frame {k}: no finite pair, the readout says {readout!r}")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--swarm", required=True)
@@ -343,6 +407,7 @@ def main():
                 check_escaping(check, driver, args.swarm, base, tmp)
                 check_non_finite(check, driver, args.swarm, base, tmp)
                 check_long_run(check, driver, args.swarm, base, tmp)
+            check_verdicts(check, driver, args.swarm, tmp)
             # A directory that is not a results directory: exit 2, naming the file.
             proc = subprocess.run([args.swarm, "view", tmp], capture_output=True, text=True, check=False)
             check(proc.returncode == 2 and "metrics.json" in proc.stderr,

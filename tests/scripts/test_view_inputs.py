@@ -11,7 +11,7 @@ From one 1 s crossing run, copies with one file changed:
   appears nowhere;
 - metrics.json keys of the wrong type or shape (collisions "x", events {}, a collision's t_min a
   string, ticks a string, the top level an array, a pair of three ids, sanity.events[0] without
-  its event) and a trajectories.csv field that is not a number: exit 2 naming the file and the key
+  its event, no verdict, verdict.status a number) and a trajectories.csv field that is not a number: exit 2 naming the file and the key
   (or line), never a raw library message;
 - swarm export (with node and the npm packages, else those checks are left out): the same refusals
   exit 2; an --mcap in a missing directory or one that exists: exit 3 before the run is read, no
@@ -124,6 +124,8 @@ def main():
         metrics_case("ticks a string", lambda m: m.update(ticks="200"), ["ticks", "an integer"])
         metrics_case("sanity.events[0] without event",
                      lambda m: m["sanity"].update(events=[{"id": 1, "t": 0.5, "ticks": 3}]), ["sanity.events[0].event", "missing"])
+        metrics_case("no verdict", lambda m: m.pop("verdict"), ["verdict"])
+        metrics_case("verdict.status a number", lambda m: m["verdict"].update(status=3), ["verdict", "status"])
         metrics_case("min_distance a number", lambda m: m.update(min_distance=0.1), ["min_distance", "an object"])
 
         @case("metrics.json an array", ["metrics.json", "(top level)", "an object"])

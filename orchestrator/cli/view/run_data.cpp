@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "run_file.hpp"
+#include "swarmsim/sim/verdict.hpp"
 #include "swarmsim/scenario/load.hpp"
 #include "swarmsim/scenario/setup.hpp"
 
@@ -148,6 +149,15 @@ json events_of(const Shape& m, const json& metrics) {
     out.push_back(o);
   }
   return out;
+}
+
+// The run's verdict (docs/RESULTS.md), read as every consumer reads it.
+json verdict_of(const fs::path& file, const json& metrics) {
+  try {
+    return sim::to_json(sim::verdict_from_json(metrics));
+  } catch (const std::exception& e) {
+    throw RunDataError(file.string() + ": " + e.what());
+  }
 }
 
 json min_distance_of(const Shape& m, const json& metrics) {
@@ -326,7 +336,7 @@ json read_run_data(const fs::path& dir, std::int64_t stride, bool for_export) {
   return {{"schema", "swarmsim.view/1"},
           {"name", name},
           {"backend", backend},
-          {"verdict", metrics.value("verdict", json(nullptr))},
+          {"verdict", verdict_of(metrics_file, metrics)},
           {"tick_s", tick_s(s)},
           {"stride", stride},
           {"ticks", ticks},
