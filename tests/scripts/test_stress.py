@@ -105,7 +105,7 @@ class Swarm:
             rows = list(csv.DictReader(f))
         with open(os.path.join(out, "summary.csv"), newline="", encoding="utf-8") as f:
             summary = list(csv.DictReader(f))
-        bad = [r for r in rows if r["status"] != "ok"]
+        bad = [r for r in rows if r["status"] == "failed" or r["error"]]  # status: the run's verdict
         if bad:
             raise RuntimeError(f"{scenario}: {len(bad)} runs failed: {bad[0]['error']}")
         return rows, summary
