@@ -22,13 +22,14 @@ add_test(NAME scripts_verdict
 set_tests_properties(scripts_verdict PROPERTIES LABELS scripts SKIP_RETURN_CODE 77)
 
 # swarm view: the pages of the crossing, the 8-drone swap, the link outage and a point-mass swap in headless Chromium (Debian's
-# chromium, chromium-driver, python3-selenium); screenshots in the build tree (view-*.png, the artefacts).
+# chromium, chromium-driver, python3-selenium); screenshots in the build tree (view-*.png, the artefacts); then a
+# script-breaking name, a run gone non-finite, a 200 000-frame run and the three broken runs' verdicts (about 70 s).
 # SKIPPED (77) without them, a failure under CI.
 add_test(NAME scripts_view
          COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_view.py
                  --swarm $<TARGET_FILE:swarm> --scenarios ${PROJECT_SOURCE_DIR}/scenarios
                  --artefacts ${CMAKE_CURRENT_BINARY_DIR}/artefacts)
-set_tests_properties(scripts_view PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(scripts_view PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # What swarm view and swarm export refuse of a results directory (links, FIFOs, size and line bounds,
 # metrics.json keys of the wrong shape) and how export ends on a bad --mcap, a failed node or SIGINT.
