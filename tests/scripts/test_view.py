@@ -353,6 +353,10 @@ def check_verdicts(check, driver, swarm, tmp):
             placed = [p is not None for p in top]
             check(placed == finite[k].tolist(), f"{name}: frame {k}: drones placed {placed}, finite in trajectories.csv {finite[k].tolist()}")
             readout = driver.execute_script("return document.getElementById('readout').textContent")
+            for lost in v["lost"]:
+                if lost["who"] == "agent" and lost["t"] is not None and run.t[k] > lost["t"]:
+                    check(f"agent {lost['id']} lost at t = {lost['t']:.3f} s" in readout,
+                          f"{name}: frame {k} (t = {run.t[k]} s): the readout does not say agent {lost['id']} is lost: {readout!r}")
             if not finite[k].all():
                 check("non-finite position now" in readout, f"{name}: frame {k}: a non-finite position is not said: {readout!r}")
             fin = d[k][np.isfinite(d[k])]
