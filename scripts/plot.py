@@ -4,8 +4,8 @@
     scripts/plot.py RESULTS_DIR [--out FILE.png]
 
 Writes one PNG (default RESULTS_DIR/plots/run.png) with
-  3D paths (altitude up), top view (y east right, x north up), side view (x north right, altitude up);
-    for a 1D point-mass run (scenario.yaml's `model: {..., dim: 1}`) x(t) of every drone instead;
+  3D paths (altitude up), top view (y east right, x north up), side view (x north right, altitude up),
+  or x(t) for a 1D point mass;
   d_ij(t) of every pair with the collision distance 2 r;
   |p_e|(t) of every flying drone;
   the link timeline: what each receiver read of each link at every tick (link_record.csv, written
@@ -20,7 +20,6 @@ python3-numpy. Exit codes: 0 done, 2 bad input (names the file), 3 matplotlib or
 
 import argparse
 import os
-import re
 import sys
 
 EXIT_BAD_INPUT = 2
@@ -88,21 +87,27 @@ def title(sr, run):
     return "\n".join([head] + reasons)
 
 
-def model_dim(run):
-    """dim of a point-mass model (scenario.yaml as run: one `model: {plant: ..., dim: N}` line), else 3."""
-    try:
-        with open(os.path.join(run.dir, "scenario.yaml"), encoding="utf-8") as f:
-            for line in f:
-                m = re.match(r"model:\s*\{.*\bdim:\s*([123])\b", line)
-                if m:
-                    return int(m.group(1))
-    except OSError:
-        pass
-    return 3
+def plot_run(plt, sr, run, out):
+    pos = run.position()
+    alt = -pos[..., 2]
+    marks = space_marks(run)
+    lanes = run.link_record.links if run.link_record else []
+    fig = plt.figure(figsize=(15, 11 + 0.18 * max(0, len(lanes) - 4)))
+    gs = fig.add_gridspec(3, 3, height_ratios=[1.25, 1, 0.35 + 0.06 * max(len(lanes), 1)])
+    if run.dim == 1:
+        positions_1d(fig.add_subplot(gs[0, :]), run, pos, marks)
+    else:
+        positions_3d(fig, gs, run, pos, alt, marks)
+    distances_errors_timeline(fig, gs, sr, run, lanes)
+    fig.suptitle(title(sr, run))
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
 
 
-def plot_x_of_t(ax, run, pos, marks):
-    """A 1D run: every position lies on W's x axis, so x(t) per drone (and the marks at their time)."""
+def positions_1d(ax, run, pos, marks):
+    """x(t) of every agent: a 1D point mass moves along x only (its other views would be a line)."""
     for j, drone in enumerate(run.ids):
         ax.plot(run.t, pos[:, j, 0], color=f"C{j % 10}", lw=1.2, label=f"{run.kinds[j]} {drone}")
     for j, k, kind in marks:
@@ -110,14 +115,13 @@ def plot_x_of_t(ax, run, pos, marks):
         ax.scatter([run.t[k]], [pos[k, j, 0]], zorder=5, **style)
     time_marks(ax, run)
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("x [m] (W)")
+    ax.set_ylabel("x [m]")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize="x-small")
-    ax.set_title("x(t): a 1D run (red x: collision at its closest; orange, purple: left physics, beyond actuator limits)")
+    ax.set_title("positions x(t) (1D)")
 
 
-def plot_space(fig, gs, run, pos, alt, marks):
-    """3D paths, top and side views."""
+def positions_3d(fig, gs, run, pos, alt, marks):
     ax3 = fig.add_subplot(gs[0, 0], projection="3d")
     top = fig.add_subplot(gs[0, 1])
     side = fig.add_subplot(gs[0, 2])
@@ -162,19 +166,8 @@ def plot_space(fig, gs, run, pos, alt, marks):
     top.legend(loc="best", fontsize="x-small")
 
 
-def plot_run(plt, sr, run, out):
+def distances_errors_timeline(fig, gs, sr, run, lanes):
     import numpy as np
-    pos = run.position()
-    alt = -pos[..., 2]
-    marks = space_marks(run)
-    lanes = run.link_record.links if run.link_record else []
-    fig = plt.figure(figsize=(15, 11 + 0.18 * max(0, len(lanes) - 4)))
-    gs = fig.add_gridspec(3, 3, height_ratios=[1.25, 1, 0.35 + 0.06 * max(len(lanes), 1)])
-    if model_dim(run) == 1:
-        plot_x_of_t(fig.add_subplot(gs[0, :]), run, pos, marks)
-    else:
-        plot_space(fig, gs, run, pos, alt, marks)
-
     dist = fig.add_subplot(gs[1, 0:2])
     pairs, d = run.distances()
     if pairs:
@@ -238,11 +231,6 @@ def plot_run(plt, sr, run, out):
     tl.set_xlim(run.t[0], run.t[-1] + run.tick_s)
     tl.set_xlabel("t [s]")
     tl.set_title("links: what each receiver read (outages of 50 ms or more labelled with their length)")
-    fig.suptitle(title(sr, run))
-    fig.tight_layout()
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
-    return out
 
 
 def main(argv=None):
