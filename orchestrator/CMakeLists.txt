@@ -50,6 +50,7 @@ add_executable(swarm
   cli/view_command.cpp
   cli/export_command.cpp
   cli/view/run_data.cpp
+  cli/view/run_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.cpp
   cli/test_command.cpp
   cli/echo_command.cpp

@@ -24,6 +24,23 @@ class Checks:
         return 1 if failed else 0
 
 
+SKIP = 77  # CTest SKIP_RETURN_CODE of the script tests
+
+
+def in_ci():
+    """Whether the environment says CI (CI set, and not 0/false)."""
+    return os.environ.get("CI", "") not in ("", "0", "false", "FALSE", "False")
+
+
+def missing(why):
+    """A dependency of the test is missing: SKIPPED (77) with the reason, or under CI a failure (1)."""
+    if in_ci():
+        print(f"FAILED: under CI (CI={os.environ.get('CI')}) this test must run: {why}")
+        return 1
+    print(f"SKIPPED: {why}")
+    return SKIP
+
+
 # The three broken runs of tests/support/broken_runs.hpp, for the tests of every consumer of the verdict.
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 NON_FINITE_SCENARIO = """\

@@ -12,7 +12,7 @@ pandas is installed. plot.py: one PNG at --out, of the figure's pixel size, not 
 drones' colours, the fresh and held colours of the link timeline and the collision line drawn;
 without trajectories.csv it exits 2 naming the file. The same for the point masses of chapter 3 (the 1D
 and 2D scenarios of scenarios/thesis/, 2 s each): the loader's smallest d_12 and both agents drawn. `--link-record --time realtime` is refused (exit 3). Exits 77 (CTest SKIP_RETURN_CODE) when this
-interpreter has no matplotlib or numpy.
+interpreter has no matplotlib or numpy; with CI set (not 0/false) that is a failure instead.
 """
 
 import argparse
@@ -23,9 +23,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import Checks  # noqa: E402
+from checks import Checks, missing  # noqa: E402
 
-SKIP = 77
 SCENARIO = """\
 name: plot-smoke
 duration: 6
@@ -51,6 +50,30 @@ COLOURS = {"drone 1 (C0)": (0x1f, 0x77, 0xb4), "drone 2 (C1)": (0xff, 0x7f, 0x0e
 MIN_PIXELS, COLOUR_TOL = 40, 0.02
 
 
+def drawn_axes(scripts, sr, run_dir, png):
+    """The axes of the figure plot.py's plot_run draws for a run (the figure kept open to look at)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    sys.path.insert(0, scripts)
+    import plot
+    kept = []
+
+    class Keep:  # pyplot, except that close() keeps the figure
+        @staticmethod
+        def figure(*a, **k):
+            kept.append(plt.figure(*a, **k))
+            return kept[-1]
+
+        @staticmethod
+        def close(fig):
+            pass
+    plot.plot_run(Keep, sr, sr.load(run_dir), png)
+    axes = kept[0].axes
+    plt.close(kept[0])
+    return axes
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--swarm", required=True)
@@ -58,8 +81,7 @@ def main():
     args = parser.parse_args()
     for module, package in (("matplotlib", "python3-matplotlib"), ("numpy", "python3-numpy")):
         if importlib.util.find_spec(module) is None:
-            print(f"SKIPPED: {sys.executable} has no {module} (install {package})")
-            return SKIP
+            return missing(f"{sys.executable} has no {module} (install {package})")
     import numpy as np
     sys.path.insert(0, args.scripts)
     import swarmsim_results as sr
@@ -186,6 +208,16 @@ def main():
                 ref = np.array([c / 255 for c in COLOURS[what]])
                 n = int((np.abs(rgb - ref).max(axis=2) < COLOUR_TOL).sum())
                 check(n >= MIN_PIXELS, f"{png}: {what} not drawn ({n} pixels of its colour)")
+            # 1D: x(t) of each drone, no 3D / top / side views of a line; 2D: the views in space.
+            axes = drawn_axes(args.scripts, sr, run_dir, os.path.join(tmp, f"{name}-axes.png"))
+            has_3d = any(ax.name == "3d" for ax in axes)
+            if "1d" in name:
+                x = pm.position()[:, :, 0]
+                drawn = [any(np.array_equal(l.get_xdata(), pm.t) and np.array_equal(l.get_ydata(), x[:, j])
+                             for ax in axes for l in ax.get_lines()) for j in range(len(pm.ids))]
+                check(not has_3d and all(drawn), f"{name}: a 3D view ({has_3d}) or x(t) of drones not drawn ({drawn})")
+            else:
+                check(has_3d, f"{name}: no 3D view")
 
         # --link-record in real time is refused before anything starts (exit 3, naming the option).
         proc = subprocess.run([args.swarm, "run", scenario, "--backend", "dds", "--time", "realtime", "--link-record",
