@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -153,9 +154,8 @@ void register_dds_backend() {
 namespace {
 
 // --keep collided: a run again, inproc (a lockstep dds run equals it to the bit), with its whole
-// results directory written into runs_dir/.keep-PID; the caller names it.
-sweep::RunResult keep_run(const Scenario& s, const std::filesystem::path& runs_dir) {
-  const std::filesystem::path dir = runs_dir / (".keep-" + std::to_string(::getpid()));
+// results directory written at `dir` (staged beside it and renamed into place by ResultsDir).
+sweep::RunResult keep_run(const Scenario& s, const std::filesystem::path& dir) {
   sim::ResultsDir rd(dir);
   sim::TrajectorySink traj(rd.staged("trajectories.csv"));
   sim::InprocOptions opt;
@@ -169,15 +169,26 @@ sweep::RunResult keep_run(const Scenario& s, const std::filesystem::path& runs_d
   return r;
 }
 
-// runs/<point>-<key>=<value>...-seed<seed>: which run of the sweep a kept directory is.
+// A kept directory's name has at most this many bytes: with ResultsDir's staging name
+// (".NAME.partial-PID") it stays below NAME_MAX = 255.
+constexpr std::size_t kKeptNameMax = 200;
+
+// runs/p<point>-<key>=<value>...-seed<seed>: which run of the sweep a kept directory is. Keys and
+// values too long for kKeptNameMax are cut and end in "-h" and 16 hex digits of their hash.
 std::string kept_name(const sweep::SweepPlan& plan, std::size_t i) {
-  const sweep::RunSpec& r = plan.runs[i];
-  std::string n = "p" + std::to_string(r.point);
-  for (std::size_t k = 0; k < plan.axes.size(); ++k) n += "-" + plan.axes[k].key + "=" + sweep::number_text(r.values[k]);
-  return n + "-seed" + std::to_string(r.seed);
+  const sweep::RunSpec r = plan.runs.at(i);
+  const std::string head = "p" + std::to_string(r.point), tail = "-seed" + std::to_string(r.seed);
+  std::string keys;
+  for (std::size_t k = 0; k < plan.axes.size(); ++k) keys += "-" + plan.axes[k].key + "=" + sweep::number_text(r.values[k]);
+  if (head.size() + keys.size() + tail.size() > kKeptNameMax) {
+    std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64
+    for (unsigned char c : keys) h = (h ^ c) * 1099511628211ull;
+    keys = keys.substr(0, kKeptNameMax - head.size() - tail.size() - 18) + fmt::format("-h{:016x}", h);
+  }
+  return head + keys + tail;
 }
 
-// The runs to keep, again in forked children; each directory renamed to kept_name(). Returns how many.
+// The runs to keep, again in forked children, each written at runs/kept_name(). Returns how many.
 std::size_t keep_runs(const sweep::SweepPlan& plan, const sweep::Results& results, const std::filesystem::path& dir,
                       const sweep::PoolOptions& pool) {
   std::vector<std::size_t> which;
@@ -186,17 +197,15 @@ std::size_t keep_runs(const sweep::SweepPlan& plan, const sweep::Results& result
   if (which.empty()) return 0;
   const std::filesystem::path runs_dir = dir / "runs";
   std::filesystem::create_directories(runs_dir);
-  std::vector<Scenario> again;
-  for (std::size_t i : which) again.push_back(plan.runs[i].scenario);
   std::size_t kept = 0;
-  const auto run = [&runs_dir](const Scenario& s) { return keep_run(s, runs_dir); };
-  sweep::run_forked(again, run, pool, [&](std::size_t k, const sweep::RunResult& r) {
+  const auto scenario = [&](std::size_t k) { return plan.runs.at(which[k]).scenario; };
+  const auto run = [&](std::size_t k, const Scenario& s) { return keep_run(s, runs_dir / kept_name(plan, which[k])); };
+  sweep::run_forked_indexed(which.size(), scenario, run, pool, [&](std::size_t k, const sweep::RunResult& r) {
     const std::size_t i = which[k];
     if (!r.ok || r.kept_dir.empty()) {
       std::cerr << "swarm sweep: --keep: run " << kept_name(plan, i) << " could not be written again: " << r.error << "\n";
       return;
     }
-    std::filesystem::rename(r.kept_dir, runs_dir / kept_name(plan, i));
     const sweep::RunResult& first = *results[i];
     if (!(r.collisions == first.collisions && r.unphysical == first.unphysical &&
           (r.min_distance == first.min_distance || (std::isnan(r.min_distance) && std::isnan(first.min_distance)))))

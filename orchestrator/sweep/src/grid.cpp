@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "swarmsim/netem/link_config.hpp"
 #include "swarmsim/scenario/load.hpp"
@@ -79,6 +82,34 @@ std::string point_text(const std::vector<Axis>& axes, const std::vector<double>&
 
 }  // namespace
 
+PlanRuns::PlanRuns(Scenario base, std::vector<Axis> axes, int seeds)
+    : base_(std::move(base)), axes_(std::move(axes)), seeds_(std::size_t(seeds)), points_(1) {
+  for (const Axis& a : axes_) points_ *= a.values.size();
+}
+
+std::vector<double> PlanRuns::values_of_point(std::size_t point) const {
+  std::vector<double> v(axes_.size());
+  for (std::size_t k = axes_.size(); k-- > 0;) {
+    v[k] = axes_[k].values[point % axes_[k].values.size()];
+    point /= axes_[k].values.size();
+  }
+  return v;
+}
+
+RunSpec PlanRuns::at(std::size_t i) const {
+  if (i >= size()) throw std::out_of_range("sweep run " + std::to_string(i) + " of " + std::to_string(size()));
+  RunSpec r;
+  r.point = point_of(i);
+  r.values = values_of_point(r.point);
+  r.seed = base_.seed + std::uint64_t(i % seeds_);
+  r.scenario = base_;
+  std::vector<std::pair<std::string, double>> keys;
+  for (std::size_t k = 0; k < axes_.size(); ++k) keys.emplace_back(axes_[k].key, r.values[k]);
+  apply_keys(r.scenario, keys);
+  r.scenario.seed = r.seed;
+  return r;
+}
+
 SweepPlan make_plan(const Scenario& base, std::vector<Axis> axes, int seeds) {
   if (seeds < 1) throw SweepError("--seeds", "must be >= 1, got " + std::to_string(seeds));
   constexpr auto kMaxSeed = std::uint64_t(std::numeric_limits<std::int64_t>::max());
@@ -86,10 +117,16 @@ SweepPlan make_plan(const Scenario& base, std::vector<Axis> axes, int seeds) {
     throw SweepError("--seeds", "run seeds " + std::to_string(base.seed) + " + " + std::to_string(seeds - 1) +
                                     " exceed 2^63 - 1");
   std::set<std::string> seen;
+  double runs = seeds;
   for (const Axis& a : axes) {
     if (!seen.insert(a.key).second) throw SweepError(a.key, "given twice");
     if (a.values.empty()) throw SweepError(a.key, "no values");
+    runs *= double(a.values.size());
   }
+  if (runs > double(kMaxRuns))
+    throw SweepError(axes.empty() ? "--seeds" : "--grid/--seeds",
+                     fmt::format("{:.0f}", runs) + " runs (grid points x seeds) are more than the " + std::to_string(kMaxRuns) +
+                         " one sweep may hold: split it into several");
   // Each value alone first, so that an error names the one KEY=VALUE that causes it.
   for (const Axis& a : axes)
     for (double v : a.values) {
@@ -102,29 +139,16 @@ SweepPlan make_plan(const Scenario& base, std::vector<Axis> axes, int seeds) {
       }
     }
   SweepPlan plan;
-  const auto grid = expand_grid(axes);
-  plan.points = grid.size();
   for (const DroneSpec& d : base.drones)
     if (d.kind == DroneKind::flying) plan.flying_ids.push_back(d.id);
-  plan.runs.reserve(grid.size() * std::size_t(seeds));
-  for (std::size_t p = 0; p < grid.size(); ++p) {
-    Scenario s = base;
-    std::vector<std::pair<std::string, double>> keys;
-    for (std::size_t i = 0; i < axes.size(); ++i) keys.emplace_back(axes[i].key, grid[p][i]);
-    apply_keys(s, keys);
+  plan.runs = PlanRuns(base, axes, seeds);
+  plan.points = plan.runs.size() / std::size_t(seeds);
+  for (std::size_t p = 0; p < plan.points; ++p) {  // every combination, one at a time
+    const RunSpec r = plan.runs.at(p * std::size_t(seeds));
     try {
-      validate_run(s);
+      validate_run(r.scenario);
     } catch (const std::exception& e) {
-      throw SweepError(point_text(axes, grid[p]), std::string("invalid combination: ") + e.what());
-    }
-    for (int i = 0; i < seeds; ++i) {
-      RunSpec r;
-      r.point = p;
-      r.values = grid[p];
-      r.seed = base.seed + std::uint64_t(i);
-      r.scenario = s;
-      r.scenario.seed = r.seed;
-      plan.runs.push_back(std::move(r));
+      throw SweepError(point_text(axes, r.values), std::string("invalid combination: ") + e.what());
     }
   }
   plan.axes = std::move(axes);

@@ -37,9 +37,9 @@ RunResult failed(std::string why) {
   return r;
 }
 
-RunResult guarded(const Scenario& s, const RunOne& run) {
+RunResult guarded(const std::function<RunResult()>& run) {
   try {
-    return run(s);
+    return run();
   } catch (const std::exception& e) {
     return failed(std::string("exception: ") + e.what());
   } catch (...) {
@@ -65,7 +65,7 @@ void write_all(int fd, const std::string& s) {
 }
 
 // In the child: never returns.
-[[noreturn]] void child_main(const Scenario& s, const RunOne& run, int wfd, pid_t parent) {
+[[noreturn]] void child_main(const std::function<RunResult()>& run, int wfd, pid_t parent) {
   ::signal(SIGINT, SIG_IGN);  // Ctrl-C reaches the whole process group: the parent decides
   // A fatal signal kills the child plainly (the parent's handlers, e.g. a test framework's, must
   // not run in it); the parent reads the signal from the exit status.
@@ -74,7 +74,7 @@ void write_all(int fd, const std::string& s) {
   if (::getppid() != parent) ::_exit(1);  // the parent died before prctl took effect
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);     // a crashing run must not fill the disk with cores
-  const RunResult r = guarded(s, run);
+  const RunResult r = guarded(run);
   write_all(wfd, encode(r) + "\n");
   ::_exit(0);  // no atexit handlers, no flushing of the parent's stdio buffers
 }
@@ -116,12 +116,22 @@ void kill_and_reap(Child& c) {
 
 RunResult run_here(const Scenario& s, const RunOne& run) {
   const auto t0 = Clock::now();
-  RunResult r = guarded(s, run);
+  RunResult r = guarded([&] { return run(s); });
   r.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
 
 bool run_forked(const std::vector<Scenario>& runs, const RunOne& run, const PoolOptions& opt, const OnDone& on_done) {
+  return run_forked(runs.size(), [&runs](std::size_t i) { return runs[i]; }, run, opt, on_done);
+}
+
+bool run_forked(std::size_t n, const ScenarioAt& scenario, const RunOne& run, const PoolOptions& opt,
+                const OnDone& on_done) {
+  return run_forked_indexed(n, scenario, [&run](std::size_t, const Scenario& s) { return run(s); }, opt, on_done);
+}
+
+bool run_forked_indexed(std::size_t n, const ScenarioAt& scenario, const RunAt& run, const PoolOptions& opt,
+                        const OnDone& on_done) {
   if (opt.jobs < 1) throw SweepError("--jobs", "must be >= 1, got " + std::to_string(opt.jobs));
   std::vector<Child> running;
   std::size_t next = 0;
@@ -132,6 +142,7 @@ bool run_forked(const std::vector<Scenario>& runs, const RunOne& run, const Pool
     running.clear();
   };
   const auto launch = [&](std::size_t i) {
+    const Scenario s = scenario(i);
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     const pid_t pid = ::fork();
@@ -144,7 +155,7 @@ bool run_forked(const std::vector<Scenario>& runs, const RunOne& run, const Pool
     if (pid == 0) {
       ::close(fds[0]);
       for (const Child& c : running) ::close(c.fd);  // siblings' pipes are not ours
-      child_main(runs[i], run, fds[1], self);
+      child_main([&] { return run(i, s); }, fds[1], self);
     }
     ::close(fds[1]);
     Child c;
@@ -165,12 +176,12 @@ bool run_forked(const std::vector<Scenario>& runs, const RunOne& run, const Pool
   };
 
   try {
-    while (next < runs.size() || !running.empty()) {
+    while (next < n || !running.empty()) {
       if (stopped()) {
         kill_all();
         return false;
       }
-      while (running.size() < std::size_t(opt.jobs) && next < runs.size()) launch(next++);
+      while (running.size() < std::size_t(opt.jobs) && next < n) launch(next++);
       // Wait for output, the nearest deadline, or 100 ms (to see a stop request).
       auto wait = std::chrono::milliseconds(100);
       const auto now = Clock::now();

@@ -30,10 +30,7 @@ std::string key_cells(const SweepPlan& plan, const std::vector<double>& values) 
 }  // namespace
 
 bool run_sweep(const SweepPlan& plan, const RunOne& run, const PoolOptions& opt, const OnDone& on_done) {
-  std::vector<Scenario> scenarios;
-  scenarios.reserve(plan.runs.size());
-  for (const RunSpec& r : plan.runs) scenarios.push_back(r.scenario);
-  return run_forked(scenarios, run, opt, on_done);
+  return run_forked(plan.runs.size(), [&plan](std::size_t i) { return plan.runs.at(i).scenario; }, run, opt, on_done);
 }
 
 void run_sequential(const SweepPlan& plan, const RunOne& run, const OnDone& on_done) {
@@ -50,7 +47,7 @@ std::string csv_header(const SweepPlan& plan) {
 }
 
 std::string csv_row(const SweepPlan& plan, std::size_t run, const RunResult& r) {
-  const RunSpec& spec = plan.runs.at(run);
+  const RunSpec spec = plan.runs.at(run);
   std::vector<std::string> c;
   for (double v : spec.values) c.push_back(number_text(v));
   c.push_back(std::to_string(spec.seed));
@@ -83,7 +80,7 @@ std::string summary_csv(const SweepPlan& plan, const Results& results) {
   const auto grid = expand_grid(plan.axes);
   std::vector<std::vector<std::size_t>> runs_of(grid.size());  // finished runs per point: one pass, O(runs)
   for (std::size_t i = 0; i < plan.runs.size(); ++i)
-    if (results.at(i)) runs_of.at(plan.runs[i].point).push_back(i);
+    if (results.at(i)) runs_of.at(plan.runs.point_of(i)).push_back(i);
   for (std::size_t p = 0; p < grid.size(); ++p) {
     if (runs_of[p].empty()) continue;  // never ran (a stopped sweep): no row
     std::int64_t runs = 0, failed = 0, collided = 0, unphysical = 0;

@@ -94,3 +94,24 @@ TEST_CASE("bad sweep input names the key and exits before any run", "[sweep]") {
   CHECK_NOTHROW(make_plan(high, {}, 2));
   CHECK_THAT(error_of([&] { make_plan(high, {}, 3); }), Contains("exceed 2^63 - 1"));
 }
+
+SCENARIO("a plan makes its runs when asked and holds at most kMaxRuns of them", "[sweep]") {
+  Scenario base = sweep_test::short_tcp_crossing(1.0);
+  base.seed = 7;
+  GIVEN("a million seeds: the plan holds the base scenario, not a copy per run") {
+    const SweepPlan plan = make_plan(base, {{"delay", {0.1}}}, int(kMaxRuns));
+    REQUIRE(plan.runs.size() == kMaxRuns);
+    const RunSpec last = plan.runs[kMaxRuns - 1];
+    CHECK(last.seed == 7 + kMaxRuns - 1);
+    CHECK(last.scenario.seed == last.seed);
+    CHECK(last.scenario.links.default_link.delay_s == 0.1);
+    CHECK_THROWS_AS(plan.runs.at(kMaxRuns), std::out_of_range);
+  }
+  GIVEN("more runs than kMaxRuns (seeds 10^8; a grid of 10^3 x 10^3 points x 2 seeds)") {
+    CHECK_THAT(error_of([&] { make_plan(base, {}, 100'000'000); }),
+               Contains("--seeds: 100000000 runs") && Contains("1000000"));
+    Axis a{"delay", {}}, b{"loss", {}};
+    for (int i = 0; i < 1000; ++i) a.values.push_back(0.001 * i), b.values.push_back(0.0005 * i);
+    CHECK_THAT(error_of([&] { make_plan(base, {a, b}, 2); }), Contains("--grid/--seeds: 2000000 runs"));
+  }
+}

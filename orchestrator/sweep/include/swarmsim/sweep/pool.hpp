@@ -18,6 +18,8 @@ struct PoolOptions {
 
 // Called in the calling process, in completion order.
 using OnDone = std::function<void(std::size_t index, const RunResult& result)>;
+// The scenario of run i, made when run i is launched (a sweep's runs are never all in memory).
+using ScenarioAt = std::function<Scenario(std::size_t index)>;
 
 // Runs run(runs[i]) for every i, each in its own child (fork; one pipe per child carries one
 // encoded result line). A child killed by a signal, exiting without a result, or past the
@@ -25,6 +27,12 @@ using OnDone = std::function<void(std::size_t index, const RunResult& result)>;
 // (the caller decides), die with the caller (PR_SET_PDEATHSIG) and write no core files.
 // wall_time_s is launch to result. Returns false if stopped (unfinished runs are not reported).
 // Throws std::runtime_error if a child cannot be started (the running ones are killed first).
+bool run_forked(std::size_t n, const ScenarioAt& scenario, const RunOne& run, const PoolOptions& opt,
+                const OnDone& on_done);
+// The same with a run that is told its index (to name what it writes).
+using RunAt = std::function<RunResult(std::size_t index, const Scenario& s)>;
+bool run_forked_indexed(std::size_t n, const ScenarioAt& scenario, const RunAt& run, const PoolOptions& opt,
+                        const OnDone& on_done);
 bool run_forked(const std::vector<Scenario>& runs, const RunOne& run, const PoolOptions& opt, const OnDone& on_done);
 
 // The same in this process (for the sequential reference and for debugging): an exception becomes
