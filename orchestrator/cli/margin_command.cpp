@@ -1,5 +1,5 @@
-// `swarm margin FILE --vary KEY`: the smallest value of KEY at which the scenario first collides
-// (any of --seeds seeds), by bisection over forked runs. Assumes monotonicity (docs/STRESS.md).
+// `swarm margin FILE --vary KEY`: the smallest value of KEY at which the scenario is first not safe
+// (any of --seeds seeds), by bisection over forked runs. Assumes monotonicity and checks it (docs/STRESS.md).
 #include <sched.h>
 #include <unistd.h>
 
@@ -40,6 +40,7 @@ struct MarginArgs {
   std::optional<double> lo, hi, tol;
   int seeds = 1;
   int probes = 3;
+  int confirm = 0;
   int jobs = 0;
   double timeout_s = 600.0;
   std::string backend = "inproc";
@@ -61,18 +62,37 @@ int usable_cores() {
   return 1;
 }
 
-std::string kind_text(sweep::MarginKind k, const sweep::MarginOptions& o, double safe, double collides) {
-  const int d = sweep::tol_decimals(o.tol);
-  const auto t = [d](double v) { return sweep::rounded_text(v, d); };
+std::string counts_text(const sweep::RunCounts& c) {
+  return std::to_string(c.unsafe()) + " of " + std::to_string(c.runs) + " not safe (" + std::to_string(c.collided) +
+         " collided, " + std::to_string(c.unphysical) + " unphysical, " + std::to_string(c.incomplete) +
+         " incomplete, " + std::to_string(c.failed) + " failed; " + std::to_string(c.beyond_actuator_limits) +
+         " beyond actuator limits)";
+}
+
+std::string kind_text(sweep::MarginKind k, const sweep::MarginOptions& o, double safe, double unsafe) {
+  const auto t = [](double v) { return sweep::number_text(v); };
   switch (k) {
     case sweep::MarginKind::found:
-      return "collides from " + o.key + " = " + t(collides) + " (not at " + t(safe) + ")";
+      return "safe at " + o.key + " = " + t(safe) + ", not at " + t(unsafe);
     case sweep::MarginKind::at_or_below_lo:
-      return "already collides at lo = " + sweep::number_text(o.lo) + ": margin <= lo";
+      return "not safe at lo = " + t(o.lo) + " already: margin <= lo";
     case sweep::MarginKind::above_hi:
-      return "no collision up to hi = " + sweep::number_text(o.hi) + ": margin > hi";
+      return "safe up to hi = " + t(o.hi) + ": margin > hi";
   }
   return "";
+}
+
+// The any-seed result: the exact bracket, how its ends were counted, the conservative rounding.
+std::string result_text(const sweep::MarginResult& m, const sweep::MarginOptions& o) {
+  std::string t = kind_text(m.kind, o, m.safe, m.unsafe);
+  if (m.kind != sweep::MarginKind::above_hi)
+    if (const sweep::RunCounts* c = m.counts_at(m.unsafe)) t += "; at " + sweep::number_text(m.unsafe) + ": " + counts_text(*c);
+  if (m.kind == sweep::MarginKind::found) {
+    const int d = sweep::tol_decimals(o.tol);
+    t += "; rounded to " + std::to_string(d) + " decimals: safe at " + sweep::decimal_down(m.safe, d) +
+         " (rounded down), not at " + sweep::decimal_up(m.unsafe, d) + " (rounded up)";
+  }
+  return t;
 }
 
 std::string point_text(const std::vector<sweep::Axis>& axes, const std::vector<double>& values) {
@@ -94,6 +114,7 @@ int margin_command(const MarginArgs& a) {
   o.key = a.key;
   o.seeds = a.seeds;
   o.probes = a.probes;
+  o.confirm = a.confirm;
   const std::optional<Range> def = default_range(a.key);
   if (!def && (!a.lo || !a.hi)) {
     std::cerr << "swarm margin: --vary " << a.key << ": give --lo and --hi (defaults exist only for delay and loss)\n";
@@ -101,7 +122,9 @@ int margin_command(const MarginArgs& a) {
   }
   o.lo = a.lo.value_or(def ? def->lo : 0.0);
   o.hi = a.hi.value_or(def ? def->hi : 0.0);
-  o.tol = a.tol.value_or(def && !a.lo && !a.hi ? def->tol : (o.hi - o.lo) / 100.0);
+  o.tol = a.tol.value_or(sweep::is_integer_key(a.key)  ? 1.0
+                         : def && !a.lo && !a.hi        ? def->tol
+                                                        : (o.hi - o.lo) / 100.0);
 
   std::vector<sweep::Axis> axes;
   try {
@@ -112,7 +135,7 @@ int margin_command(const MarginArgs& a) {
         if (set.rfind(axes.back().key + "=", 0) == 0)
           throw sweep::SweepError(axes.back().key, "is both --set and --grid");
     }
-    sweep::make_plan(base, axes, o.seeds);  // every grid value checked, naming KEY=VALUE
+    sweep::make_plan(base, axes, 1);  // every grid value checked, naming KEY=VALUE (seeds: by find_margin)
   } catch (const sweep::SweepError& e) {
     std::cerr << "swarm margin: --grid " << e.what() << "\n";
     return kExitUsage;
@@ -141,9 +164,9 @@ int margin_command(const MarginArgs& a) {
   pool.jobs = a.jobs > 0 ? a.jobs : usable_cores();
   pool.timeout_s = a.timeout_s;
   pool.stop = &g_stop;
-  const sweep::RunBatch batch = [&](const std::vector<Scenario>& runs) {
-    std::vector<sweep::RunResult> out(runs.size());
-    if (!sweep::run_forked(runs, run, pool, [&](std::size_t i, const sweep::RunResult& r) { out[i] = r; }))
+  const sweep::RunBatch batch = [&](std::size_t n, const sweep::ScenarioAt& scenario) {
+    std::vector<sweep::RunResult> out(n);
+    if (!sweep::run_forked(n, scenario, run, pool, [&](std::size_t i, const sweep::RunResult& r) { out[i] = r; }))
       throw Stopped{};
     return out;
   };
@@ -178,12 +201,24 @@ int margin_command(const MarginArgs& a) {
     const std::string indent = axes.empty() ? "" : "  ";
     if (!axes.empty()) std::cout << point_text(axes, values) << ":\n";
     for (const sweep::SeedMargin& m : res.per_seed)
-      std::cout << indent << "  seed " << std::setw(6) << std::left << m.seed << kind_text(m.kind, o, m.safe, m.collides)
+      std::cout << indent << "  seed " << std::setw(6) << std::left << m.seed << kind_text(m.kind, o, m.safe, m.unsafe)
                 << "\n";
-    std::cout << indent << "any seed: " << kind_text(res.kind, o, res.safe, res.collides) << "; " << res.runs << " runs\n";
-    for (const std::string& v : res.violations)
+    std::cout << indent << "any seed: " << result_text(res, o) << "\n";
+    std::cout << indent << res.runs << " runs, every seed at each of " << res.table.size() << " values; non_monotone "
+              << res.non_monotone.size() << "\n";
+    if (res.confirmation) {
+      const sweep::Confirmation& c = *res.confirmation;
+      std::cout << indent << "confirmation at " << o.key << " = " << sweep::number_text(c.value) << ", seeds "
+                << c.first_seed << ".." << c.first_seed + std::uint64_t(c.counts.runs - 1) << ": "
+                << counts_text(c.counts) << "; P(not safe) = " << sweep::number_text(c.p_unsafe)
+                << ", Wilson 95 % [" << sweep::number_text(c.wilson95.lo) << ", " << sweep::number_text(c.wilson95.hi)
+                << "]\n";
+    } else if (o.confirm > 0) {
+      std::cout << indent << "confirmation: none (no safe value)\n";
+    }
+    for (const sweep::NonMonotone& v : res.non_monotone)
       std::cerr << "swarm margin: warning: " << (axes.empty() ? "" : point_text(axes, values) + ": ") << "not monotone in "
-                << o.key << ": " << v << "\n";
+                << o.key << ": " << v.text << "\n";
     report.points.push_back({values, std::move(res)});
   }
   if (a.out.empty()) return 0;
@@ -205,7 +240,7 @@ int margin_command(const MarginArgs& a) {
 
 void add_margin_command(CLI::App& app) {
   auto a = std::make_shared<MarginArgs>();
-  CLI::App* cmd = app.add_subcommand("margin", "Bisect for the smallest value of a key at which the scenario collides");
+  CLI::App* cmd = app.add_subcommand("margin", "Bisect for the smallest value of a key at which the scenario is not safe (collides, leaves physics, not whole)");
   cmd->add_option("file", a->file, "Scenario file (YAML)")->required();
   add_set_option(cmd, a->sets);
   cmd->add_option("--vary", a->key, "The sweep key to vary: delay, loss, or any key of `swarm sweep`")->required();
@@ -216,12 +251,15 @@ void add_margin_command(CLI::App& app) {
                                    "into this new directory");
   cmd->add_option("--lo", a->lo, "Lower end of the search interval (default for delay 0, loss 0)");
   cmd->add_option("--hi", a->hi, "Upper end (default for delay 1 s, loss 0.95)");
-  cmd->add_option("--tol", a->tol, "Final bracket width; values are printed rounded to it (default: delay 0.005 s and loss 0.01 over their default "
-                 "interval, else (hi - lo) / 100)");
-  cmd->add_option("--seeds", a->seeds, "Seeds scenario seed + 0..N-1; collides = any seed collides")
+  cmd->add_option("--tol", a->tol, "Final bracket width (default: delay 0.005 s and loss 0.01 over their default "
+                 "interval, 1 for send_every, else (hi - lo) / 100); the bracket is printed exact and rounded to it "
+                 "the safe way");
+  cmd->add_option("--seeds", a->seeds, "Seeds scenario seed + 0..N-1; not safe = any seed not safe")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--probe", a->probes, "Evenly spaced interior points evaluated before bisecting (default 3)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--confirm", a->confirm, "Afterwards, run N fresh seeds at the safe value: P(not safe) with its "
+                 "Wilson 95 % interval")->check(CLI::NonNegativeNumber);
   cmd->add_option("--jobs", a->jobs, "Runs at a time (default: the usable cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--timeout", a->timeout_s, "Per-run wall-clock limit [s] (0: none)")->check(node::seconds_in(0.0));
   cmd->add_option("--backend", a->backend, "inproc, or dds (each run a lockstep dds run: slow, equal to inproc)")

@@ -6,7 +6,7 @@
 - `swarm run --set`: the overrides reach metrics.json and scenario.yaml; a bad key or value is named
   with exit 3, an invalid file still exits 2.
 - `swarm margin --grid k_avoid=... --vary delay --out DIR`: margin.csv has one row per grid point,
-  margin.json and margin.svg are written, values rounded to the tolerance, and every bracket agrees
+  margin.json and margin.svg are written, exact brackets rounded the safe way beside, and every bracket agrees
   with the facts docs/STRESS.md states for the crossing (k_avoid 1 collides from a delay in
   (0.05, 0.1], k_avoid 2 in (0, 0.05]) and with plain runs at its two ends.
 - `swarm sweep --keep collided`: exactly the collided runs keep a whole results directory whose
@@ -96,13 +96,15 @@ def main():
             check(len(mj["points"]) == 2 and mj["vary"] == "delay" and mj["decimals"] == 2, "margin.json points")
             check(os.path.getsize(os.path.join(mdir, "margin.svg")) > 500, "margin.svg written")
             # STRESS.md: k_avoid 1 collides from a delay in (0.05, 0.1], k_avoid 2 in (0, 0.05].
-            for r, (lo, hi) in zip(rows, ((0.05, 0.1), (0.0, 0.05))):
-                safe, coll = float(r["safe"]), float(r["collides"])
-                check(r["kind"] == "found" and lo - 0.01 <= safe < coll <= hi + 0.01,
-                      f"k_avoid {r['k_avoid']}: bracket [{safe}, {coll}] vs STRESS.md ({lo}, {hi}]")
-                check(all(len(v.split(".")[-1]) <= 2 for v in (r["safe"], r["collides"]) if "." in v),
-                      f"values rounded to tol 0.01: {r['safe']}, {r['collides']}")
-            check("collides from delay = " in text, "margin prints its result")
+            for r, p, (lo, hi) in zip(rows, mj["points"], ((0.05, 0.1), (0.0, 0.05))):
+                safe, unsafe = float(r["safe"]), float(r["unsafe"])
+                check(r["kind"] == "found" and lo - 0.01 <= safe < unsafe <= hi + 0.01,
+                      f"k_avoid {r['k_avoid']}: bracket [{safe}, {unsafe}] vs STRESS.md ({lo}, {hi}]")
+                check(p["safe"] == safe and p["unsafe"] == unsafe, f"margin.json and margin.csv agree: {p}")
+                down, up = float(r["safe_rounded_down"]), float(r["unsafe_rounded_up"])
+                check(down <= safe and up >= unsafe and len(r["safe_rounded_down"].split(".")[-1]) <= 2,
+                      f"rounded the safe way to tol 0.01: {r['safe_rounded_down']} <= {safe}, {r['unsafe_rounded_up']} >= {unsafe}")
+            check("any seed: safe at delay = " in text, "margin prints its result")
         rc, _, err = run([swarm, "margin", crossing, "--vary", "delay", "--grid", "delay=0.1", "--out", os.path.join(tmp, "m2")])
         check(rc == 3, f"margin --grid of the --vary key: exit {rc} (want 3)")
         rc, _, err = run([swarm, "margin", crossing, "--vary", "delay", "--out", mdir])

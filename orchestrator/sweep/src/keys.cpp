@@ -92,6 +92,11 @@ bool is_sweep_key(std::string_view key) {
   return std::find(link.begin(), link.end(), key) != link.end();
 }
 
+bool is_integer_key(std::string_view key) {
+  const auto link = parse_link_key(key);
+  return (link ? link->field : key) == "send_every";
+}
+
 void apply_key(Scenario& s, std::string_view key, double value) {
   if (key.substr(0, 7) == "drones[") return apply_drone_key(s, key, value);
   if (const auto link = parse_link_key(key)) return apply_link_key(s, key, *link, value);

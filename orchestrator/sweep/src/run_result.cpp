@@ -25,13 +25,32 @@ std::mutex& registry_mutex() {
 }
 }  // namespace
 
+// Interim, until metrics.json carries "verdict": the same decision from the sanity episodes and the
+// lost-peer events (docs/RESULTS.md).
+void read_verdict(const json& m, RunResult& r) {
+  r.collisions = static_cast<std::int64_t>(m.at("collisions").size());
+  r.left_physics = 0;
+  r.beyond_actuator_limits = 0;
+  for (const json& e : m.at("sanity").at("events")) {
+    const std::string kind = e.at("event").get<std::string>();
+    if (kind == "flip" || kind == "non_finite_state" || kind == "ground_strike" || kind == "left_arena") ++r.left_physics;
+    if (kind == "thrust_beyond_body") ++r.beyond_actuator_limits;
+  }
+  r.whole = true;
+  for (const json& e : m.value("events", json::array())) {
+    const std::string ev = e.value("event", "");
+    if (ev == "agent_lost" || ev == "neighbour_lost" || ev == "plant_lost") r.whole = false;
+  }
+  r.status = !r.whole ? "incomplete" : r.left_physics > 0 ? "unphysical" : r.collisions > 0 ? "collided" : "ok";
+}
+
 RunResult result_from_metrics(const json& m) {
   RunResult r;
   if (m.contains("min_distance") && m["min_distance"].is_object()) {
     r.min_distance = m["min_distance"]["value"].get<double>();
     r.min_distance_t = m["min_distance"]["t"].get<double>();
   }
-  r.collisions = static_cast<std::int64_t>(m.at("collisions").size());
+  read_verdict(m, r);
   r.unphysical = static_cast<std::int64_t>(m.at("sanity").at("events").size());
   for (const json& d : m.at("drones")) {
     const json& q = d.at("rms_modified");
@@ -68,6 +87,10 @@ std::string encode(const RunResult& r) {
   j["min_distance_t"] = number_or_null(r.min_distance_t);
   j["collisions"] = r.collisions;
   j["unphysical"] = r.unphysical;
+  j["status"] = r.status;
+  j["whole"] = r.whole;
+  j["left_physics"] = r.left_physics;
+  j["beyond_actuator_limits"] = r.beyond_actuator_limits;
   json rms = json::array();
   for (const DroneRms& d : r.rms_modified)
     rms.push_back({d.id, number_or_null(d.x), number_or_null(d.y), number_or_null(d.z)});
@@ -88,6 +111,10 @@ RunResult decode(std::string_view line) {
     r.min_distance_t = number_of(j.at("min_distance_t"));
     r.collisions = j.at("collisions").get<std::int64_t>();
     r.unphysical = j.at("unphysical").get<std::int64_t>();
+    r.status = j.at("status").get<std::string>();
+    r.whole = j.at("whole").get<bool>();
+    r.left_physics = j.at("left_physics").get<std::int64_t>();
+    r.beyond_actuator_limits = j.at("beyond_actuator_limits").get<std::int64_t>();
     for (const json& d : j.at("rms_modified"))
       r.rms_modified.push_back({d.at(0).get<DroneId>(), number_of(d.at(1)), number_of(d.at(2)), number_of(d.at(3))});
     r.max_tilt_deg = number_of(j.at("max_tilt_deg"));

@@ -1,5 +1,5 @@
 swarmsim_add_test(test_sweep
-  SOURCES test_grid.cpp test_keys.cpp test_stats.cpp test_pool.cpp test_margin.cpp test_override_ids.cpp
+  SOURCES test_grid.cpp test_keys.cpp test_stats.cpp test_pool.cpp test_margin.cpp test_margin_quote.cpp test_override_ids.cpp
           test_set_args.cpp
   LIBS swarmsim_sweep swarmsim_inproc
   LABELS sweep)

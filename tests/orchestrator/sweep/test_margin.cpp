@@ -22,9 +22,9 @@ RunResult collides_if(bool c) {
 }
 
 RunBatch in_process(const RunOne& run) {
-  return [run](const std::vector<Scenario>& runs) {
+  return [run](std::size_t n, const ScenarioAt& scenario) {
     std::vector<RunResult> out;
-    for (const Scenario& s : runs) out.push_back(run_here(s, run));
+    for (std::size_t i = 0; i < n; ++i) out.push_back(run_here(scenario(i), run));
     return out;
   };
 }
@@ -52,9 +52,9 @@ SCENARIO("margin finds the threshold of a monotone RunOne within tol", "[sweep]"
       INFO("probes " << probes);
       REQUIRE(m.kind == MarginKind::found);
       CHECK(m.safe <= 0.137);
-      CHECK(m.collides > 0.137);
-      CHECK(m.collides - m.safe <= 1e-3);
-      CHECK(m.violations.empty());
+      CHECK(m.unsafe > 0.137);
+      CHECK(m.unsafe - m.safe <= 1e-3);
+      CHECK(m.non_monotone.empty());
       REQUIRE(m.per_seed.size() == 2);
       CHECK(m.per_seed[1].seed == 2);
       // per seed: probes + 2 ends, then ceil(log2(width / tol)) halvings; the final check at `safe`
@@ -68,9 +68,9 @@ SCENARIO("margin finds the threshold of a monotone RunOne within tol", "[sweep]"
     const RunOne run = [](const Scenario& s) { return collides_if(s.links.default_link.delay_s > 0.137); };
     const MarginResult m = find_margin(base, delay_options(0.0, 1.0, 1e-300, 1), in_process(run));
     REQUIRE(m.kind == MarginKind::found);
-    CHECK(std::nextafter(m.safe, 1.0) == m.collides);  // adjacent doubles around the threshold
+    CHECK(std::nextafter(m.safe, 1.0) == m.unsafe);  // adjacent doubles around the threshold
     CHECK(m.safe <= 0.137);
-    CHECK(m.collides > 0.137);
+    CHECK(m.unsafe > 0.137);
     CHECK(m.runs < 100);  // 2 ends + about 55 halvings (53-bit mantissa below 1)
   }
   GIVEN("a threshold that differs per seed: seed s collides iff delay > 0.1 + 0.05 (s - 1)") {
@@ -81,23 +81,23 @@ SCENARIO("margin finds the threshold of a monotone RunOne within tol", "[sweep]"
     THEN("each seed's bracket holds its threshold; any seed = the smallest") {
       for (const SeedMargin& s : m.per_seed) {
         const double t = 0.1 + 0.05 * double(s.seed - 1);
-        CHECK((s.safe <= t && t < s.collides && s.collides - s.safe <= 1e-3));
+        CHECK((s.safe <= t && t < s.unsafe && s.unsafe - s.safe <= 1e-3));
       }
-      CHECK((m.safe <= 0.1 && 0.1 < m.collides && m.collides - m.safe <= 1e-3));
-      CHECK(m.violations.empty());
+      CHECK((m.safe <= 0.1 && 0.1 < m.unsafe && m.unsafe - m.safe <= 1e-3));
+      CHECK(m.non_monotone.empty());
     }
   }
   GIVEN("the same search through forked children") {
     const RunOne run = [](const Scenario& s) { return collides_if(s.links.default_link.delay_s > 0.137); };
-    const RunBatch forked = [run](const std::vector<Scenario>& runs) {
-      std::vector<RunResult> out(runs.size());
+    const RunBatch forked = [run](std::size_t n, const ScenarioAt& scenario) {
+      std::vector<RunResult> out(n);
       PoolOptions opt;
       opt.jobs = 2;
-      run_forked(runs, run, opt, [&](std::size_t i, const RunResult& r) { out[i] = r; });
+      run_forked(n, scenario, run, opt, [&](std::size_t i, const RunResult& r) { out[i] = r; });
       return out;
     };
     const MarginResult m = find_margin(base, delay_options(0.0, 1.0, 0.01, 1), forked);
-    CHECK((m.kind == MarginKind::found && m.safe <= 0.137 && 0.137 < m.collides && m.collides - m.safe <= 0.01));
+    CHECK((m.kind == MarginKind::found && m.safe <= 0.137 && 0.137 < m.unsafe && m.unsafe - m.safe <= 0.01));
   }
 }
 
@@ -108,7 +108,7 @@ SCENARIO("margin reports the ends of the interval and evidence against monotonic
                                          return collides_if(true);
                                        }));
     CHECK(m.kind == MarginKind::at_or_below_lo);
-    CHECK(m.collides == 0.1);
+    CHECK(m.unsafe == 0.1);
   }
   GIVEN("a run that never collides") {
     const MarginResult m = find_margin(base, delay_options(0.1, 0.5, 0.01, 1), in_process([](const Scenario&) {
@@ -126,9 +126,12 @@ SCENARIO("margin reports the ends of the interval and evidence against monotonic
     o.probes = 4;  // 0, 0.2, 0.4, 0.6, 0.8, 1: collides at 0.4 only
     const MarginResult m = find_margin(base, o, in_process(run));
     THEN("the first transition is found and the violation is reported") {
-      CHECK((m.safe <= 0.3 && 0.3 < m.collides && m.collides - m.safe <= 0.01));
-      REQUIRE(m.violations.size() == 1);
-      CHECK_THAT(m.violations[0], Contains("collides at delay=0.4 but not at delay=0.6"));
+      CHECK((m.safe <= 0.3 && 0.3 < m.unsafe && m.unsafe - m.safe <= 0.01));
+      // one seed: its own fall and the count's (1 of 1 -> 0 of 1), both between the run values 0.4 and 0.6
+      REQUIRE(m.non_monotone.size() == 2);
+      CHECK_THAT(m.non_monotone[0].text, Contains("seed 1 is not safe (collided) at delay=0.4 but safe at delay=0.6"));
+      CHECK(m.non_monotone[1].seed == std::nullopt);
+      CHECK((m.non_monotone[1].unsafe_below == 1 && m.non_monotone[1].unsafe_above == 0));
     }
   }
   GIVEN("seed 2 collides only below 0.2, seed 1 from 0.5 on") {
@@ -141,11 +144,11 @@ SCENARIO("margin reports the ends of the interval and evidence against monotonic
     THEN("seed 2 looks safe on [0.3, 1], but lowering lo exposes it") {
       const MarginResult m = find_margin(base, o, in_process(run));
       CHECK(m.kind == MarginKind::found);
-      CHECK(m.violations.empty());
+      CHECK(m.non_monotone.empty());
       o.lo = 0.0;
       const MarginResult m2 = find_margin(base, o, in_process(run));
       CHECK(m2.kind == MarginKind::at_or_below_lo);
-      CHECK_FALSE(m2.violations.empty());
+      CHECK_FALSE(m2.non_monotone.empty());
     }
   }
   THEN("bad options are errors naming the option") {

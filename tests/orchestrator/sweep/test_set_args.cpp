@@ -112,15 +112,13 @@ TEST_CASE("--set takes sweep keys and any path of the file; a bad one is named",
   CHECK_THROWS_AS(load_with_sets(std::string(SWARMSIM_SOURCE_DIR) + "/no-such.yaml", {"seed=1"}), ScenarioError);
 }
 
-TEST_CASE("margins are rounded to the place of the tolerance's leading digit", "[sweep]") {
+TEST_CASE("margins are exact, rounded beside them the safe way to the place of the tolerance's leading digit",
+          "[sweep]") {
   CHECK(tol_decimals(0.005) == 3);
   CHECK(tol_decimals(0.01) == 2);
   CHECK(tol_decimals(0.25) == 1);
   CHECK(tol_decimals(1.0) == 0);
   CHECK(tol_decimals(40.0) == 0);
-  CHECK(rounded_text(0.11953124999999999, 3) == "0.12");
-  CHECK(rounded_text(0.1150390625, 3) == "0.115");
-  CHECK(rounded_text(std::numeric_limits<double>::quiet_NaN(), 3).empty());
 
   MarginReport r;
   r.scenario = "x";
@@ -130,18 +128,23 @@ TEST_CASE("margins are rounded to the place of the tolerance's leading digit", "
   MarginResult a;
   a.kind = MarginKind::found;
   a.safe = 0.1150390625;
-  a.collides = 0.11953124999999999;
+  a.unsafe = 0.11953124999999999;
   MarginResult b;
   b.kind = MarginKind::above_hi;
   b.safe = 1.0;
   r.points = {{{0.2}, a}, {{0.5}, b}};
+  const std::string none_counted = ",,,,,,,,,,,";  // no table: no counts, no confirmation
   CHECK(margin_csv(r) ==
-        "k_avoid,key,kind,safe,collides,tol,lo,hi,seeds,runs,non_monotone\n"
-        "0.2,delay,found,0.115,0.12,0.005,0,1,1,0,0\n"
-        "0.5,delay,above_hi,1,,0.005,0,1,1,0,0\n");
+        "k_avoid,key,kind,safe,unsafe,safe_rounded_down,unsafe_rounded_up,decimals,tol,lo,hi,seeds,runs,non_monotone,"
+        "unsafe_collided,unsafe_unphysical,unsafe_incomplete,unsafe_failed,unsafe_beyond_actuator_limits,"
+        "safe_beyond_actuator_limits,confirm_runs,confirm_unsafe,confirm_p,confirm_lo95,confirm_hi95\n"
+        "0.2,delay,found,0.1150390625,0.11953124999999999,0.115,0.12,3,0.005,0,1,1,0,0" + none_counted + "\n"
+        "0.5,delay,above_hi,1,,1,,3,0.005,0,1,1,0,0" + none_counted + "\n");
   const auto j = margin_json(r);
-  CHECK(j["points"][0]["collides"] == 0.12);
-  CHECK(j["points"][1]["collides"].is_null());
+  CHECK(j["points"][0]["unsafe"] == 0.11953124999999999);
+  CHECK(j["points"][0]["unsafe_rounded_up"] == 0.12);
+  CHECK(j["points"][0]["safe_rounded_down"] == 0.115);
+  CHECK(j["points"][1]["unsafe"].is_null());
   const std::string svg = margin_svg(r);
   CHECK_THAT(svg, Contains("<svg"));
   CHECK(std::count(svg.begin(), svg.end(), '\n') > 10);

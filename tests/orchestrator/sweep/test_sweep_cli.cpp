@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -171,8 +172,58 @@ TEST_CASE("swarm margin prints per-seed brackets and the any-seed margin", "[swe
   const Proc p = run({"margin", ideal, "--vary", "delay", "--lo", "0", "--hi", "0.4", "--tol", "0.01", "--jobs", "2"});
   INFO(p.err);
   REQUIRE(exit_code(p.status) == 0);
-  CHECK_THAT(p.out, Contains("seed 1") && Contains("any seed: collides from delay = "));
+  CHECK_THAT(p.out, Contains("seed 1") && Contains("any seed: safe at delay = ") && Contains("(rounded down)"));
   const Proc bad = run({"margin", ideal, "--vary", "kp"});
   CHECK(exit_code(bad.status) == 3);
   CHECK_THAT(bad.err, Contains("give --lo and --hi"));
+}
+
+TEST_CASE("swarm sweep --keep collided with long grid keys: bounded names, every collided run kept, no leftovers",
+          "[sweep]") {
+  const fs::path dir = fresh_dir("keep-long");
+  // Per-link keys set to the thesis-tcp values the links have already: 284 bytes of name.
+  std::vector<std::string> args{"sweep", kCrossing, "--set", "duration=3", "--grid", "delay=0.3", "--out", dir.string(),
+                                "--keep", "collided"};
+  for (const char* link : {"1to2", "2to1"})
+    for (const char* key : {"startup.loss=0.5", "random_dropouts.mean_duration=0.25", "quantisation.p_lsb=0.001", "rto=0.2"}) {
+      args.push_back("--grid");
+      args.push_back(std::string("links[") + link + "]." + key);
+    }
+  const Proc p = run(args);
+  INFO(p.err);
+  REQUIRE(exit_code(p.status) == 0);
+  CHECK_THAT(p.out, Contains("1 runs kept"));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir / "runs")) names.push_back(e.path().filename().string());
+  REQUIRE(names.size() == 1);
+  CHECK(names[0].size() <= 200);
+  CHECK(names[0].rfind("p0-delay=0.3-links[1to2].startup.loss=0.5-", 0) == 0);
+  CHECK_THAT(names[0], Contains("-h") && Contains("-seed1"));
+  CHECK(fs::exists(dir / "runs" / names[0] / "metrics.json"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("sweep and margin refuse more runs than they may hold, before any run", "[sweep]") {
+  const fs::path dir = fresh_dir("huge");
+  const Proc s = run({"sweep", kCrossing, "--seeds", "100000000", "--out", dir.string()});
+  CHECK(exit_code(s.status) == 3);
+  CHECK_THAT(s.err, Contains("100000000 runs") && Contains("1000000"));
+  CHECK_FALSE(fs::exists(dir));
+  const Proc m = run({"margin", kCrossing, "--vary", "delay", "--seeds", "100000000"});
+  CHECK(exit_code(m.status) == 3);
+  CHECK_THAT(m.err, Contains("--seeds") && Contains("1000000"));
+}
+
+TEST_CASE("swarm margin --vary send_every bisects whole numbers", "[sweep]") {
+  const std::string ideal = std::string(SWARMSIM_SOURCE_DIR) + "/scenarios/thesis/crossing-k5-0.5.yaml";
+  const Proc p = run({"margin", ideal, "--set", "duration=3", "--vary", "send_every", "--lo", "1", "--hi", "200",
+                      "--probe", "1", "--jobs", "2"});
+  INFO(p.out << p.err);
+  REQUIRE(exit_code(p.status) == 0);
+  std::smatch m;
+  REQUIRE(std::regex_search(p.out, m, std::regex(R"(any seed: safe at send_every = (\d+), not at (\d+);)")));
+  CHECK(std::stoi(m[2]) == std::stoi(m[1]) + 1);  // adjacent whole numbers
+  const Proc frac = run({"margin", kCrossing, "--vary", "send_every", "--lo", "1.5", "--hi", "40"});
+  CHECK(exit_code(frac.status) == 3);
+  CHECK_THAT(frac.err, Contains("send_every takes whole numbers"));
 }

@@ -28,6 +28,9 @@ void apply_keys(Scenario& s, const std::vector<std::pair<std::string, double>>& 
 // Whether apply_key knows the form of `key` (its drone ids are checked only when applied).
 bool is_sweep_key(std::string_view key);
 
+// Whether `key` takes whole numbers only (send_every, links[FROMtoTO].send_every: ticks).
+bool is_integer_key(std::string_view key);
+
 // The key names for help texts (drones[ID].* written as a pattern).
 std::vector<std::string> key_names();
 
