@@ -12,6 +12,7 @@
 #include "swarmsim/sweep/grid.hpp"
 #include "swarmsim/sweep/margin.hpp"
 #include "swarmsim/sweep/margin_report.hpp"
+#include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sweep/pool.hpp"
 
 using namespace swarmsim;
@@ -268,4 +269,40 @@ SCENARIO("margin.svg spans the data, not the search interval", "[sweep]") {
   CHECK(*lo >= 0.030);
   CHECK(*hi >= 0.0625);
   CHECK(*hi <= 0.075);
+}
+
+SCENARIO("real runs that went non-finite or flipped are not safe, and margin counts them so", "[sweep]") {
+  // Two 1D single integrators whose loop gain kp h = 50 exceeds 2: the error grows by -49 each tick
+  // and overflows to inf, then NaN. The hexagon swap whose lost samples read as zero: drones flip.
+  const Scenario non_finite = load_scenario_string(R"(name: non-finite
+duration: 2
+control_rate: 200
+collision_radius: 0.05
+model: {plant: single_integrator, law: clf, dim: 1}
+drones:
+  - {id: 1, reference: [0.5, 0, 0], gains: {kp: 1e4, kv: 1, k_avoid: 1}, start: {position: [-1, 0, 0]}}
+  - {id: 2, reference: [-0.5, 0, 0], gains: {kp: 1e4, kv: 1, k_avoid: 1}, start: {position: [1, 0, 0]}}
+links:
+  default: ideal
+)",
+                                                   "non-finite");
+  Scenario flipped = load_scenario_file(SWARMSIM_SOURCE_DIR "/scenarios/stress/hexagon-swap-stale-zero.yaml");
+  flipped.duration_s = 2.0;
+  for (const Scenario* s : {&non_finite, static_cast<const Scenario*>(&flipped)}) {
+    GIVEN(s->name) {
+      const RunResult r = run_here(*s, run_inproc_one);
+      REQUIRE(r.ok);
+      CHECK_FALSE(r.safe());
+      CHECK(r.left_physics > 0);
+      AND_THEN("a margin whose runs are that run from delay 0.2 on counts them unphysical, none safe") {
+        const Scenario base = sweep_test::short_tcp_crossing(1.0);
+        const RunOne run = [r](const Scenario& x) { return x.links.default_link.delay_s >= 0.2 ? r : ok_run(); };
+        const MarginResult m = find_margin(base, delay_options(0.0, 1.0, 0.01, 2), recording(run, nullptr));
+        REQUIRE(m.kind == MarginKind::found);
+        CHECK((m.safe < 0.2 && 0.2 <= m.unsafe));
+        CHECK(m.counts_at(m.unsafe)->unphysical == 2);
+        CHECK(m.counts_at(1.0)->ok == 0);
+      }
+    }
+  }
 }
