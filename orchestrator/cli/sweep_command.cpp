@@ -20,7 +20,6 @@
 #include "commands.hpp"
 #include "fits.hpp"
 #include "out_dir.hpp"
-#include "run_status.hpp"
 #include "scenario_arg.hpp"
 #include "stop_signal.hpp"
 #include "swarmsim/dds/launcher.hpp"
@@ -39,7 +38,7 @@ struct SweepArgs {
   std::string file;
   std::vector<std::string> sets;
   std::vector<std::string> grid;
-  std::string keep;  // "" or "collided": also write the results directory of every run that collided or was flagged
+  std::string keep;  // "" or "collided": also write the results directory of every run that is not safe
   int seeds = 1;
   int jobs = 0;  // 0: the cores this process may use
   double timeout_s = 600.0;
@@ -161,7 +160,7 @@ sweep::RunResult keep_run(const Scenario& s, const std::filesystem::path& dir) {
   sim::InprocOptions opt;
   opt.trajectories = &traj;
   sim::RunOutput out = sim::run_inproc(s, opt);
-  set_run_status(out.metrics, dir.string());
+  out.metrics["results_dir"] = dir.string();
   sim::write_results(rd, s, out, &traj);
   sweep::RunResult r = sweep::result_from_metrics(out.metrics);
   r.ok = true;
@@ -193,7 +192,7 @@ std::size_t keep_runs(const sweep::SweepPlan& plan, const sweep::Results& result
                       const sweep::PoolOptions& pool) {
   std::vector<std::size_t> which;
   for (std::size_t i = 0; i < results.size(); ++i)
-    if (results[i] && results[i]->ok && (results[i]->collided() || !results[i]->sane())) which.push_back(i);
+    if (results[i] && results[i]->ok && !results[i]->safe()) which.push_back(i);
   if (which.empty()) return 0;
   const std::filesystem::path runs_dir = dir / "runs";
   std::filesystem::create_directories(runs_dir);
@@ -207,7 +206,7 @@ std::size_t keep_runs(const sweep::SweepPlan& plan, const sweep::Results& result
       return;
     }
     const sweep::RunResult& first = *results[i];
-    if (!(r.collisions == first.collisions && r.unphysical == first.unphysical &&
+    if (!(r.verdict.collisions == first.verdict.collisions && r.verdict.left_physics == first.verdict.left_physics &&
           (r.min_distance == first.min_distance || (std::isnan(r.min_distance) && std::isnan(first.min_distance)))))
       std::cerr << "swarm sweep: --keep: warning: run " << kept_name(plan, i)
                 << " gave other figures when run again inproc than in the sweep\n";
@@ -298,7 +297,7 @@ int sweep_command(const SweepArgs& a) {
       ++done;
       if (!r.ok) ++failed;
       if (r.ok && r.collided()) ++collided;
-      if (r.ok && !r.sane()) ++unphysical;
+      if (r.ok && r.verdict.left_physics > 0) ++unphysical;
       progress.update(done, failed);
     });
     write_file(dir / "summary.csv", sweep::summary_csv(plan, results));
@@ -350,7 +349,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "Results directory (must not exist); default <results root>/<scenario>-sweep-<run-id>");
   cmd->add_option("--results-root", a->results_root, kResultsRootHelp);
   cmd->add_option("--keep", a->keep, "collided: also write the whole results directory (trajectories included) of "
-                                     "every run that collided or that the sanity monitor flagged, into DIR/runs/")
+                                     "every run that is not safe (collided, left physics or not whole), into DIR/runs/")
       ->check(CLI::IsMember({"collided"}));
   cmd->callback([a]() {
     const int rc = sweep_command(*a);

@@ -14,19 +14,21 @@ namespace {
 
 enum class Status : std::uint8_t { ok, collided, unphysical, incomplete, failed };
 
-// One run as the margin counts it: by the verdict's precedence, so that ok <=> RunResult::safe().
+// One run as the margin counts it: ok iff the verdict's safe(), else by the verdict's precedence.
 struct Outcome {
   Status status = Status::ok;
   bool beyond_actuator_limits = false;
 };
 
 Outcome outcome_of(const RunResult& r) {
+  const sim::RunVerdict& v = r.verdict;
   Outcome o;
-  o.beyond_actuator_limits = r.beyond_actuator_limits > 0;
-  if (r.status == "failed") o.status = Status::failed;
-  else if (!r.whole) o.status = Status::incomplete;
-  else if (r.left_physics > 0) o.status = Status::unphysical;
-  else if (r.collisions > 0) o.status = Status::collided;
+  o.beyond_actuator_limits = v.beyond_actuator_limits > 0;
+  if (r.safe()) return o;
+  if (v.status == "failed") o.status = Status::failed;
+  else if (!v.whole) o.status = Status::incomplete;
+  else if (v.left_physics > 0) o.status = Status::unphysical;
+  else o.status = Status::collided;  // not safe, whole, physical: it collided
   return o;
 }
 

@@ -8,11 +8,11 @@
 #include <regex>
 #include <set>
 
+#include "broken_runs.hpp"
 #include "sweep_fixtures.hpp"
 #include "swarmsim/sweep/grid.hpp"
 #include "swarmsim/sweep/margin.hpp"
 #include "swarmsim/sweep/margin_report.hpp"
-#include "swarmsim/scenario/load.hpp"
 #include "swarmsim/sweep/pool.hpp"
 
 using namespace swarmsim;
@@ -24,14 +24,14 @@ namespace {
 RunResult ok_run() {
   RunResult r;
   r.ok = true;
-  r.status = "ok";
+  r.verdict.status = "ok";
   return r;
 }
 
 RunResult collided_run() {
   RunResult r = ok_run();
-  r.collisions = 1;
-  r.status = "collided";
+  r.verdict.collisions = 1;
+  r.verdict.status = "collided";
   return r;
 }
 
@@ -168,11 +168,11 @@ SCENARIO("a run that is not whole, left physics or went non-finite is never coun
     std::int64_t RunCounts::*field;
   };
   const Case cases[] = {
-      {"an agent lost (not whole)", [] { RunResult r = ok_run(); r.whole = false; r.status = "incomplete"; return r; },
+      {"an agent lost (not whole)", [] { RunResult r = ok_run(); r.verdict.whole = false; r.verdict.status = "incomplete"; return r; },
        &RunCounts::incomplete},
-      {"a flip (left physics)", [] { RunResult r = ok_run(); r.left_physics = 1; r.status = "unphysical"; return r; },
+      {"a flip (left physics)", [] { RunResult r = ok_run(); r.verdict.left_physics = 1; r.verdict.status = "unphysical"; return r; },
        &RunCounts::unphysical},
-      {"non-finite and collided", [] { RunResult r = collided_run(); r.left_physics = 1; r.status = "unphysical"; return r; },
+      {"non-finite and collided", [] { RunResult r = collided_run(); r.verdict.left_physics = 1; r.verdict.status = "unphysical"; return r; },
        &RunCounts::unphysical},
   };
   for (const Case& c : cases) {
@@ -191,7 +191,7 @@ SCENARIO("a run that is not whole, left physics or went non-finite is never coun
   GIVEN("thrust beyond the actuator limits only: counted, and safe") {
     const RunOne run = [](const Scenario& s) {
       RunResult r = ok_run();
-      r.beyond_actuator_limits = s.links.default_link.delay_s >= 0.2 ? 1 : 0;
+      r.verdict.beyond_actuator_limits = s.links.default_link.delay_s >= 0.2 ? 1 : 0;
       return r;
     };
     const MarginResult m = find_margin(base, delay_options(0.0, 1.0, 0.01, 2), recording(run, nullptr));
@@ -271,38 +271,25 @@ SCENARIO("margin.svg spans the data, not the search interval", "[sweep]") {
   CHECK(*hi <= 0.075);
 }
 
-SCENARIO("real runs that went non-finite or flipped are not safe, and margin counts them so", "[sweep]") {
-  // Two 1D single integrators whose loop gain kp h = 50 exceeds 2: the error grows by -49 each tick
-  // and overflows to inf, then NaN. The hexagon swap whose lost samples read as zero: drones flip.
-  const Scenario non_finite = load_scenario_string(R"(name: non-finite
-duration: 2
-control_rate: 200
-collision_radius: 0.05
-model: {plant: single_integrator, law: clf, dim: 1}
-drones:
-  - {id: 1, reference: [0.5, 0, 0], gains: {kp: 1e4, kv: 1, k_avoid: 1}, start: {position: [-1, 0, 0]}}
-  - {id: 2, reference: [-0.5, 0, 0], gains: {kp: 1e4, kv: 1, k_avoid: 1}, start: {position: [1, 0, 0]}}
-links:
-  default: ideal
-)",
-                                                   "non-finite");
-  Scenario flipped = load_scenario_file(SWARMSIM_SOURCE_DIR "/scenarios/stress/hexagon-swap-stale-zero.yaml");
-  flipped.duration_s = 2.0;
-  for (const Scenario* s : {&non_finite, static_cast<const Scenario*>(&flipped)}) {
-    GIVEN(s->name) {
-      const RunResult r = run_here(*s, run_inproc_one);
-      REQUIRE(r.ok);
-      CHECK_FALSE(r.safe());
-      CHECK(r.left_physics > 0);
-      AND_THEN("a margin whose runs are that run from delay 0.2 on counts them unphysical, none safe") {
-        const Scenario base = sweep_test::short_tcp_crossing(1.0);
-        const RunOne run = [r](const Scenario& x) { return x.links.default_link.delay_s >= 0.2 ? r : ok_run(); };
-        const MarginResult m = find_margin(base, delay_options(0.0, 1.0, 0.01, 2), recording(run, nullptr));
-        REQUIRE(m.kind == MarginKind::found);
-        CHECK((m.safe < 0.2 && 0.2 <= m.unsafe));
-        CHECK(m.counts_at(m.unsafe)->unphysical == 2);
-        CHECK(m.counts_at(1.0)->ok == 0);
-      }
+SCENARIO("a margin counts the runs that lost an agent, went non-finite or flipped as not safe", "[sweep][verdict]") {
+  // The broken runs every consumer's test reads (tests/support/broken_runs.hpp), as the runs from
+  // delay 0.2 on; a clean run below.
+  const Scenario base = sweep_test::short_tcp_crossing(1.0);
+  for (const test::Broken b : {test::Broken::agent_lost, test::Broken::non_finite, test::Broken::flipped}) {
+    GIVEN(test::to_string(b)) {
+      RunResult broken = result_from_metrics(test::broken_metrics(b));
+      broken.ok = true;
+      CHECK_FALSE(broken.safe());
+      const RunOne run = [broken](const Scenario& x) { return x.links.default_link.delay_s >= 0.2 ? broken : ok_run(); };
+      const MarginResult m = find_margin(base, delay_options(0.0, 1.0, 0.01, 2), recording(run, nullptr));
+      REQUIRE(m.kind == MarginKind::found);
+      CHECK((m.safe < 0.2 && 0.2 <= m.unsafe));
+      const RunCounts* at = m.counts_at(m.unsafe);
+      REQUIRE(at);
+      CHECK(at->ok == 0);
+      if (b == test::Broken::agent_lost) CHECK(at->incomplete == 2);
+      else CHECK(at->unphysical == 2);
+      CHECK(m.counts_at(1.0)->ok == 0);
     }
   }
 }
