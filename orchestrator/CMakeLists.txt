@@ -48,6 +48,7 @@ add_executable(swarm
   cli/view/run_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_html.cpp
   cli/test_command.cpp
+  cli/junit_report.cpp
   cli/echo_command.cpp
 )
 target_link_libraries(swarm PRIVATE swarmsim_scenario swarmsim_inproc swarmsim_dds swarmsim_sweep CLI11::CLI11)

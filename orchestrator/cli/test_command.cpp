@@ -1,20 +1,18 @@
-// `swarm test FILE... [--backend B] [--junit FILE]`: runs every scenario, checks its `expect:` section
-// (docs/SCENARIO.md), prints a pass/fail table and optionally writes a JUnit XML report.
+// `swarm test FILE|DIR... [--backend B] [--junit FILE]`: runs every scenario, checks its `expect:` section
+// (docs/SCENARIO.md), prints a pass/fail table and optionally writes a JUnit XML report (junit_report.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "junit_report.hpp"
 #include "out_dir.hpp"
 #include "run_status.hpp"
 #include "scenario_arg.hpp"
@@ -39,30 +37,9 @@ struct TestArgs {
   std::string out;
 };
 
-enum class Outcome { pass, fail, skipped, error };
-
-struct Case {
-  std::string file, name;
-  Outcome outcome = Outcome::error;
-  std::string message;  // why it failed, was skipped or is an error
+struct Case : JunitCase {
   std::vector<sim::ExpectCheck> checks;
-  double time_s = 0.0;
 };
-
-std::string xml_escape(const std::string& t) {
-  std::string o;
-  for (const char ch : t) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '"') o += "&quot;";
-    else if (c == '\'') o += "&apos;";
-    else if (c < 0x20 && c != '\n' && c != '\t') o += "?";  // not allowed in XML 1.0
-    else o += ch;
-  }
-  return o;
-}
 
 std::string seconds(double s) {
   char b[32];
@@ -74,61 +51,50 @@ std::string check_line(const sim::ExpectCheck& c) {
   return c.name + ": expected " + c.expected + ", got " + c.actual;
 }
 
-// JUnit XML as Jenkins, GitLab and junitparser read it: one <testsuite>, one <testcase> per file.
-std::string junit_xml(const std::vector<Case>& cases, const std::string& backend, double total_s) {
-  const auto count = [&](Outcome o) { return std::count_if(cases.begin(), cases.end(), [o](const Case& c) { return c.outcome == o; }); };
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
-  std::ostringstream x;
-  const std::string totals = "tests=\"" + std::to_string(cases.size()) + "\" failures=\"" + std::to_string(count(Outcome::fail)) +
-                             "\" errors=\"" + std::to_string(count(Outcome::error)) + "\" skipped=\"" +
-                             std::to_string(count(Outcome::skipped)) + "\" time=\"" + seconds(total_s) + "\"";
-  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  x << "<testsuites name=\"swarm test\" " << totals << ">\n";
-  x << "  <testsuite name=\"swarm test " << xml_escape(backend) << "\" " << totals << " timestamp=\"" << stamp << "\">\n";
-  for (const Case& c : cases) {
-    std::string cls = "swarm." + backend;
-    const std::string dir = std::filesystem::path(c.file).parent_path().string();
-    for (const char ch : dir) cls += ch == '/' ? '.' : ch;
-    x << "    <testcase classname=\"" << xml_escape(cls) << "\" name=\"" << xml_escape(c.name) << "\" file=\""
-      << xml_escape(c.file) << "\" time=\"" << seconds(c.time_s) << "\">\n";
-    std::string detail;
-    for (const sim::ExpectCheck& k : c.checks) detail += std::string(k.ok ? "ok     " : "FAILED ") + check_line(k) + "\n";
-    switch (c.outcome) {
-      case Outcome::pass: break;
-      case Outcome::fail:
-        x << "      <failure type=\"expectation\" message=\"" << xml_escape(c.message) << "\">" << xml_escape(detail) << "</failure>\n";
-        break;
-      case Outcome::skipped: x << "      <skipped message=\"" << xml_escape(c.message) << "\"/>\n"; break;
-      case Outcome::error:
-        x << "      <error type=\"run\" message=\"" << xml_escape(c.message) << "\">" << xml_escape(c.message) << "</error>\n";
-        break;
+// FILE arguments as files: a directory is its *.yaml files (not its subdirectories), sorted by name.
+// Throws std::invalid_argument for a directory without one.
+std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(a, ec)) {
+      out.push_back(a);
+      continue;
     }
-    if (!detail.empty()) x << "      <system-out>" << xml_escape(detail) << "</system-out>\n";
-    x << "    </testcase>\n";
+    std::vector<std::string> in;
+    for (const auto& e : std::filesystem::directory_iterator(a, ec))
+      if (e.path().extension() == ".yaml" && !e.is_directory(ec)) in.push_back(e.path().string());
+    if (ec) throw std::invalid_argument("'" + a + "': cannot list the directory: " + ec.message());
+    if (in.empty()) throw std::invalid_argument("'" + a + "' is a directory without *.yaml files");
+    std::sort(in.begin(), in.end());
+    out.insert(out.end(), in.begin(), in.end());
   }
-  x << "  </testsuite>\n</testsuites>\n";
-  return x.str();
+  return out;
 }
 
-// One scenario: load, run, check. `dir` (may be empty): where its results directory goes.
-Case run_case(const TestArgs& a, const std::string& file, const std::filesystem::path& dir, const std::atomic<bool>& stop) {
+// A file loaded with the --set values: its scenario, or why it is not one (an invalid file).
+struct Loaded {
+  std::string file;
+  std::optional<Scenario> scenario;
+  std::string error;
+};
+
+// One scenario: run, check. `dir` (may be empty): where its results directory goes.
+Case run_case(const TestArgs& a, const Loaded& l, const std::filesystem::path& dir, const std::atomic<bool>& stop) {
   Case c;
-  c.file = file;
-  c.name = std::filesystem::path(file).stem().string();
+  c.file = l.file;
+  c.name = std::filesystem::path(l.file).stem().string();
   const auto t0 = std::chrono::steady_clock::now();
   const auto done = [&] {
     c.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const sim::ExpectCheck& k : c.checks) c.detail += std::string(k.ok ? "ok     " : "FAILED ") + check_line(k) + "\n";
     return c;
   };
-  Scenario s;
-  try {
-    s = sweep::load_with_sets(file, a.sets);
-  } catch (const std::exception& e) {
-    c.message = e.what();
+  if (!l.scenario) {
+    c.message = l.error;
     return done();
   }
+  const Scenario& s = *l.scenario;
   c.name = s.name;
   if (s.expect.empty()) {
     c.outcome = Outcome::skipped;
@@ -175,12 +141,20 @@ Case run_case(const TestArgs& a, const std::string& file, const std::filesystem:
   return done();
 }
 
-int test_command(const TestArgs& a) {
+int test_command(const TestArgs& a, bool junit_given) {
+  // The whole command line first (exit 3): nothing runs on a bad one.
   std::filesystem::path out;
   if (!a.out.empty()) {
     out = normal_out_dir(a.out);
     if (const std::string why = out_dir_problem(out); !why.empty()) {
       std::cerr << "swarm test: --out: '" << out.string() << "' " << why << "\n";
+      return kExitUsage;
+    }
+  }
+  JunitFile junit;
+  if (junit_given) {
+    if (const std::string why = junit.open(a.junit); !why.empty()) {
+      std::cerr << "swarm test: --junit: '" << a.junit << "' " << why << "\n";
       return kExitUsage;
     }
   }
@@ -202,17 +176,36 @@ int test_command(const TestArgs& a) {
       return kExitUsage;
     }
   }
+  std::vector<Loaded> files;
+  try {
+    for (const std::string& f : scenario_files(a.files)) files.push_back({f, std::nullopt, ""});
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "swarm test: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  // Every file with the --set values: a bad --set is the command line's (exit 3, one line), an invalid
+  // file that file's ERROR.
+  for (Loaded& l : files) {
+    try {
+      l.scenario = sweep::load_with_sets(l.file, a.sets);
+    } catch (const sweep::SweepError& e) {
+      std::cerr << "swarm test: " << e.what() << " (in " << l.file << ")\n";
+      return kExitUsage;
+    } catch (const std::exception& e) {
+      l.error = e.what();
+    }
+  }
   const std::atomic<bool>& stop = install_stop_signal();
   std::vector<Case> cases;
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t width = 8;
-  for (const std::string& f : a.files) width = std::max(width, std::filesystem::path(f).stem().string().size());
+  for (const Loaded& l : files) width = std::max(width, l.scenario ? l.scenario->name.size() : std::filesystem::path(l.file).stem().string().size());
   const char* label[] = {"PASS ", "FAIL ", "SKIP ", "ERROR"};
   try {
-    for (std::size_t i = 0; i < a.files.size(); ++i) {
+    for (std::size_t i = 0; i < files.size(); ++i) {
       const std::filesystem::path dir =
-          out.empty() ? std::filesystem::path() : out / (std::to_string(i) + "-" + std::filesystem::path(a.files[i]).stem().string());
-      cases.push_back(run_case(a, a.files[i], dir, stop));
+          out.empty() ? std::filesystem::path() : out / (std::to_string(i) + "-" + std::filesystem::path(files[i].file).stem().string());
+      cases.push_back(run_case(a, files[i], dir, stop));
       const Case& c = cases.back();
       std::size_t ok = 0;
       for (const auto& k : c.checks) ok += k.ok;
@@ -234,15 +227,10 @@ int test_command(const TestArgs& a) {
   std::cout << cases.size() << " scenarios: " << count(Outcome::pass) << " passed, " << count(Outcome::fail) << " failed, "
             << count(Outcome::skipped) << " skipped, " << count(Outcome::error) << " errors\n";
   if (!out.empty()) std::cout << "results: " << out.string() << "\n";
-  if (!a.junit.empty()) {
-    const std::string tmp = a.junit + ".partial";
-    std::ofstream f(tmp, std::ios::trunc);
-    f << junit_xml(cases, a.backend, total);
-    f.close();
-    std::error_code ec;
-    if (!f || (std::filesystem::rename(tmp, a.junit, ec), ec)) {
-      std::filesystem::remove(tmp, ec);
-      std::cerr << "swarm test: --junit: cannot write '" << a.junit << "'\n";
+  if (junit.is_open()) {
+    const std::vector<JunitCase> report(cases.begin(), cases.end());
+    if (const std::string why = junit.commit(junit_xml(report, a.backend, total)); !why.empty()) {
+      std::cerr << "swarm test: --junit: cannot write '" << a.junit << "': " << why << "\n";
       return kExitFailed;
     }
   }
@@ -254,15 +242,18 @@ int test_command(const TestArgs& a) {
 void add_test_command(CLI::App& app) {
   auto a = std::make_shared<TestArgs>();
   CLI::App* cmd = app.add_subcommand("test", "Run scenarios and check their expect: sections (a pass/fail table, JUnit XML)");
-  cmd->add_option("FILE", a->files, "Scenario files (YAML) with an expect: section (docs/SCENARIO.md)")->required();
+  cmd->add_option("FILE", a->files,
+                  "Scenario files (YAML) with an expect: section (docs/SCENARIO.md); a directory: its *.yaml files, sorted")
+      ->required();
   add_set_option(cmd, a->sets);
   cmd->add_option("--backend", a->backend, "inproc, or dds (each a lockstep dds run)")->check(CLI::IsMember({"inproc", "dds"}));
   cmd->add_option("--vendor", a->vendor, "dds: fast | cyclone | mixed")->check(CLI::IsMember({"fast", "cyclone", "mixed"}));
   cmd->add_option("--domain", a->domain, "dds: DDS domain id (default 200 + pid % 30)")->check(CLI::Range(1, 230));
-  cmd->add_option("--junit", a->junit, "Also write a JUnit XML report to this file (one testcase per scenario)");
+  CLI::Option* junit = cmd->add_option(
+      "--junit", a->junit, "Also write a JUnit XML report to this file (one testcase per scenario); its directory must exist");
   cmd->add_option("--out", a->out, "Also write every run's results directory into this new directory (default: none)");
-  cmd->callback([a]() {
-    const int rc = test_command(*a);
+  cmd->callback([a, junit]() {
+    const int rc = test_command(*a, junit->count() > 0);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });
 }

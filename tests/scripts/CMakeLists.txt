@@ -65,3 +65,10 @@ add_test(NAME scripts_help
          COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_help.py
                  --swarm $<TARGET_FILE:swarm> --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts_help PROPERTIES LABELS scripts TIMEOUT 120)
+
+# `swarm test` as a CI job meets it: a well-formed UTF-8 JUnit report whatever the names hold, written
+# under a name of its own (no planted symlink followed, concurrent runs apart), bad command lines found
+# before anything runs, directories of scenarios, and what it reports of runs that are not ok.
+add_test(NAME scripts_swarm_test
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_swarm_test.py --swarm $<TARGET_FILE:swarm>)
+set_tests_properties(scripts_swarm_test PROPERTIES LABELS scripts TIMEOUT 300)
