@@ -53,6 +53,7 @@ add_executable(swarm
   cli/echo_command.cpp
 )
 target_link_libraries(swarm PRIVATE swarmsim_scenario swarmsim_inproc swarmsim_dds swarmsim_sweep CLI11::CLI11)
+target_link_libraries(swarm PRIVATE fmt::fmt)  # swarm test's table and JUnit report
 
 # swarm view: the page (cli/view/viewer.html, no library: canvases only) compiled into the binary.
 set(SWARMSIM_VIEWER_HTML ${CMAKE_CURRENT_SOURCE_DIR}/cli/view/viewer.html)

@@ -6,11 +6,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <sstream>
 #include <utility>
+
+#include <fmt/format.h>
 
 namespace swarmsim::cli {
 
@@ -55,11 +56,7 @@ void hex_bytes(std::string& o, std::string_view bytes) {
   }
 }
 
-std::string seconds(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", s);
-  return b;
-}
+std::string seconds(double s) { return fmt::format("{:.3f}", s); }
 
 }  // namespace
 

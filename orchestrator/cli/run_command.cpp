@@ -153,13 +153,15 @@ int run(const RunArgs& a) {
       out = sim::run_inproc(s, opt);
     }
     out.metrics["results_dir"] = dir.string();
-    if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s.expect, out.metrics, out.links));
+    if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s, out.metrics, out.links));
     sim::write_results(*rd, s, out, sink);
   } catch (const sim::Interrupted&) {
     std::cerr << "swarm run: interrupted; no results written\n";
     return kExitInterrupted;
   } catch (sim::RunFailed& e) {  // keep what was measured, whole, and say it failed
     e.partial.metrics["results_dir"] = dir.string();  // its verdict (failed) is the backend's
+    if (!s.expect.empty())  // checked on what was recorded, as its verdict says (it is not whole)
+      e.partial.metrics["expect"] = sim::expect_json(sim::check_expectations(s, e.partial.metrics, e.partial.links));
     try {
       sim::write_results(*rd, s, e.partial, traj ? &*traj : nullptr);
       std::cerr << "swarm run: " << e.what() << "; the " << e.partial.metrics.value("ticks", 0)

@@ -2,7 +2,6 @@
 // (docs/SCENARIO.md), prints a pass/fail table and optionally writes a JUnit XML report (junit_report.hpp).
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +9,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "junit_report.hpp"
@@ -39,12 +40,6 @@ struct TestArgs {
 struct Case : JunitCase {
   std::vector<sim::ExpectCheck> checks;
 };
-
-std::string seconds(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", s);
-  return b;
-}
 
 std::string check_line(const sim::ExpectCheck& c) {
   return c.name + ": expected " + c.expected + ", got " + c.actual;
@@ -109,21 +104,26 @@ Case run_case(const TestArgs& a, const Loaded& l, const std::filesystem::path& d
       traj.emplace(rd->staged("trajectories.csv"));
     }
     sim::RunOutput out;
-    if (a.backend == "dds") {
-      dds::LaunchOptions o;
-      o.run_id = sim::make_run_id(s.name, "dds");
-      o.vendor = a.vendor;
-      o.domain_id = a.domain;
-      o.trajectories = traj ? &*traj : nullptr;
-      out = dds::run_dds(s, o, stop);
-    } else {
-      sim::InprocOptions o;
-      o.trajectories = traj ? &*traj : nullptr;
-      o.stop = &stop;
-      out = sim::run_inproc(s, o);
+    try {
+      if (a.backend == "dds") {
+        dds::LaunchOptions o;
+        o.run_id = sim::make_run_id(s.name, "dds");
+        o.vendor = a.vendor;
+        o.domain_id = a.domain;
+        o.trajectories = traj ? &*traj : nullptr;
+        o.log = [&s](const std::string& line) { std::cerr << "swarm test: " << s.name << ": " << line << "\n"; };
+        out = dds::run_dds(s, o, stop);
+      } else {
+        sim::InprocOptions o;
+        o.trajectories = traj ? &*traj : nullptr;
+        o.stop = &stop;
+        out = sim::run_inproc(s, o);
+      }
+    } catch (sim::RunFailed& e) {  // what was recorded, with its verdict (failed): checked like any run
+      out = std::move(e.partial);
     }
     out.metrics["results_dir"] = dir.string();
-    c.checks = sim::check_expectations(s.expect, out.metrics, out.links);
+    c.checks = sim::check_expectations(s, out.metrics, out.links);
     out.metrics["expect"] = sim::expect_json(c.checks);
     if (rd) sim::write_results(*rd, s, out, traj ? &*traj : nullptr);
   } catch (const sim::Interrupted&) {
@@ -210,7 +210,7 @@ int test_command(const TestArgs& a, bool junit_given) {
       for (const auto& k : c.checks) ok += k.ok;
       std::cout << label[int(c.outcome)] << "  " << std::setw(int(width)) << std::left << c.name << "  " << std::setw(7)
                 << (c.checks.empty() ? "" : std::to_string(ok) + "/" + std::to_string(c.checks.size())) << "  "
-                << std::setw(8) << std::right << seconds(c.time_s) + " s" << "  " << c.file << "\n";
+                << std::setw(8) << std::right << fmt::format("{:.3f} s", c.time_s) << "  " << c.file << "\n";
       if (c.outcome == Outcome::fail)
         for (const auto& k : c.checks)
           if (!k.ok) std::cout << "       " << check_line(k) << "\n";

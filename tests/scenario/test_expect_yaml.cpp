@@ -38,8 +38,15 @@ TEST_CASE("expect: every key reads, writes back and loads back equal", "[scenari
   min_distance_at_least: 0.25
   pairs: [{pair: [2, 1], min_distance_at_least: 0.5}]
   final_position_error_below: 0.01
-  sane: true
-  run_status: ok
+  first_reach_at_most: {x: 3, z: 4.5}
+  rms_modified_at_most: {y: 0.02}
+  max_tilt_at_most: 30
+  thrust_within: [0.1, 1.3066]
+  drones:
+    - {id: 2, max_tilt_at_most: 10, first_reach_at_most: {y: 2}}
+  sanity_at_most: {left_physics: 0, flip: 1, beyond_actuator_limits: 3}
+  whole: true
+  status: [ok, collided]
   links:
     - {from: 1, to: 2, stat: longest_outage_s, at_most: 2}
     - {stat: delivered_fraction, at_least: 0.9, at_most: 1}
@@ -49,9 +56,18 @@ TEST_CASE("expect: every key reads, writes back and loads back equal", "[scenari
   CHECK(e.min_distance_at_least_m == 0.25);
   REQUIRE(e.pairs.size() == 1);
   CHECK((e.pairs[0].a == 2 && e.pairs[0].b == 1 && e.pairs[0].min_distance_at_least_m == 0.5));
-  CHECK(e.final_position_error_below_m == 0.01);
-  CHECK(e.sane == true);
-  CHECK(e.run_status == std::string("ok"));
+  CHECK(e.every_drone.final_position_error_below_m == 0.01);
+  CHECK((e.every_drone.first_reach_at_most_s[0] == 3.0 && !e.every_drone.first_reach_at_most_s[1] &&
+         e.every_drone.first_reach_at_most_s[2] == 4.5));
+  CHECK((!e.every_drone.rms_modified_at_most_m[0] && e.every_drone.rms_modified_at_most_m[1] == 0.02));
+  CHECK(e.every_drone.max_tilt_at_most_deg == 30.0);
+  CHECK(e.every_drone.thrust_within_N == std::array<double, 2>{0.1, 1.3066});
+  REQUIRE(e.drones.size() == 1);
+  CHECK((e.drones[0].id == 2 && e.drones[0].max_tilt_at_most_deg == 10.0 && e.drones[0].first_reach_at_most_s[1] == 2.0 &&
+         !e.drones[0].final_position_error_below_m));
+  CHECK(e.sanity_at_most == std::map<std::string, std::int64_t>{{"left_physics", 0}, {"flip", 1}, {"beyond_actuator_limits", 3}});
+  CHECK(e.whole == true);
+  CHECK(e.status == std::vector<std::string>{"ok", "collided"});
   REQUIRE(e.links.size() == 2);
   CHECK((!e.links[0].every && e.links[0].from == 1 && e.links[0].to == 2 && e.links[0].at_most == 2.0 && !e.links[0].at_least));
   CHECK((e.links[1].every && e.links[1].stat == "delivered_fraction" && e.links[1].at_least == 0.9));
@@ -67,11 +83,41 @@ TEST_CASE("a scenario without expect: writes none and has none", "[scenario]") {
 }
 
 TEST_CASE("expect: errors name the file, line and key", "[scenario]") {
-  CHECK_THAT(error_of("expect:\n  colision: true\n"), Contains("e.yaml:8:3: expect.colision: unknown key"));
+  // An unknown key names the valid ones, every one of them.
+  const std::string unknown = error_of("expect:\n  colision: true\n");
+  CHECK_THAT(unknown, Contains("e.yaml:8:3: expect.colision: unknown key; valid: collision, "));
+  // Each is also in the round-trip test above: the list is the keys read.
+  for (const char* key : {"collision", "min_distance_at_least", "pairs", "final_position_error_below", "first_reach_at_most",
+                          "rms_modified_at_most", "max_tilt_at_most", "thrust_within", "drones", "sanity_at_most", "whole",
+                          "status", "links"}) {
+    INFO(key);
+    CHECK_THAT(unknown, Contains(std::string(" ") + key));
+  }
   CHECK_THAT(error_of("expect: {}\n"), Contains("expect: empty"));
   CHECK_THAT(error_of("expect:\n  collision: maybe\n"), Contains("expect.collision: expected true or false"));
   CHECK_THAT(error_of("expect:\n  min_distance_at_least: -1\n"), Contains("expect.min_distance_at_least"));
-  CHECK_THAT(error_of("expect:\n  run_status: fine\n"), Contains("expect.run_status"));
+  CHECK_THAT(error_of("expect:\n  status: fine\n"), Contains("expect.status: expected one of failed, incomplete"));
+  CHECK_THAT(error_of("expect:\n  status: [ok, ok]\n"), Contains("listed twice"));
+  CHECK_THAT(error_of("expect:\n  run_status: complete\n"), Contains("expect.run_status: no longer a key"));
+  CHECK_THAT(error_of("expect:\n  sane: true\n"), Contains("expect.sane: no longer a key"));
+  CHECK_THAT(error_of("expect:\n  first_reach_at_most: {w: 1}\n"),
+             Contains("e.yaml:8:25: expect.first_reach_at_most.w: unknown key; valid: x, y, z"));
+  CHECK_THAT(error_of("expect:\n  first_reach_at_most: {}\n"), Contains("give at least one of x, y, z"));
+  CHECK_THAT(error_of("expect:\n  thrust_within: [2, 1]\n"), Contains("lo <= hi"));
+  CHECK_THAT(error_of("expect:\n  max_tilt_at_most: 200\n"), Contains("expect.max_tilt_at_most"));
+  CHECK_THAT(error_of("expect:\n  sanity_at_most: {flips: 0}\n"),
+             Contains("expect.sanity_at_most.flips: unknown key; valid: left_physics, beyond_actuator_limits"));
+  CHECK_THAT(error_of("expect:\n  sanity_at_most: {flip: -1}\n"), Contains("expect.sanity_at_most.flip"));
+  CHECK_THAT(error_of("expect:\n  drones: [{id: 3, max_tilt_at_most: 10}]\n"),
+             Contains("expect.drones[0].id: drone 3 is virtual"));
+  CHECK_THAT(error_of("expect:\n  drones: [{id: 9, max_tilt_at_most: 10}]\n"), Contains("expect.drones[0].id: no drone with id 9"));
+  CHECK_THAT(error_of("expect:\n  drones: [{id: 1}]\n"), Contains("give at least one bound besides id"));
+  CHECK_THAT(error_of("expect:\n  drones: [{id: 1, max_tilt_at_most: 1}, {id: 1, thrust_within: [0, 1]}]\n"),
+             Contains("listed twice"));
+  CHECK_THAT(error_of("expect:\n  drones: [{id: 1, collision: true}]\n"),
+             Contains("expect.drones[0].collision: unknown key; valid: id, final_position_error_below"));
+  CHECK_THAT(error_of("expect:\n  links: [{stat: lost, at_most: 1, every: true}]\n"),
+             Contains("expect.links[0].every: unknown key; valid: from, to, stat, at_least, at_most"));
   CHECK_THAT(error_of("expect:\n  pairs: [{pair: [1, 9], min_distance_at_least: 1}]\n"),
              Contains("expect.pairs[0].pair: no drone with id 9"));
   CHECK_THAT(error_of("expect:\n  pairs: [{pair: [1, 1], min_distance_at_least: 1}]\n"), Contains("two different drones"));
