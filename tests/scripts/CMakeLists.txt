@@ -75,7 +75,9 @@ set_tests_properties(scripts_help PROPERTIES LABELS scripts TIMEOUT 120)
 
 # `swarm test` as a CI job meets it: a well-formed UTF-8 JUnit report whatever the names hold, written
 # under a name of its own (no planted symlink followed, concurrent runs apart), bad command lines found
-# before anything runs, directories of scenarios, and what it reports of runs that are not ok.
+# before anything runs, directories of scenarios, and what it reports of runs that are not ok (one dds
+# run on domain 57 whose agent 2 is killed).
 add_test(NAME scripts_swarm_test
-         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_swarm_test.py --swarm $<TARGET_FILE:swarm>)
+         COMMAND ${SWARMSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_swarm_test.py --swarm $<TARGET_FILE:swarm>
+                 --scenarios ${PROJECT_SOURCE_DIR}/scenarios)
 set_tests_properties(scripts_swarm_test PROPERTIES LABELS scripts TIMEOUT 300)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """CTest driver: `swarm test` and its JUnit report as a CI job meets them (docs/SCENARIO.md, expect).
 
-    test_swarm_test.py --swarm PATH
+    test_swarm_test.py --swarm PATH --scenarios DIR
 
 - The report is well-formed XML in UTF-8 (read by expat, which refuses anything else) whatever bytes the
   file names and error messages hold: a byte that is not UTF-8 and a control character appear as \\xHH.
@@ -11,14 +11,23 @@
   command lines: one line, exit 3, before any scenario runs.
 - A directory argument runs its *.yaml files in name order; the classname keeps the relative path's
   structure (swarm.inproc.a.b for a/b/x.yaml).
+- What it reports of runs that are not ok, in the table, metrics.json `expect` and the report: one
+  that went non-finite (NaN states from t = 0.005 s: no collision counted, min d of the first tick)
+  fails every distance bound and its final error; one that flipped fails `sanity_at_most` and `status`;
+  one that lost an agent (dds lockstep, kill -9 of agent 2 mid-run, domain 57) fails the implied
+  `whole`, naming the agent.
 Exit 1 if any check failed.
 """
 
 import argparse
+import glob
+import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import xml.etree.ElementTree as ET
 from checks import Checks
 
@@ -52,10 +61,122 @@ def parse(path):
         return None
 
 
+# Force and torque gusts of 1e300 (accepted): every state is NaN from the first tick on.
+NON_FINITE = """name: non-finite
+duration: 0.5
+gusts: {force_sigma: 1e300, torque_sigma: 1e300, correlation_time: 0.1}
+drones:
+  - {id: 1, reference: [0, 0, -1], start: {position: [0, 0, 0]}}
+  - {id: 2, reference: [1, 0, -1], start: {position: [1, 0, 0]}}
+expect:
+  collision: false
+  min_distance_at_least: 0.5
+  final_position_error_below: 0.1
+"""
+
+
+def failure_message(cases):
+    """The first testcase's <failure> message, or "" without one."""
+    f = cases[0].find("failure") if cases else None
+    return (f.get("message") or "") if f is not None else ""
+
+
+def expect_checks(out_dir):
+    """name -> (ok, actual) of the one run's metrics.json `expect`, or {} without one."""
+    runs = glob.glob(os.path.join(out_dir, "*", "metrics.json"))
+    if len(runs) != 1:
+        return {}
+    with open(runs[0]) as f:
+        return {c["name"]: (c["ok"], c["actual"]) for c in json.load(f).get("expect", {}).get("checks", [])}
+
+
+def children(pid):
+    out = []
+    for task in glob.glob(f"/proc/{pid}/task/*/children"):
+        with open(task) as f:
+            out += [int(c) for c in f.read().split()]
+    return out
+
+
+def cmdline(pid):
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return f.read().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""
+
+
+def consumers(swarm, scenarios, tmp, check):
+    """swarm test on a run that went non-finite, one that flipped and one that lost an agent."""
+    nf = os.path.join(tmp, "non-finite.yaml")
+    write(nf, NON_FINITE)
+    out, report = os.path.join(tmp, "nf-out"), os.path.join(tmp, "nf.xml")
+    rc, text, err = run([swarm, "test", nf, "--out", out, "--junit", report])
+    got = expect_checks(out)
+    check(rc == 1 and "FAIL" in text, f"non-finite: exit {rc} (want 1)\n{text}{err}")
+    check({k: ok for k, (ok, _) in got.items()} ==
+          {"whole": True, "collision": False, "min_distance_at_least": False, "final_position_error_below": False},
+          f"non-finite: every distance bound and the final error fail: {got}")
+    check("non-finite state" in got.get("collision", (0, ""))[1], f"non-finite: the collision check says why: {got}")
+    cases = parse(report)
+    check("3 of 4 expectations failed" in failure_message(cases),
+          "non-finite: the report's failure counts the checks")
+
+    hexagon = os.path.join(scenarios, "stress", "hexagon-swap-stale-zero.yaml")
+    with open(hexagon) as f:
+        text = f.read()
+    flipped = os.path.join(tmp, "flipped.yaml")
+    write(flipped, text.replace("duration:", "duration: 2 #", 1) + "\nexpect:\n  sanity_at_most: {left_physics: 0}\n  status: ok\n")
+    out = os.path.join(tmp, "flip-out")
+    rc, text, err = run([swarm, "test", flipped, "--out", out])
+    got = expect_checks(out)
+    check(rc == 1, f"flipped: exit {rc} (want 1)\n{text}{err}")
+    check(not got.get("sanity_at_most.left_physics", (True,))[0] and not got.get("status", (True,))[0],
+          f"flipped: left_physics and status fail: {got}")
+    check("unphysical" in got.get("status", (0, ""))[1] and "whole" not in got, f"flipped: the status says unphysical: {got}")
+
+    trio = os.path.join(tmp, "trio.yaml")
+    with open(os.path.join(scenarios, "faults", "trio-hover.yaml")) as f:
+        write(trio, f.read() + "\nexpect:\n  collision: false\n")
+    out, report = os.path.join(tmp, "lost-out"), os.path.join(tmp, "lost.xml")
+    err_path = os.path.join(tmp, "lost.err")
+    with open(err_path, "wb") as errf:
+        p = subprocess.Popen([swarm, "test", trio, "--backend", "dds", "--vendor", "cyclone", "--domain", "57",
+                              "--out", out, "--junit", report], stdout=subprocess.PIPE, stderr=errf)
+        # Mid-run: once its processes are ready (the line on stderr), the run ticks for several seconds.
+        deadline = time.monotonic() + 90
+        victim = None
+        while time.monotonic() < deadline and victim is None and p.poll() is None:
+            with open(err_path, "rb") as f:
+                if b"processes ready after" in f.read():
+                    victim = next((c for c in children(p.pid) if "swarm-agent --id 2 " in cmdline(c)), None)
+            time.sleep(0.05)
+        if victim is not None:
+            time.sleep(0.4)  # well into the run, drones taking off (as test_dds_faults)
+            os.kill(victim, signal.SIGKILL)
+        try:
+            text = p.communicate(timeout=180)[0].decode("utf-8", "replace")
+        except subprocess.TimeoutExpired:
+            p.kill()
+            text = p.communicate()[0].decode("utf-8", "replace")
+    with open(err_path, errors="replace") as f:
+        err = f.read()
+    check(victim is not None, f"lost agent: agent 2 found and killed\n{err}")
+    got = expect_checks(out)
+    check(p.returncode == 1 and "FAIL" in text, f"lost agent: exit {p.returncode} (want 1)\n{text}{err}")
+    check(not got.get("whole", (True,))[0] and "agent 2" in got.get("whole", (0, ""))[1],
+          f"lost agent: the implied whole check fails naming agent 2: {got}")
+    cases = parse(report) if os.path.exists(report) else None
+    check("agent 2" in failure_message(cases),
+          "lost agent: the report's failure names agent 2")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--swarm", required=True)
-    swarm = ap.parse_args().swarm
+    ap.add_argument("--scenarios", required=True)
+    args = ap.parse_args()
+    swarm = args.swarm
     check = Checks()
     with tempfile.TemporaryDirectory(prefix="swarmsim-test-cmd-") as tmp:
         good = os.path.join(tmp, "good.yaml")
@@ -135,6 +256,8 @@ def main():
         cases = parse(os.path.join(tmp, "cls.xml")) if rc == 0 else None
         check(cases and cases[0].get("classname") == "swarm.inproc.cls.ci",
               f"classname of cls/ci/x.yaml: {cases[0].get('classname') if cases else (rc, out, err)}")
+
+        consumers(swarm, args.scenarios, tmp, check)
     return check.report()
 
 
