@@ -169,7 +169,7 @@ int run(const RunArgs& a) {
       out = sim::run_inproc(s, opt);
     }
     out.metrics["results_dir"] = dir.string();
-    if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s.expect, out.metrics, out.links));
+    if (!s.expect.empty()) out.metrics["expect"] = sim::expect_json(sim::check_expectations(s, out.metrics, out.links));
     if (lrec) lrec->finish();
     sim::write_results(*rd, s, out, sink);
   } catch (const sim::Interrupted&) {
@@ -177,6 +177,8 @@ int run(const RunArgs& a) {
     return kExitInterrupted;
   } catch (sim::RunFailed& e) {  // keep what was measured, whole, and say it failed
     e.partial.metrics["results_dir"] = dir.string();  // its verdict (failed) is the backend's
+    if (!s.expect.empty())  // checked on what was recorded, as its verdict says (it is not whole)
+      e.partial.metrics["expect"] = sim::expect_json(sim::check_expectations(s, e.partial.metrics, e.partial.links));
     try {
       if (lrec) lrec->finish();
       sim::write_results(*rd, s, e.partial, traj ? &*traj : nullptr);
