@@ -26,7 +26,7 @@ std::uint64_t gust_seed(std::uint64_t scenario_seed, DroneId id) {
 
 LagStep motor_lag_step(const Command& y, const Command& u, double h, double T) {
   const double e = std::exp(-h / T);
-  const double m = T / h * (1.0 - e);  // mean of e^{-s/T} over [0, h]
+  const double m = -std::expm1(-h / T) * (T / h);  // mean of e^{-s/T} over [0, h]; expm1: 1 - e cancels for h << T
   LagStep r;
   r.y_next.f_N = u.f_N + (y.f_N - u.f_N) * e;
   r.y_next.tau_B = u.tau_B + (y.tau_B - u.tau_B) * e;

@@ -47,6 +47,19 @@ TEST_CASE("motor lag: the step response is u (1 - exp(-t/T)) at every substep, a
   CHECK(z.f_N == Approx(1.0 - std::exp(-1.0)).epsilon(1e-12));
 }
 
+TEST_CASE("motor lag: a time constant far beyond the step keeps the motors where they were (the mean is not u)", "[plant][models]") {
+  // The mean of e^{-s/T} over [0, h] is (T/h)(1 - e^{-h/T}) = 1 - x/2 + x^2/6 - ... with x = h/T: from its
+  // series, not from 1 - e^{-x}, which rounds to 0 for x below 1.1e-16 (the motors then vanish).
+  const double h = 1e-3, y = 0.2, u = 0.9;
+  for (const double T : {1e9, 1e11, 1e13, 3e13, 1e14, 1e18}) {
+    const double x = h / T;
+    const double m = 1.0 - x / 2.0 + x * x / 6.0;
+    const plant::LagStep s = plant::motor_lag_step(Command{y, Vec3::Zero()}, Command{u, Vec3::Zero()}, h, T);
+    CHECK(std::abs(s.mean.f_N - (u + (y - u) * m)) <= 1e-15);
+    CHECK(std::abs(s.y_next.f_N - (y + (u - y) * x)) <= 1e-15);  // y + (u - y)(1 - e^{-x}), to first order in x
+  }
+}
+
 TEST_CASE("motor lag in the plant step: a level drone's vertical velocity is the closed form of the lagged thrust", "[plant][models]") {
   Scenario s = one_drone(1.0);
   s.motors = MotorLag{true, 0.05};
