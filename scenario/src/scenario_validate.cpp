@@ -89,7 +89,14 @@ void check_models(const Scenario& s, const Checker& c) {
     if (s.formation.omega_f_F != Vec3::Zero())
       c.fail("takeoff", "needs a fixed formation frame (omega_f = 0): the take-off climbs to a constant altitude");
   }
-  if (s.motors.enabled) c.positive("motors.time_constant", s.motors.time_constant_s, " s");
+  if (s.motors.enabled) {
+    c.positive("motors.time_constant", s.motors.time_constant_s, " s");
+    if (!(s.motors.time_constant_s <= kMaxMotorTimeConstant_s))
+      c.fail("motors.time_constant", "must be at most " + format_number(kMaxMotorTimeConstant_s) +
+                                         " s (a rotor speed's lag, tens of ms: docs/MODELS.md; a lag of seconds is no motor, "
+                                         "the drone would not lift off in the run), got " +
+                                         format_number(s.motors.time_constant_s) + " s");
+  }
   if (s.gusts.enabled) {
     c.non_negative("gusts.force_sigma", s.gusts.force_sigma_N, " N");
     c.non_negative("gusts.torque_sigma", s.gusts.torque_sigma_Nm, " N m");

@@ -29,5 +29,6 @@ inline constexpr double kMinSeparation_m = 1e-9;  // d_ij,r and d_ij(0) below th
 inline constexpr int kMaxDroneId = 9999;
 inline constexpr double kMaxTicks = 0x1p53;            // duration x control_rate
 inline constexpr double kMaxSubsteps = 2147483647.0;  // plant_rate / control_rate (an int)
+inline constexpr double kMaxMotorTimeConstant_s = 1.0;  // motors.time_constant
 
 }  // namespace swarmsim::detail

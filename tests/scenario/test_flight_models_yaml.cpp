@@ -77,6 +77,10 @@ TEST_CASE("models: every bound and unknown key is an error naming the key and th
   require_error(two("takeoff: {hold: 0}\nformation: {omega_f: [0, 0, 0.1]}\n"), "takeoff", 1, "omega_f = 0");
   require_error(two("motors: {time_constant: 0}\n"), "motors.time_constant", 1, "must be > 0");
   require_error(two("motors: {}\n"), "motors.time_constant", 1, "missing");
+  // a lag of seconds is no motor (the bound, docs/SCENARIO.md); 1 s is the largest accepted
+  require_error(two("motors: {time_constant: 1.5}\n"), "motors.time_constant", 1, "must be at most 1 s");
+  require_error(two("motors: {time_constant: 1e13}\n"), "motors.time_constant", 1, "must be at most 1 s");
+  CHECK(load_scenario_string(two("motors: {time_constant: 1}\n"), kFile).motors.time_constant_s == 1.0);
   require_error(two("gusts: {force_sigma: -0.1, correlation_time: 1}\n"), "gusts.force_sigma", 1, "must be >= 0");
   require_error(two("gusts: {force_sigma: 0.1, correlation_time: 0}\n"), "gusts.correlation_time", 1, "must be > 0");
   require_error(two("gusts: {force_sigma: .nan, correlation_time: 1}\n"), "gusts.force_sigma", 1, "finite");
