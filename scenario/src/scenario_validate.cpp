@@ -293,6 +293,20 @@ void check_model(const Scenario& s, const Checker& c) {
   if (s.feedforward != Feedforward::agent)
     c.fail("feedforward", "is the quadcopter's attitude feedforward: a point mass has none (leave it out)");
   if (s.limits.enabled) c.fail("actuator_limits", "bound a quadcopter's thrust and torque: a point mass has none");
+  // What only the quadcopter uses: refused rather than ignored (and listed in scenario.yaml as run).
+  if (s.gusts.enabled) c.fail("gusts", "push a quadcopter's body (the plant (3.76)): a point mass has none (leave it out)");
+  if (s.motors.enabled) c.fail("motors", "lag a quadcopter's thrust and torque: a point mass has none (leave it out)");
+  if (s.takeoff.enabled) c.fail("takeoff", "is the quadcopter's climb from the ground: a point mass has no ground (leave it out)");
+  if (s.saturation.enabled)
+    c.fail("law.saturation", "bounds the quadcopter law's thrust and tilt (3.112): a point mass has neither (leave it out)");
+  if (s.personal_space)
+    c.fail("law.repulsion", "bodies is the quadcopter law's personal space: the point-mass laws (3.6), (3.45), (3.63) "
+                            "repel on d_ij (leave it out)");
+  for (int a = m.dim; a < 3; ++a)
+    if (m.reference_velocity_F[a] != 0.0)
+      c.fail("model.reference_velocity", "a " + std::to_string(m.dim) + "D point mass moves along the first " +
+                                             std::to_string(m.dim) + " axes of F: its " + std::string(1, "xyz"[a]) +
+                                             " component must be 0, got " + format_number(m.reference_velocity_F[a]));
   if (s.formation.omega_f_F != Vec3::Zero())
     c.fail("formation.omega_f", "must be 0 for a point mass: the laws (3.6), (3.45), (3.63) are stated in a fixed frame");
   if (s.formation.centre.active())

@@ -74,3 +74,25 @@ TEST_CASE("model: what the laws cannot take is refused with its key and line", "
   require_error(clf_1d("{plant: quadcopter}", "    reference_wave: {amplitude: [0.1, 0, 0]}\n"), "drones[0].reference_wave", 8,
                 "only for a point mass");
 }
+
+TEST_CASE("model: what only a quadcopter uses is refused for a point mass, not ignored", "[scenario][point_mass]") {
+  // Each on its own line 11, after the ten lines of clf_1d().
+  const std::string pm = clf_1d("{plant: double_integrator, law: clf, dim: 2}");
+  require_error(pm + "gusts: {force_sigma: 0.02, correlation_time: 1}\n", "gusts", 11, "a point mass has none");
+  require_error(pm + "motors: {time_constant: 0.03}\n", "motors", 11, "a point mass has none");
+  require_error(pm + "takeoff: {hold: 0}\n", "takeoff", 11, "no ground");
+  require_error(pm + "law: {saturation: {f_min: 0.0261, f_max: 1.3066, tilt_max: 0.5}}\n", "law.saturation", 11,
+                "a point mass has neither");
+  require_error(pm + "law: {repulsion: bodies}\ncollision_radius: 0.05\n", "law.repulsion", 11, "repel on d_ij");
+  // law.repulsion: centres is what the point-mass laws do: accepted
+  CHECK(load_scenario_string(pm + "law: {repulsion: centres}\n", kFile).model.dim == 2);
+}
+
+TEST_CASE("model: a reference velocity beyond the point mass's dim is refused", "[scenario][point_mass]") {
+  require_error(clf_1d("{plant: single_integrator, law: apf, dim: 1, reference_velocity: [2, 0.5, 0]}"),
+                "model.reference_velocity", 3, "its y component must be 0");
+  require_error(clf_1d("{plant: single_integrator, law: apf, dim: 1, reference_velocity: [2, 0, -1]}"),
+                "model.reference_velocity", 3, "its z component must be 0");
+  CHECK(load_scenario_string(clf_1d("{plant: single_integrator, law: apf, dim: 1, reference_velocity: [2, 0, 0]}"), kFile)
+            .model.reference_velocity_F.x() == 2.0);
+}
