@@ -5,6 +5,8 @@
 add_library(swarmsim_results
   results/src/frame.cpp
   results/src/metrics.cpp
+  results/src/closest_approach.cpp
+  results/src/tick_motion.cpp
   results/src/sanity.cpp
   results/src/trajectory_csv.cpp
   results/src/trajectory_hdf5.cpp

@@ -22,3 +22,5 @@ swarmsim_add_test(test_sweep_common_random SOURCES test_sweep_common_random.cpp
 target_compile_definitions(test_sweep_common_random PRIVATE SWARMSIM_SWARM_EXE="$<TARGET_FILE:swarm>"
                            SWARMSIM_PLANT_EXE="$<TARGET_FILE:swarm_plant>" SWARMSIM_AGENT_EXE="$<TARGET_FILE:swarm_agent>")
 add_dependencies(test_sweep_common_random swarm)
+# A pair's closest approach within a tick (exact for the point masses, a bound for the quadcopter) and the metrics on it.
+swarmsim_add_test(test_closest_approach SOURCES test_closest_approach.cpp LIBS swarmsim_results LABELS unit)

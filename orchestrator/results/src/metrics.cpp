@@ -13,10 +13,11 @@ nlohmann::json xyz(const std::array<double, 3>& a) { return {{"x", a[0]}, {"y", 
 }  // namespace
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& s)
-    : s_(s), contact_distance_(2.0 * s.collision_radius_m), sanity_(s) {
+    : s_(s), contact_distance_(2.0 * s.collision_radius_m), sanity_(s), motion_(s) {
   const std::size_t n = s.drones.size();
   pair_min_.resize(n * (n - (n > 0)) / 2);
   open_collision_.assign(pair_min_.size(), -1);
+  d_prev_.resize(pair_min_.size());
   per_drone_.resize(n);
   x_.resize(n), y_.resize(n), z_.resize(n), d_.resize(n);
 }
@@ -34,12 +35,32 @@ __attribute__((target_clones("avx2", "default"))) void row_distances(const doubl
 }
 }  // namespace
 
+MetricsAccumulator::PairMin MetricsAccumulator::within_tick(std::size_t i, std::size_t j, std::size_t pair, double d,
+                                                            double t, DroneId a, DroneId b) {
+  const double d0 = d_prev_[pair];
+  d_prev_[pair] = d;
+  PairMin tick{d, t};  // the sample, unless the tick's motion gives less
+  if (motion_.has_tick()) {
+    if (!under_resolved_.found && 2.0 * motion_.max_motion() > contact_distance_) {
+      if (const double m = motion_.relative_motion(i, j); m > contact_distance_) under_resolved_ = {true, a, b, motion_.t0(), m};
+    }
+    if (!(motion_.cheap_bound(i, j, d0, d) < std::max(contact_distance_, within_.d))) return tick;
+    const Approach c = motion_.closest(i, j);
+    const PairMin in{c.d, motion_.t0() + c.s};
+    if (in.d < within_.d) within_ = in, within_a_ = a, within_b_ = b;
+    return motion_.exact() && in.d < d ? in : tick;
+  }
+  if (d < within_.d) within_ = tick, within_a_ = a, within_b_ = b;
+  return tick;
+}
+
 void MetricsAccumulator::add(const TickFrame& f) {
   const std::size_t n = f.drones.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& rho = f.drones[i].x.rho_W;
     x_[i] = rho.x(), y_[i] = rho.y(), z_[i] = rho.z();
   }
+  motion_.advance(f);
   std::size_t pair = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const DroneTick& a = f.drones[i];
@@ -47,6 +68,7 @@ void MetricsAccumulator::add(const TickFrame& f) {
     for (std::size_t j = i + 1; j < n; ++j, ++pair) {
       const DroneTick& b = f.drones[j];
       const double d = d_[j - i - 1];
+      const PairMin tick = within_tick(i, j, pair, d, f.t, a.id, b.id);  // exact for a point mass: collisions on it
       PairMin& pm = pair_min_[pair];
       if (d < pm.d) pm = {d, f.t};
       if (d < overall_.d) {
@@ -55,13 +77,13 @@ void MetricsAccumulator::add(const TickFrame& f) {
         overall_b_ = b.id;
       }
       int& open = open_collision_[pair];
-      if (d < contact_distance_) {
+      if (tick.d < contact_distance_) {
         if (open < 0) {
-          collisions_.push_back({a.id, b.id, f.t, f.t, d});
+          collisions_.push_back({a.id, b.id, tick.t, tick.t, tick.d});
           open = static_cast<int>(collisions_.size()) - 1;
-        } else if (d < collisions_[open].distance) {
-          collisions_[open].distance = d;
-          collisions_[open].t_min = f.t;
+        } else if (tick.d < collisions_[open].distance) {
+          collisions_[open].distance = tick.d;
+          collisions_[open].t_min = tick.t;
         }
       } else {
         open = -1;  // the episode ended
@@ -108,6 +130,15 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
   } else {
     m["min_distance"] = nullptr;  // a single drone has no pair
   }
+  if (std::isfinite(within_.d)) {  // at most min_distance: it also sees between the ticks
+    m["min_distance"]["at"] = "ticks";
+    m["min_distance_within_tick"] = {{"value", within_.d}, {"pair", {within_a_, within_b_}}, {"t", within_.t},
+                                     {"exact", motion_.exact()}, {"method", motion_.method()}};
+  } else {
+    m["min_distance_within_tick"] = nullptr;
+  }
+  const UnderResolved& u = under_resolved_;
+  m["under_resolved"] = u.found ? json{{"pair", {u.a, u.b}}, {"t", u.t}, {"relative_motion_m", u.motion_m}} : json(nullptr);
   json pairs = json::array();
   const std::size_t n = s_.drones.size();
   std::size_t pair = 0;

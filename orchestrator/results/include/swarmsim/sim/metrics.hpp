@@ -9,6 +9,7 @@
 #include "swarmsim/scenario/scenario.hpp"
 #include "swarmsim/sim/frame.hpp"
 #include "swarmsim/sim/sanity.hpp"
+#include "swarmsim/sim/tick_motion.hpp"
 
 namespace swarmsim::sim {
 
@@ -28,6 +29,9 @@ class MetricsAccumulator {
     double d = std::numeric_limits<double>::infinity();
     double t = 0.0;
   };
+  // d_ij within the tick that ends at t (the sample d if none began earlier); updates the within-tick
+  // minimum and the under-resolution check.
+  PairMin within_tick(std::size_t i, std::size_t j, std::size_t pair, double d, double t, DroneId a, DroneId b);
   struct PerDrone {
     std::array<double, 3> sum_sq{0, 0, 0};
     std::array<double, 3> initial{0, 0, 0};
@@ -48,6 +52,20 @@ class MetricsAccumulator {
   std::vector<double> x_, y_, z_, d_;  // this tick's positions rho_W by column [m], and a row of d_ij [m]
   SanityMonitor sanity_;
   std::int64_t ticks_ = 0;
+  // Between the ticks (tick_motion.hpp): each pair's closest approach within a tick, and the first pair
+  // whose relative motion in one tick exceeded the collision distance (the sampling under-resolves it).
+  TickMotion motion_;
+  std::vector<double> d_prev_;  // per pair, like pair_min_: d_ij at the previous tick [m]
+  PairMin within_;
+  DroneId within_a_ = 0, within_b_ = 0;
+  struct UnderResolved {
+    bool found = false;
+    DroneId a = 0, b = 0;
+    double t = 0.0, motion_m = 0.0;  // the tick's start, and |delta rho_i - delta rho_j| over it
+  } under_resolved_;
+
+ public:
+  bool under_resolved() const { return under_resolved_.found; }
 };
 
 }  // namespace swarmsim::sim
