@@ -95,6 +95,29 @@ TEST_CASE("ch3-single-1d-clf: they cannot pass each other and settle at the (A.4
   for (const auto& r : tr.rho) CHECK(r[0].x() - r[1].x() < 0.0);  // d_12 kept its sign: no one passed
 }
 
+TEST_CASE("ch3-single-1d-clf: a row's velocity is the input of the tick before, its input the one held after it",
+          "[sim][point_mass]") {
+  // (3.1) with u held over [t_k, t_k + h): rho_{k+1} = rho_k + h u_k, and the velocity over that tick is u_k, so
+  // the state recorded at t_{k+1} carries v = u_k while its own input u_{k+1} (tau) is the next tick's.
+  const Scenario s = thesis("ch3-single-1d-clf");
+  std::vector<sim::TickFrame> frames;
+  sim::InprocOptions o;
+  o.on_frame = [&](const sim::TickFrame& f) { frames.push_back(f); };
+  sim::run_inproc(s, o);
+  const double h = 1.0 / s.control_rate_hz;
+  REQUIRE(frames.size() > 2);
+  CHECK(frames[0].drones[0].x.v_W == s.drones[0].initial.v_W);  // the start's
+  int differ = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k)
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Vec3& u_before = point_mass_input(frames[k - 1].drones[i].u);
+      CHECK(frames[k].drones[i].x.v_W == u_before);
+      CHECK((frames[k].drones[i].x.rho_W - frames[k - 1].drones[i].x.rho_W - h * u_before).norm() <= 1e-15);
+      differ += frames[k].drones[i].x.v_W != point_mass_input(frames[k].drones[i].u);
+    }
+  CHECK(differ > 0);  // so a row's velocity is not its input
+}
+
 TEST_CASE("ch3-single-1d-clf: V (3.47) never increases, and each tick's change is h V' of (3.50) to O(h^2)",
           "[sim][point_mass]") {
   // x_{k+1} = x_k + h u(x_k) with u = -grad V: V(x_{k+1}) - V(x_k) = h V'(x_k) + h^2/2 u^T H u, with H = -J
