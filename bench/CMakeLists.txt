@@ -31,3 +31,9 @@ add_executable(bench_loopback_floor dds/loopback_floor.cpp)
 add_executable(bench_point_swarm bench_point_swarm.cpp)
 target_link_libraries(bench_point_swarm PRIVATE swarmsim_inproc swarmsim_agent swarmsim_plant swarmsim_scenario)
 target_compile_definitions(bench_point_swarm PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The same swarm's V (3.65) per tick and peak speed at a given control rate (docs/POINT_MASS.md).
+# Run: build/bench/point_swarm_energy RATE_HZ SIM_S
+add_executable(point_swarm_energy point_swarm_energy.cpp)
+target_link_libraries(point_swarm_energy PRIVATE swarmsim_inproc swarmsim_scenario)
+target_compile_definitions(point_swarm_energy PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
