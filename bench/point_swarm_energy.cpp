@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
               s.control_rate_hz, s.duration_s, V0, V_max, rise, t_rise, speed, t_speed,
               m["min_distance"]["value"].get<double>(), m["min_distance_within_tick"]["value"].get<double>(),
               m["collisions"].size(), V_prev);
-  const auto& u = m["under_resolved"];
+  const auto& u = m["under_resolved_at"];
   if (u.is_null())
     std::printf("           resolved: no pair moved more than the collision distance relative to another in a tick\n");
   else

@@ -136,9 +136,10 @@ TEST_CASE("metrics: a point-mass crossing between two ticks is a collision, and 
     REQUIRE(m["collisions"].size() == 1);  // one episode: ticks 0-1 only
     CHECK(m["collisions"][0]["distance"].get<double>() == Approx(0.0062).epsilon(1e-9));
     CHECK(m["collisions"][0]["t_min"].get<double>() == Approx(0.0025).epsilon(1e-9));
-    CHECK(m["under_resolved"]["pair"] == nlohmann::json({1, 2}));
-    CHECK(m["under_resolved"]["t"] == 0.0);
-    CHECK(m["under_resolved"]["relative_motion_m"].get<double>() == Approx(0.3).epsilon(1e-12));
+    CHECK(m["under_resolved"] == true);
+    CHECK(m["under_resolved_at"]["pair"] == nlohmann::json({1, 2}));
+    CHECK(m["under_resolved_at"]["t"] == 0.0);
+    CHECK(m["under_resolved_at"]["relative_motion_m"].get<double>() == Approx(0.3).epsilon(1e-12));
   }
 }
 
@@ -165,7 +166,8 @@ TEST_CASE("metrics: slow motion is resolved, and a closest approach at a tick is
   }
   CHECK_FALSE(acc.under_resolved());
   const nlohmann::json m = acc.finish(1.0);
-  CHECK(m["under_resolved"].is_null());
+  CHECK(m["under_resolved"] == false);
+  CHECK(m["under_resolved_at"].is_null());
   CHECK(m["min_distance_within_tick"]["value"].get<double>() == Approx(0.3).epsilon(1e-12));  // at t = 0.01, a tick
   CHECK(m["min_distance"]["value"].get<double>() == Approx(0.3).epsilon(1e-12));
 }

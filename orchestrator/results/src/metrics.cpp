@@ -138,7 +138,8 @@ nlohmann::json MetricsAccumulator::finish(double wall_time_s) const {
     m["min_distance_within_tick"] = nullptr;
   }
   const UnderResolved& u = under_resolved_;
-  m["under_resolved"] = u.found ? json{{"pair", {u.a, u.b}}, {"t", u.t}, {"relative_motion_m", u.motion_m}} : json(nullptr);
+  m["under_resolved"] = u.found;  // the verdict's (verdict.hpp)
+  m["under_resolved_at"] = u.found ? json{{"pair", {u.a, u.b}}, {"t", u.t}, {"relative_motion_m", u.motion_m}} : json(nullptr);
   json pairs = json::array();
   const std::size_t n = s_.drones.size();
   std::size_t pair = 0;
