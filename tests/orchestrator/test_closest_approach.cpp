@@ -3,11 +3,14 @@
 // collision for a point mass, bounded for a quadcopter, and the run is flagged under-resolved.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "swarmsim/sim/closest_approach.hpp"
 #include "swarmsim/sim/metrics.hpp"
+#include "swarmsim/sim/results.hpp"
+#include "swarmsim/sim/verdict.hpp"
 
 using namespace swarmsim;
 using namespace swarmsim::sim;
@@ -170,4 +173,17 @@ TEST_CASE("metrics: slow motion is resolved, and a closest approach at a tick is
   CHECK(m["under_resolved_at"].is_null());
   CHECK(m["min_distance_within_tick"]["value"].get<double>() == Approx(0.3).epsilon(1e-12));  // at t = 0.01, a tick
   CHECK(m["min_distance"]["value"].get<double>() == Approx(0.3).epsilon(1e-12));
+}
+
+TEST_CASE("verdict and summary: the crossing between ticks is a collision of an under-resolved run", "[metrics][closest]") {
+  const Scenario s = crossing(PlantModel::double_integrator);
+  nlohmann::json m = run(s);
+  const RunVerdict v = judge_run(m, 4, 0.005);
+  CHECK(v.under_resolved);
+  CHECK(v.collisions == 1);
+  CHECK(v.status == "collided");
+  CHECK(std::any_of(v.reasons.begin(), v.reasons.end(), [](const std::string& r) { return r.find("under-resolved") == 0; }));
+  add_verdict(m, s);
+  const std::string text = format_summary(m, s);
+  CHECK(text.find("within the ticks: 0.0062 m between 1 and 2 at t = 0.0025 s (exact)") != std::string::npos);
 }

@@ -153,6 +153,11 @@ std::string format_summary(const json& m, const Scenario& sc) {
     s += fmt::format("min distance: {:.4f} m between {} and {} at t = {:.3f} s (collision below {:.3f} m)\n",
                      md["value"].get<double>(), md["pair"][0].get<int>(), md["pair"][1].get<int>(), md["t"].get<double>(),
                      m["collision_distance_m"].get<double>());
+    if (const json w = m.value("min_distance_within_tick", json()); w.is_object() && w["value"].is_number() &&
+                                                                     w["value"].get<double>() < md["value"].get<double>())
+      s += fmt::format("  within the ticks: {:.4f} m between {} and {} at t = {:.4f} s ({})\n", w["value"].get<double>(),
+                       w["pair"][0].get<int>(), w["pair"][1].get<int>(), w["t"].get<double>(),
+                       w["exact"].get<bool>() ? "exact" : "a lower bound");
   }
   const auto& cols = m["collisions"];
   if (cols.empty()) {
