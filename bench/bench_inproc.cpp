@@ -9,10 +9,10 @@
 #include "swarmsim/agent/controller.hpp"
 #include "swarmsim/plant/dynamics.hpp"
 #include "swarmsim/sim/inproc.hpp"
-#include "circle.hpp"
+#include "formation.hpp"
 
 using namespace swarmsim;
-using swarmsim::bench::circle_swap;
+using swarmsim::bench::grid_expansion;
 using swarmsim::bench::thesis;
 
 namespace {
@@ -73,8 +73,8 @@ void BM_InprocSwap8(benchmark::State& st) { run_scenario(st, thesis("swap8-kavoi
 BENCHMARK(BM_InprocSwap8)->ArgName("trajectories")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Cost against N (no trajectories, 5 s): all-to-all, so per tick O(N^2) in the repulsion sums.
-void BM_InprocCircle(benchmark::State& st) { run_scenario(st, circle_swap(static_cast<int>(st.range(0)), 5.0), false); }
-BENCHMARK(BM_InprocCircle)->ArgName("N")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+void BM_InprocGrid(benchmark::State& st) { run_scenario(st, grid_expansion(static_cast<int>(st.range(0)), 5.0), false); }
+BENCHMARK(BM_InprocGrid)->ArgName("N")->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,11 +1,12 @@
 // The inproc tick against its floor, N = 2 ... 1024, in one run (docs/SCALE.md).
-// For each N, on the N-drone circle swap (bench/circle.hpp, ideal links, no trajectories):
+// For each N, on the N-drone formation change (bench/formation.hpp, ideal links, no trajectories):
 //   tick    the measured wall time of one tick of run_inproc (everything: links, law, plant, metrics),
 //           from the first to the last tick (set-up and the writing of results excluded);
 //   floor   what the controller and plant steps that tick contains cost alone, measured here on the
 //           same swarm: N x (error state + controller update with N - 1 neighbours) + N x substeps x
 //           one RK4 step;
-//   ratio   tick / floor; sim/wall the real-time factor of the ticks.
+//   ratio   tick / floor; sim/wall the real-time factor of the ticks;
+//   verdict the measured run's verdict (metrics.json "verdict"): a speed is a figure only beside "ok".
 // With --threads T (> 1) the tick is measured again on T threads, against the same one-core floor.
 // Usage: swarmsim_bench_scale [--max N] [--threads T] [--seconds S (per measurement, default 0.4)]
 #include <algorithm>
@@ -16,11 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "circle.hpp"
+#include "formation.hpp"
 #include "swarmsim/agent/controller.hpp"
 #include "swarmsim/plant/dynamics.hpp"
 #include "swarmsim/scenario/setup.hpp"
 #include "swarmsim/sim/inproc.hpp"
+#include "swarmsim/sim/verdict.hpp"
 
 using namespace swarmsim;
 using Clock = std::chrono::steady_clock;
@@ -73,8 +75,13 @@ double floor_of(const Scenario& s, double seconds) {
   return static_cast<double>(n) * (law + substeps_per_tick(s) * rk4);
 }
 
-// Wall seconds per tick of run_inproc(s) from its first to its last tick.
-double tick_of(const Scenario& s, int threads) {
+struct Tick {
+  double s;              // wall seconds per tick
+  std::string verdict;   // the run's verdict.status, with its collisions and left-physics episodes if any
+};
+
+// Wall seconds per tick of run_inproc(s) from its first to its last tick, and the run's verdict.
+Tick tick_of(const Scenario& s, int threads) {
   sim::InprocOptions opt;
   opt.threads = threads;
   Clock::time_point first, last;
@@ -83,8 +90,12 @@ double tick_of(const Scenario& s, int threads) {
     last = Clock::now();
     if (frames++ == 0) first = last;
   };
-  sim::run_inproc(s, opt);
-  return std::chrono::duration<double>(last - first).count() / static_cast<double>(std::max<std::int64_t>(frames - 1, 1));
+  const sim::RunVerdict v = sim::verdict_from_json(sim::run_inproc(s, opt).metrics);
+  std::string verdict = v.status;
+  if (v.status != "ok")
+    verdict += "(" + std::to_string(v.collisions) + " coll, " + std::to_string(v.left_physics) + " phys)";
+  return {std::chrono::duration<double>(last - first).count() / static_cast<double>(std::max<std::int64_t>(frames - 1, 1)),
+          verdict};
 }
 
 }  // namespace
@@ -101,21 +112,21 @@ int main(int argc, char** argv) {
       return 3;
     }
   }
-  std::printf("inproc tick against its floor (circle swap, ideal links, no trajectories; times per tick)\n");
-  std::printf("%6s %7s %10s %10s %7s %9s", "N", "ticks", "tick_ms", "floor_ms", "ratio", "sim/wall");
-  if (threads > 1) std::printf(" | %7s %10s %7s %9s", "threads", "tick_ms", "ratio", "sim/wall");
+  std::printf("inproc tick against its floor (grid formation change, ideal links, no trajectories; times per tick)\n");
+  std::printf("%6s %7s %10s %10s %7s %9s %8s", "N", "ticks", "tick_ms", "floor_ms", "ratio", "sim/wall", "verdict");
+  if (threads > 1) std::printf(" | %7s %10s %7s %9s %8s", "threads", "tick_ms", "ratio", "sim/wall", "verdict");
   std::printf("\n");
   for (int n = 2; n <= max_n; n *= 2) {
-    Scenario s = bench::circle_swap(n, 1.0);
+    Scenario s = bench::grid_expansion(n, 1.0);
     const double floor = floor_of(s, seconds / 2);
     const auto ticks = static_cast<std::int64_t>(std::clamp(seconds / floor, 10.0, 20000.0));
     s.duration_s = static_cast<double>(ticks) * tick_s(s);
-    const double tick = tick_of(s, 1);
-    std::printf("%6d %7lld %10.4f %10.4f %7.2f %9.2f", n, static_cast<long long>(ticks), 1e3 * tick, 1e3 * floor,
-                tick / floor, tick_s(s) / tick);
+    const Tick one = tick_of(s, 1);
+    std::printf("%6d %7lld %10.4f %10.4f %7.2f %9.2f %8s", n, static_cast<long long>(ticks), 1e3 * one.s, 1e3 * floor,
+                one.s / floor, tick_s(s) / one.s, one.verdict.c_str());
     if (threads > 1) {
-      const double tick_t = tick_of(s, threads);
-      std::printf(" | %7d %10.4f %7.2f %9.2f", threads, 1e3 * tick_t, tick_t / floor, tick_s(s) / tick_t);
+      const Tick t = tick_of(s, threads);
+      std::printf(" | %7d %10.4f %7.2f %9.2f %8s", threads, 1e3 * t.s, t.s / floor, tick_s(s) / t.s, t.verdict.c_str());
     }
     std::printf("\n");
     std::fflush(stdout);

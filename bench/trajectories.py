@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """What recording trajectories costs (a bench, not a test): `swarm run` (inproc) of the N-drone
-circle swap of bench/circle_scenario.py without trajectories, with trajectories.csv, with
+grid formation change of bench/formation_scenario.py without trajectories, with trajectories.csv, with
 trajectories.h5, and each every K-th tick, as whole processes; each configuration REPEAT times,
 interleaved, the fastest taken. Prints wall seconds, the ratio to the no-trajectories run of the
 same round (the cost of recording is ratio - 1), the file size and bytes per row.
@@ -9,6 +9,7 @@ same round (the cost of recording is ratio - 1), the file size and bytes per row
 """
 
 import argparse
+import json
 import os
 import subprocess
 import sys
@@ -31,11 +32,11 @@ def main():
                (f"csv every {a.every}", ["--trajectories-every", str(a.every)]),
                (f"hdf5 every {a.every}", ["--trajectories-format", "hdf5", "--trajectories-every", str(a.every)])]
     best = {name: None for name, _ in configs}
-    size = {}
+    size, verdict = {}, {}
     with tempfile.TemporaryDirectory(prefix="swarmsim-bench-traj-") as tmp:
-        scen = os.path.join(tmp, "circle.yaml")
+        scen = os.path.join(tmp, "grid.yaml")
         with open(scen, "w", encoding="utf-8") as f:
-            f.write(subprocess.run([sys.executable, os.path.join(HERE, "circle_scenario.py"), str(a.drones),
+            f.write(subprocess.run([sys.executable, os.path.join(HERE, "formation_scenario.py"), str(a.drones),
                                     str(a.duration)], check=True, capture_output=True, text=True).stdout)
         for r in range(a.repeat):
             for i, (name, extra) in enumerate(configs):
@@ -48,15 +49,18 @@ def main():
                 best[name] = wall if best[name] is None else min(best[name], wall)
                 files = [f for f in os.listdir(out) if f.startswith("trajectories.")]
                 size[name] = os.path.getsize(os.path.join(out, files[0])) if files else 0
+                with open(os.path.join(out, "metrics.json"), encoding="utf-8") as m:
+                    verdict[name] = json.load(m)["verdict"]["status"]
                 subprocess.run(["rm", "-rf", out], check=True)
     ticks = round(a.duration * 200)  # k = 0 .. ticks - 1
-    print(f"inproc, {a.drones} drones, {a.duration} s circle swap, whole process, fastest of {a.repeat}; "
+    print(f"inproc, {a.drones} drones, {a.duration} s grid formation change, whole process, fastest of {a.repeat}; "
           f"load {os.getloadavg()[0]:.2f}")
-    print(f"{'trajectories':<16} {'wall_s':>8} {'ratio':>7} {'file_MB':>9} {'B/row':>7}")
+    print(f"{'trajectories':<16} {'wall_s':>8} {'ratio':>7} {'file_MB':>9} {'B/row':>7} {'verdict':>9}")
     for name, _ in configs:
         rows = ticks if "every" not in name else (ticks + a.every - 1) // a.every
         per_row = size[name] / (rows * a.drones) if size[name] else 0
-        print(f"{name:<16} {best[name]:8.3f} {best[name] / best['none']:7.2f} {size[name] / 1e6:9.2f} {per_row:7.0f}")
+        print(f"{name:<16} {best[name]:8.3f} {best[name] / best['none']:7.2f} {size[name] / 1e6:9.2f} {per_row:7.0f} "
+              f"{verdict[name]:>9}")
 
 
 if __name__ == "__main__":

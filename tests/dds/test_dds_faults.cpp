@@ -227,10 +227,10 @@ TEST_CASE("rogue writers on every topic of a running swarm: all rejected at the 
 TEST_CASE("overload: real time beyond this machine's capacity is reported consistently, not silently slow",
           "[dds][faults]") {
   TempDir dir("overload");
-  const fs::path file = dir / "circle24.yaml";
+  const fs::path file = dir / "grid24.yaml";
   // 24 drones: the measured capacity on this machine is 16 (Cyclone, docs/DDS.md 8b); at 24 the
   // ErrorState all-to-all alone is 24 x 25 x 200 = 120 000 deliveries per second.
-  Process gen({"/usr/bin/python3", std::string(SWARMSIM_SOURCE_DIR) + "/bench/circle_scenario.py", "24", "3"},
+  Process gen({"/usr/bin/python3", std::string(SWARMSIM_SOURCE_DIR) + "/bench/formation_scenario.py", "24", "3"},
               Process::Options{file, dir / "gen.err", {}, false});
   REQUIRE(gen.finish(30s) == 0);
   SwarmRun run;
