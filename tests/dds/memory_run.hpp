@@ -13,6 +13,7 @@
 
 #include "swarmsim/agent/agent_node.hpp"
 #include "swarmsim/dds/collector.hpp"
+#include "swarmsim/sim/verdict.hpp"
 #include "swarmsim/plant/plant_node.hpp"
 #include "swarmsim/scenario/setup.hpp"
 
@@ -59,6 +60,7 @@ inline sim::RunOutput run_memory_bus(const Scenario& collector_s, const Scenario
     throw;
   }
   for (auto& t : threads) t.join();
+  sim::add_verdict(out.metrics, collector_s);  // as the launcher judges a run of the processes
   return out;
 }
 

@@ -1,5 +1,6 @@
 // Expectations checked against a run's metrics (its verdict) and links: each check passes exactly when
 // its figure is within its bound; a figure the results lack or that is not finite fails and says so.
+#include <cstdio>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -359,12 +360,18 @@ TEST_CASE("expect on the three broken runs: lost agent, non-finite, flipped", "[
     for (const auto& c : sim::check_expectations(s, m, sim::LinksJson(links))) by_name[c.name] = c;
     return by_name;
   };
-  SECTION("agent lost: every figure of the ticks recorded holds; the run is not whole, so it fails") {
+  SECTION("agent lost: the run is not whole, so it fails, naming the loss; its drone fell once its motors went off") {
     const auto c = run(Broken::agent_lost, e);
     REQUIRE(c.size() == 4);
-    CHECK((c.at("collision").ok && c.at("min_distance_at_least").ok && c.at("final_position_error_below").ok));
+    CHECK((c.at("collision").ok && c.at("min_distance_at_least").ok));
+    // The recorded run's own verdict: agent 2 lost, then its drone's ground strike (the plant's motors-off policy).
+    const json lost = test::broken_metrics(Broken::agent_lost)["verdict"]["lost"].at(0);
+    REQUIRE(lost["id"] == 2);
+    CHECK_FALSE(c.at("final_position_error_below").ok);
     CHECK_FALSE(c.at("whole").ok);
-    CHECK_THAT(c.at("whole").actual, Contains("agent 2 lost at t = 8.205 s"));
+    char at[64];
+    std::snprintf(at, sizeof at, "agent 2 lost at t = %.3f s", lost["t"].get<double>());
+    CHECK_THAT(c.at("whole").actual, Contains(at));
   }
   SECTION("non-finite: whole, but no distance and no final error is a number") {
     const auto c = run(Broken::non_finite, e);

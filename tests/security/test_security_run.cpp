@@ -75,6 +75,9 @@ TEST_CASE("security: a missing identity is named", "[security][process][cyclone]
   CHECK(run_swarm(dir, "missing", file, args, &missing) != 0);
   const std::string err = read_file(missing.stderr_file);
   INFO(err);
-  CHECK(err.find("agent-2.pem does not exist") != std::string::npos);
+  // Checked before any process is spawned: who lacks an identity, and the N to give make-security.sh.
+  CHECK(err.find("no identity for agent-2 (agent-2.pem is missing)") != std::string::npos);
+  CHECK(err.find("scripts/make-security.sh NEW_DIR 2") != std::string::npos);
+  CHECK(err.find("processes ready") == std::string::npos);
   CHECK_FALSE(fs::exists(missing.out_dir));
 }
