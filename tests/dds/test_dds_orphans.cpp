@@ -84,6 +84,10 @@ TEST_CASE("kill -9 of the orchestrator: the next run removes its scratch directo
   exit_time(kill_orchestrator(dir, "killed", dds_args("cyclone", 194)), 30s);
   const auto left = entries(dir / "tmp", "swarmsim-run.");
   REQUIRE(left.size() == 1);  // the scenario file and links of the killed run
+  // Unlocked (its owner is dead) and, as sim::remove_abandoned_dirs asks, unchanged for longer than
+  // sim::kAbandonedAfterS (10 s): made to look an hour old.
+  fs::last_write_time(dir / "tmp" / left.begin()->first,
+                      fs::file_time_type::clock::now() - std::chrono::hours(1));
   const fs::path file = scenario_copy(dir, "crossing-k5-0.5", 0.1);
   SwarmRun next;
   REQUIRE(run_swarm(dir, "next", file, dds_args("cyclone", 194), &next) == 0);
