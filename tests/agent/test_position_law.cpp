@@ -392,3 +392,50 @@ SCENARIO("(3.132) over a receiver's neighbours as one run or as two runs around 
     }
   }
 }
+
+// Moving references (core/path.hpp) make p_ijr' = p_ir' - p_jr' non-zero: the rate of (3.132) must then
+// carry d/dt of p_ij through p_ijr' as well as through d_ijr'. Compared with a numerical derivative of
+// u_e along smooth trajectories of every input, in a fixed and in a rotating formation frame, where
+// what j sends obeys (3.88a): v_je = p_je' + w_f x p_je.
+TEST_CASE("(3.132)'s rate with moving references equals the numerical derivative of u_e", "[agent][law]") {
+  const PositionGains g{3.0, 1.0, 0.8};
+  for (const Vec3& w_f : {Vec3(0.0, 0.0, 0.0), Vec3(0.1, -0.2, 0.3)}) {
+    INFO("omega_f = " << w_f.transpose());
+    // Own reference and errors, and three neighbours' references and errors, as polynomials in t.
+    const auto p_ir = [](double t) { return Vec3(-0.5 + 0.3 * t, 0.1 - 0.2 * t * t, 0.05 * t); };
+    const auto p_ir_dot = [](double t) { return Vec3(0.3, -0.4 * t, 0.05); };
+    const auto p_ie = [](double t) { return Vec3(0.1 - 0.2 * t, 0.05 * t * t, -0.02 + 0.1 * t); };
+    const auto p_ie_dot = [](double t) { return Vec3(-0.2, 0.1 * t, 0.1); };
+    const auto v_ie = [](double t) { return Vec3(0.3 * t, -0.1 + 0.2 * t * t, 0.05); };
+    const auto v_ie_dot = [](double t) { return Vec3(0.3, 0.4 * t, 0.0); };
+    struct Traj {
+      Vec3 r0, r1, e0, e1, e2;  // p_jr = r0 + r1 t; p_je = e0 + e1 t + e2 t^2
+    };
+    const std::vector<Traj> js{{{0.4, 0.0, 0.0}, {-0.25, 0.1, 0.0}, {0.05, -0.1, 0.0}, {0.1, 0.0, -0.2}, {0.02, 0.03, 0.0}},
+                               {{0.0, 0.6, 0.1}, {0.0, -0.15, 0.2}, {-0.1, 0.0, 0.05}, {0.0, 0.2, 0.0}, {-0.05, 0.0, 0.04}},
+                               {{-0.3, -0.5, 0.0}, {0.2, 0.2, -0.1}, {0.0, 0.05, 0.0}, {-0.1, -0.1, 0.1}, {0.0, -0.02, 0.0}}};
+    const auto views = [&](double t) {
+      std::vector<NeighbourView> v;
+      for (std::size_t k = 0; k < js.size(); ++k) {
+        const Traj& j = js[k];
+        const Vec3 p_je = j.e0 + j.e1 * t + j.e2 * t * t;
+        const Vec3 p_je_dot = j.e1 + 2.0 * j.e2 * t;
+        v.push_back({static_cast<DroneId>(k + 2), j.r0 + j.r1 * t, p_je, p_je_dot + w_f.cross(p_je), j.r1});
+      }
+      return v;
+    };
+    const auto law = [&](double t) {
+      const OwnErrors own{p_ir(t), p_ie(t), v_ie(t), p_ie_dot(t), v_ie_dot(t), p_ir_dot(t)};
+      return position_law(own, views(t), g, w_f);
+    };
+    for (double t : {0.0, 0.37, 1.1}) {
+      INFO("t = " << t);
+      const PositionLawResult r = law(t);
+      REQUIRE(r.status == PositionStatus::ok);
+      REQUIRE(r.neighbours_dropped == 0);
+      const Vec3 numeric = test::d1([&](double s) { return law(s).u_e; }, t, 1e-3);
+      // Every p_ijr' here is at least 0.2 m/s and the weights c are O(1..10): the p_ijr' terms are O(1) m/s^3.
+      CHECK((r.u_e_dot - numeric).norm() < 1e-7 * (1.0 + numeric.norm()));
+    }
+  }
+}
