@@ -1,6 +1,8 @@
 // metrics.json's per-drone figures recomputed from trajectories.csv (docs/RESULTS.md), for short
 // inproc runs of `swarm run`: max_tilt_deg, thrust_range_N, controller_status_ticks, rms,
-// rms_modified, final_p_e, final_v_e, final_position_error, first_reach_time and the tick count.
+// rms_modified, final_p_e, final_v_e, final_position_error, first_reach_time and the tick count; and the
+// run's pair figures: the smallest distance at the ticks (overall, with its pair and time) and the
+// collision episodes (a pair's consecutive ticks closer than collision_distance_m).
 // Every expected value comes from the CSV and the definitions in docs/RESULTS.md, not from the
 // metrics code. The CSV is in shortest round-trip form, so a value copied from a tick (final_*,
 // the thrust extremes) must be equal bit for bit; sums are compared to 1e-12 relative.
@@ -21,6 +23,7 @@ namespace {
 struct Row {
   double t;
   int id;
+  double x, y, z;  // rho_W [m]
   double qw, qx, qy, qz, f;
   double p_e[3], v_e[3];
   std::string status;
@@ -42,7 +45,7 @@ std::vector<Row> read_csv(const fs::path& p) {
   const std::vector<std::string> head = split(line);
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < head.size(); ++i) col[head[i]] = i;
-  for (const char* c : {"t", "id", "qw", "qx", "qy", "qz", "f", "p_e_x", "p_e_y", "p_e_z", "v_e_x", "v_e_y", "v_e_z",
+  for (const char* c : {"t", "id", "x", "y", "z", "qw", "qx", "qy", "qz", "f", "p_e_x", "p_e_y", "p_e_z", "v_e_x", "v_e_y", "v_e_z",
                         "status"})
     REQUIRE(col.count(c) == 1);
   std::vector<Row> rows;
@@ -53,6 +56,7 @@ std::vector<Row> read_csv(const fs::path& p) {
     Row r;
     r.t = d("t");
     r.id = std::stoi(c[col.at("id")]);
+    r.x = d("x"), r.y = d("y"), r.z = d("z");
     r.qw = d("qw"), r.qx = d("qx"), r.qy = d("qy"), r.qz = d("qz"), r.f = d("f");
     const char* pe[3] = {"p_e_x", "p_e_y", "p_e_z"};
     const char* ve[3] = {"v_e_x", "v_e_y", "v_e_z"};
@@ -91,6 +95,33 @@ void check_run(const std::string& tag, const fs::path& scenario) {
     if (v.front()->status != "virtual") flying.insert(id);
   }
   REQUIRE(m.at("drones").size() == flying.size());
+
+  // Pair figures from the positions, every drone (virtual ones too: a real drone can hit one).
+  const double contact = m.at("collision_distance_m").get<double>();
+  std::vector<int> ids;
+  for (const auto& [id, v] : by_id) ids.push_back(id);
+  double d_min = INFINITY, t_min = 0;
+  std::pair<int, int> pair_min{0, 0};
+  long episodes = 0;
+  for (std::size_t a = 0; a < ids.size(); ++a)
+    for (std::size_t b = a + 1; b < ids.size(); ++b) {
+      const auto& va = by_id.at(ids[a]);
+      const auto& vb = by_id.at(ids[b]);
+      bool in_contact = false;
+      for (std::size_t k = 0; k < va.size(); ++k) {
+        const double dx = va[k]->x - vb[k]->x, dy = va[k]->y - vb[k]->y, dz = va[k]->z - vb[k]->z;
+        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (dist < d_min) d_min = dist, t_min = va[k]->t, pair_min = {ids[a], ids[b]};
+        if (dist < contact && !in_contact) ++episodes;
+        in_contact = dist < contact;
+      }
+    }
+  INFO(tag << ": pair figures");
+  CHECK(m.at("min_distance").at("value").get<double>() == Approx(d_min).epsilon(1e-14));
+  CHECK(m.at("min_distance").at("t").get<double>() == t_min);
+  const auto mp = m.at("min_distance").at("pair");
+  CHECK(std::minmax(mp[0].get<int>(), mp[1].get<int>()) == std::minmax(pair_min.first, pair_min.second));
+  CHECK(static_cast<long>(m.at("collisions").size()) == episodes);
 
   for (const auto& d : m.at("drones")) {
     const int id = d.at("id").get<int>();
