@@ -196,3 +196,9 @@ TEST_CASE("metrics.json per-drone figures follow from trajectories.csv: virtual 
   TempDir dir("metrics-scn");
   check_run("virtual", scenario_copy(dir, "virtual-k5-1", 4.0));
 }
+
+TEST_CASE("metrics.json pair figures follow from trajectories.csv: the k5 = 0 crossing collides", "[metrics]") {
+  // Without repulsion the two drones pass 1.6 cm apart (thesis 4.3): one collision episode.
+  TempDir dir("metrics-scn");
+  check_run("collide", scenario_copy(dir, "crossing-k5-0", 6.0));
+}
