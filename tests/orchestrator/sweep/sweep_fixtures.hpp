@@ -4,6 +4,7 @@
 
 #include "swarmsim/netem/presets.hpp"
 #include "swarmsim/scenario/load.hpp"
+#include "swarmsim/sweep/margin.hpp"
 
 namespace swarmsim::sweep_test {
 
@@ -19,6 +20,17 @@ inline Scenario short_tcp_crossing(double duration_s) {
   s.links.overrides[{1, 2}] = netem::preset("thesis-tcp");
   s.links.overrides[{2, 1}] = netem::preset("thesis-udp");
   return s;
+}
+
+// A margin over the default link's constant delay [s] from lo to hi, to tol, over `seeds` seeds.
+inline sweep::MarginOptions delay_options(double lo, double hi, double tol, int seeds) {
+  sweep::MarginOptions o;
+  o.key = "delay";
+  o.lo = lo;
+  o.hi = hi;
+  o.tol = tol;
+  o.seeds = seeds;
+  return o;
 }
 
 }  // namespace swarmsim::sweep_test

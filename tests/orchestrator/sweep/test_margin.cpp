@@ -11,6 +11,7 @@
 using namespace swarmsim;
 using namespace swarmsim::sweep;
 using Catch::Matchers::Contains;
+using swarmsim::sweep_test::delay_options;
 
 namespace {
 
@@ -27,16 +28,6 @@ RunBatch in_process(const RunOne& run) {
     for (std::size_t i = 0; i < n; ++i) out.push_back(run_here(scenario(i), run));
     return out;
   };
-}
-
-MarginOptions delay_options(double lo, double hi, double tol, int seeds) {
-  MarginOptions o;
-  o.key = "delay";
-  o.lo = lo;
-  o.hi = hi;
-  o.tol = tol;
-  o.seeds = seeds;
-  return o;
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 using namespace swarmsim;
 using namespace swarmsim::sweep;
 using Catch::Matchers::Contains;
+using swarmsim::sweep_test::delay_options;
 
 namespace {
 
@@ -50,16 +51,6 @@ RunBatch recording(const RunOne& run, Seen* seen) {
     }
     return out;
   };
-}
-
-MarginOptions delay_options(double lo, double hi, double tol, int seeds) {
-  MarginOptions o;
-  o.key = "delay";
-  o.lo = lo;
-  o.hi = hi;
-  o.tol = tol;
-  o.seeds = seeds;
-  return o;
 }
 
 Scenario at_delay(const Scenario& base, double d) {
